@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.18)
+project(hevdp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Bit identity with the OpenCL kernels: no contraction into FMA, no fast-math.
+add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(OpenMP REQUIRED)
+
+# Generic DP engine (host/) and its scalar reference stage (fallback/): no vehicle knowledge.
+file(GLOB DP_SOURCES CONFIGURE_DEPENDS host/*.cpp fallback/*.cpp)
+add_library(hevdp_dp STATIC ${DP_SOURCES})
+target_include_directories(hevdp_dp PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/kernels)
+target_link_libraries(hevdp_dp PUBLIC fmt::fmt OpenMP::OpenMP_CXX)
+
+# Vehicles, cycles and the p2 driveability problem.
+file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp)
+add_library(hevdp_model STATIC ${MODEL_SOURCES})
+target_include_directories(hevdp_model PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/model)
+target_link_libraries(hevdp_model PUBLIC hevdp_dp Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
+
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
+list(FILTER CLI_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(hevdp_cli STATIC ${CLI_SOURCES})
+target_link_libraries(hevdp_cli PUBLIC hevdp_model CLI11::CLI11)
+add_executable(hevdp cli/main.cpp)
+target_link_libraries(hevdp PRIVATE hevdp_cli)
+
+option(HEVDP_BUILD_TESTS "Build the GoogleTest suite" ON)
+if(HEVDP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+option(HEVDP_BUILD_BENCH "Build the Google Benchmark programs" ON)
+if(HEVDP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,24 @@
+// Writes a result folder completely or not at all: every file goes to a
+// temporary sibling first and is renamed into place only once all are written.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hevdp::cli {
+
+class OutputDir {
+ public:
+  explicit OutputDir(std::string dir);
+  ~OutputDir();  // removes staged files that were never committed
+  void add(const std::string& file_name, const std::string& content);
+  void commit();  // creates the folder, writes every file, renames them into place
+
+ private:
+  std::string dir_;
+  std::vector<std::pair<std::string, std::string>> files_;
+  std::vector<std::string> staged_;
+};
+
+}  // namespace hevdp::cli

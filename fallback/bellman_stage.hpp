@@ -1,0 +1,98 @@
+// The scalar reference Bellman stage over the full state x control grid: the
+// definition every other backend must reproduce bit for bit. Scalar per
+// (state, control) pair; states are spread over OpenMP threads. Generic in the
+// model, whose shared-header functions come in as the template argument
+// (see SharedHeaderModel below).
+#pragma once
+
+#include <vector>
+
+#include "host/dp_model.hpp"
+#include "host/dp_problem.hpp"
+#include "host/dp_solver.hpp"
+
+namespace hevdp::dp {
+
+template <class Functions>
+class ReferenceBellmanStage : public BellmanStage {
+ public:
+  explicit ReferenceBellmanStage(const Problem& problem)
+      : problem_(problem),
+        grid_(problem.states.to_shared()),
+        controls_(problem.controls.flat_values()),
+        inter_(static_cast<std::size_t>(problem.controls.n_controls()) * Functions::kIntermediate),
+        states_(static_cast<std::size_t>(grid_.n_states) * DP_MAX_DIMS),
+        sinter_(static_cast<std::size_t>(grid_.n_states) * Functions::kStateIntermediate) {
+    // States and their state-only intermediates do not change between stages.
+    for (int s = 0; s < grid_.n_states; ++s) {
+      dp_real* x = &states_[static_cast<std::size_t>(s) * DP_MAX_DIMS];
+      for (int d = 0; d < grid_.n_dims; ++d) x[d] = dp_state_value(&grid_, d, dp_state_index(&grid_, s, d));
+      Functions::prepare_state(problem.params.data(), x, &sinter_[static_cast<std::size_t>(s) * Functions::kStateIntermediate]);
+    }
+  }
+
+  std::string backend_name() const override { return "reference"; }
+
+  void run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) override {
+    const dp_real* params = problem_.params.data();
+    const dp_real* exo = problem_.exo_at(stage);
+    const int nu = problem_.controls.n_dims();
+    const long long nc = problem_.controls.n_controls();
+    constexpr int ni = Functions::kIntermediate;
+    for (long long c = 0; c < nc; ++c) Functions::prepare_control(params, exo, &controls_[c * nu], &inter_[c * ni]);
+    constexpr int nsi = Functions::kStateIntermediate;
+    // States are independent, so threads change nothing in the result bits.
+#pragma omp parallel for schedule(static)
+    for (int s = 0; s < grid_.n_states; ++s) {
+      dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
+      const dp_real* x = &states_[static_cast<std::size_t>(s) * DP_MAX_DIMS];
+      const dp_real* sinter = &sinter_[static_cast<std::size_t>(s) * nsi];
+      dp_real best = INFINITY;
+      uint32_t best_c = 0;
+      for (long long c = 0; c < nc; ++c) {
+        dp_real cost = Functions::transition(params, exo, &inter_[c * ni], sinter, x, &controls_[c * nu], x_next);
+        dp_real total = dp_total_cost(cost, &grid_, cost_to_go_next, x_next);
+        if (dp_is_better(total, best)) {
+          best = total;
+          best_c = static_cast<uint32_t>(c);
+        }
+      }
+      cost_to_go[s] = best;
+      policy[s] = best_c;
+    }
+  }
+
+ private:
+  const Problem& problem_;
+  dp_state_grid grid_;
+  std::vector<dp_real> controls_;
+  std::vector<dp_real> inter_;
+  std::vector<dp_real> states_;  // DP_MAX_DIMS values per state
+  std::vector<dp_real> sinter_;
+};
+
+template <class Functions>
+class SharedHeaderModel : public Model {
+  static_assert(Functions::kIntermediate <= DP_MAX_INTERMEDIATE, "too many intermediates");
+  static_assert(Functions::kStateIntermediate <= DP_MAX_STATE_INTERMEDIATE, "too many state intermediates");
+
+ public:
+  std::string name() const override { return Functions::kName; }
+  int n_intermediate() const override { return Functions::kIntermediate; }
+  void prepare_control(const dp_real* params, const dp_real* exo, const dp_real* u, dp_real* inter) const override {
+    Functions::prepare_control(params, exo, u, inter);
+  }
+  int n_state_intermediate() const override { return Functions::kStateIntermediate; }
+  void prepare_state(const dp_real* params, const dp_real* x, dp_real* sinter) const override {
+    Functions::prepare_state(params, x, sinter);
+  }
+  dp_real transition(const dp_real* params, const dp_real* exo, const dp_real* inter, const dp_real* sinter,
+                     const dp_real* x, const dp_real* u, dp_real* x_next) const override {
+    return Functions::transition(params, exo, inter, sinter, x, u, x_next);
+  }
+  std::unique_ptr<BellmanStage> make_reference_stage(const Problem& problem) const override {
+    return std::make_unique<ReferenceBellmanStage<Functions>>(problem);
+  }
+};
+
+}  // namespace hevdp::dp

@@ -1,0 +1,66 @@
+// State and control grids of a DP problem (generic: no vehicle knowledge).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dp_common.h"
+
+namespace hevdp::dp {
+
+// A uniform range LO:STEP:HI as given on the command line.
+struct UniformRange {
+  double lo = 0;
+  double step = 0;
+  double hi = 0;
+  int count() const;  // number of nodes lo, lo+step, ..., <= hi (+1e-9 step)
+  std::vector<double> values() const;
+  std::string to_string() const;
+};
+// Parses "LO:STEP:HI"; throws InputError naming `what` (e.g. "--soc-grid").
+UniformRange parse_range(const std::string& text, const std::string& what);
+
+struct StateDim {
+  std::string name;
+  int kind = DP_CONTINUOUS;  // DP_CONTINUOUS (uniform, interpolated) or DP_DISCRETE (exact index)
+  int size = 0;
+  double lo = 0;    // continuous only
+  double step = 0;  // continuous only
+};
+
+class StateGrid {
+ public:
+  void add_continuous(const std::string& name, const UniformRange& range);
+  void add_discrete(const std::string& name, int size);
+
+  const std::vector<StateDim>& dims() const { return dims_; }
+  int n_dims() const { return static_cast<int>(dims_.size()); }
+  long long n_states() const;
+  // The plain-struct view the shared arithmetic (kernels/dp_common.h) works on.
+  dp_state_grid to_shared() const;
+
+ private:
+  std::vector<StateDim> dims_;
+};
+
+struct ControlDim {
+  std::string name;
+  std::vector<double> values;
+};
+
+// Product of finite value sets; flat index with the last dimension fastest.
+class ControlGrid {
+ public:
+  void add(const std::string& name, std::vector<double> values);
+
+  const std::vector<ControlDim>& dims() const { return dims_; }
+  int n_dims() const { return static_cast<int>(dims_.size()); }
+  long long n_controls() const;
+  // Row-major n_controls x n_dims table of control values.
+  std::vector<dp_real> flat_values() const;
+
+ private:
+  std::vector<ControlDim> dims_;
+};
+
+}  // namespace hevdp::dp

@@ -1,0 +1,39 @@
+// The C++ face of a model whose arithmetic is written once in a shared header
+// (common subset of C++ and OpenCL C). The DP engine only ever sees this.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "dp_common.h"
+
+namespace hevdp::dp {
+
+struct Problem;
+class BellmanStage;
+
+class Model {
+ public:
+  virtual ~Model() = default;
+  virtual std::string name() const = 0;
+  virtual int n_intermediate() const = 0;
+  // Per (stage, control): the state-independent part of the stage.
+  virtual void prepare_control(const dp_real* params, const dp_real* exo, const dp_real* u,
+                               dp_real* inter) const = 0;
+  virtual int n_state_intermediate() const = 0;
+  // Per state: what depends on the state alone.
+  virtual void prepare_state(const dp_real* params, const dp_real* x, dp_real* sinter) const = 0;
+  // Per (stage, state, control): the stage cost (INFINITY if infeasible) and next state.
+  virtual dp_real transition(const dp_real* params, const dp_real* exo, const dp_real* inter, const dp_real* sinter,
+                             const dp_real* x, const dp_real* u, dp_real* x_next) const = 0;
+  // The scalar reference Bellman stage for this model (fallback/).
+  virtual std::unique_ptr<BellmanStage> make_reference_stage(const Problem& problem) const = 0;
+};
+
+// Adapts a struct of static functions that forward to the shared header.
+// Functions must provide: kName, kIntermediate, kStateIntermediate, prepare_control,
+// prepare_state, transition.
+template <class Functions>
+class SharedHeaderModel;
+
+}  // namespace hevdp::dp

@@ -1,0 +1,158 @@
+#include "host/dp_solver.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "model/errors.hpp"
+
+namespace hevdp::dp {
+
+MemoryEstimate estimate_memory(const Problem& problem, const Model& model) {
+  const std::size_t states = static_cast<std::size_t>(problem.states.n_states());
+  const std::size_t controls = static_cast<std::size_t>(problem.controls.n_controls());
+  MemoryEstimate m;
+  m.cost_to_go_bytes = (static_cast<std::size_t>(problem.n_stages) + 1) * states * sizeof(dp_real);
+  m.policy_bytes = static_cast<std::size_t>(problem.n_stages) * states * PolicyStore::bytes_per_entry(controls);
+  m.working_bytes = states * sizeof(uint32_t) + controls * (model.n_intermediate() + problem.controls.n_dims()) * sizeof(dp_real);
+  return m;
+}
+
+std::size_t available_memory_bytes() {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  std::size_t kib = 0;
+  std::string unit;
+  while (meminfo >> key >> kib >> unit)
+    if (key == "MemAvailable:") return kib * 1024;
+  return static_cast<std::size_t>(sysconf(_SC_PHYS_PAGES)) * static_cast<std::size_t>(sysconf(_SC_PAGE_SIZE));
+}
+
+void check_memory(const MemoryEstimate& e, std::size_t limit_bytes) {
+  if (e.total() <= limit_bytes) return;
+  constexpr double MiB = 1024.0 * 1024.0;
+  throw InputError(fmt::format(
+      "grid too large: the solve needs an estimated {:.1f} MiB (cost-to-go {:.1f} MiB, policy {:.1f} MiB, "
+      "working {:.1f} MiB) but only {:.1f} MiB are available; coarsen --soc-grid or --alpha-grid, or shorten the cycle",
+      e.total() / MiB, e.cost_to_go_bytes / MiB, e.policy_bytes / MiB, e.working_bytes / MiB, limit_bytes / MiB));
+}
+
+Solution solve_backward(const Problem& problem, const Model& model, BellmanStage& stage,
+                        std::size_t memory_limit_bytes, const Progress& progress) {
+  problem.check();
+  check_memory(estimate_memory(problem, model), memory_limit_bytes);
+  Solution sol;
+  sol.n_stages = problem.n_stages;
+  sol.n_states = problem.states.n_states();
+  sol.cost_to_go.resize((static_cast<std::size_t>(sol.n_stages) + 1) * sol.n_states);
+  sol.policy = PolicyStore(sol.n_stages, sol.n_states, problem.controls.n_controls());
+  std::copy(problem.terminal_cost.begin(), problem.terminal_cost.end(),
+            sol.cost_to_go.begin() + static_cast<std::ptrdiff_t>(sol.n_stages * sol.n_states));
+  std::vector<uint32_t> policy_row(static_cast<std::size_t>(sol.n_states));
+  for (int k = sol.n_stages - 1; k >= 0; --k) {
+    stage.run(k, sol.cost_to_go_at(k + 1), sol.cost_to_go.data() + k * sol.n_states, policy_row.data());
+    sol.policy.set_stage(k, policy_row.data());
+    if (progress) progress(sol.n_stages - k, sol.n_stages);
+  }
+  return sol;
+}
+
+namespace {
+
+void check_initial_state(const Problem& problem, const std::vector<dp_real>& x0) {
+  if (static_cast<int>(x0.size()) != problem.states.n_dims())
+    throw InputError(fmt::format("initial state has {} values for {} state dimensions", x0.size(), problem.states.n_dims()));
+  for (int d = 0; d < problem.states.n_dims(); ++d) {
+    const StateDim& dim = problem.states.dims()[d];
+    const double hi = dim.kind == DP_DISCRETE ? dim.size - 1 : dim.lo + (dim.size - 1) * dim.step;
+    const double lo = dim.kind == DP_DISCRETE ? 0 : dim.lo;
+    if (!(x0[d] >= lo && x0[d] <= hi) || (dim.kind == DP_DISCRETE && x0[d] != std::floor(x0[d])))
+      throw InputError(fmt::format("initial {} = {} lies outside the state grid [{}, {}]", dim.name, x0[d], lo, hi));
+  }
+}
+
+// Drives the model from x0, choosing each stage's control with `choose`.
+template <class Choose>
+ForwardResult simulate(const Problem& problem, const Model& model, const std::vector<dp_real>& x0, Choose choose) {
+  check_initial_state(problem, x0);
+  const int nd = problem.states.n_dims();
+  const int nu = problem.controls.n_dims();
+  const long long nc = problem.controls.n_controls();
+  const int ni = model.n_intermediate();
+  const std::vector<dp_real> u = problem.controls.flat_values();
+  std::vector<dp_real> inter(static_cast<std::size_t>(nc) * ni);
+  std::vector<dp_real> sinter(static_cast<std::size_t>(model.n_state_intermediate()));
+  ForwardResult r;
+  r.n_dims = nd;
+  r.states.assign(x0.begin(), x0.end());
+  r.states.resize((static_cast<std::size_t>(problem.n_stages) + 1) * nd);
+  std::vector<dp_real> x_next(nd);
+  for (int k = 0; k < problem.n_stages; ++k) {
+    const dp_real* exo = problem.exo_at(k);
+    for (long long c = 0; c < nc; ++c) model.prepare_control(problem.params.data(), exo, &u[c * nu], &inter[c * ni]);
+    const dp_real* x = r.state_at(k);
+    model.prepare_state(problem.params.data(), x, sinter.data());
+    long long c = choose(k, x, sinter.data(), u.data(), inter.data());
+    dp_real cost = model.transition(problem.params.data(), exo, &inter[c * ni], sinter.data(), x, &u[c * nu], x_next.data());
+    if (!(cost < INFINITY) && r.feasible) {
+      r.feasible = false;
+      r.first_infeasible_stage = k;
+    }
+    if (!r.feasible) std::copy(x, x + nd, x_next.begin());  // hold the state: nothing after is meaningful
+    r.controls.push_back(c);
+    r.stage_costs.push_back(cost);
+    std::copy(x_next.begin(), x_next.end(), r.states.begin() + static_cast<std::ptrdiff_t>((k + 1) * nd));
+  }
+  double total = 0;
+  for (dp_real c : r.stage_costs) total += c;
+  r.total_cost = total;
+  return r;
+}
+
+}  // namespace
+
+ForwardResult forward_value_based(const Problem& problem, const Model& model, const Solution& solution,
+                                  const std::vector<dp_real>& x0) {
+  const dp_state_grid grid = problem.states.to_shared();
+  const int nu = problem.controls.n_dims();
+  const long long nc = problem.controls.n_controls();
+  const int ni = model.n_intermediate();
+  std::vector<dp_real> x_next(problem.states.n_dims());
+  return simulate(problem, model, x0, [&](int k, const dp_real* x, const dp_real* sinter, const dp_real* u,
+                                          const dp_real* inter) {
+    long long best_c = 0;
+    dp_real best = INFINITY;
+    for (long long c = 0; c < nc; ++c) {
+      dp_real cost =
+          model.transition(problem.params.data(), problem.exo_at(k), inter + c * ni, sinter, x, u + c * nu, x_next.data());
+      dp_real total = dp_total_cost(cost, &grid, solution.cost_to_go_at(k + 1), x_next.data());
+      if (dp_is_better(total, best)) {
+        best = total;
+        best_c = c;
+      }
+    }
+    return best_c;
+  });
+}
+
+ForwardResult forward_stored_policy(const Problem& problem, const Model& model, const Solution& solution,
+                                    const std::vector<dp_real>& x0) {
+  const dp_state_grid grid = problem.states.to_shared();
+  return simulate(problem, model, x0, [&](int k, const dp_real* x, const dp_real*, const dp_real*, const dp_real*) {
+    long long flat = 0;
+    for (int d = 0; d < grid.n_dims; ++d) {
+      long long i = static_cast<long long>(x[d]);
+      if (grid.kind[d] == DP_CONTINUOUS) {
+        double t = std::floor((x[d] - grid.lo[d]) / grid.step[d] + 0.5);  // nearest node
+        i = static_cast<long long>(std::min(std::max(t, 0.0), static_cast<double>(grid.size[d] - 1)));
+      }
+      flat += i * grid.stride[d];
+    }
+    return static_cast<long long>(solution.policy.get(k, flat));
+  });
+}
+
+}  // namespace hevdp::dp

@@ -1,0 +1,70 @@
+// Backward and forward passes of finite-horizon DP, independent of the model
+// and of the backend that runs the Bellman stage.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "host/dp_model.hpp"
+#include "host/dp_policy_store.hpp"
+#include "host/dp_problem.hpp"
+
+namespace hevdp::dp {
+
+// One stage of the backward pass: cost-to-go of `stage` from that of
+// stage+1, and the argmin control of every state (ties: lowest flat index).
+class BellmanStage {
+ public:
+  virtual ~BellmanStage() = default;
+  virtual std::string backend_name() const = 0;
+  virtual void run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) = 0;
+};
+
+struct MemoryEstimate {
+  std::size_t cost_to_go_bytes = 0;  // every stage, kept for the value-based forward pass
+  std::size_t policy_bytes = 0;
+  std::size_t working_bytes = 0;
+  std::size_t total() const { return cost_to_go_bytes + policy_bytes + working_bytes; }
+};
+MemoryEstimate estimate_memory(const Problem& problem, const Model& model);
+// Bytes the solver may use: MemAvailable of /proc/meminfo, or physical memory.
+std::size_t available_memory_bytes();
+// Throws InputError with the estimate when it exceeds the limit.
+void check_memory(const MemoryEstimate& estimate, std::size_t limit_bytes);
+
+struct Solution {
+  int n_stages = 0;
+  long long n_states = 0;
+  std::vector<dp_real> cost_to_go;  // (n_stages + 1) x n_states; the last row is the terminal cost
+  PolicyStore policy;
+  const dp_real* cost_to_go_at(int stage) const { return cost_to_go.data() + stage * n_states; }
+};
+
+using Progress = std::function<void(int stages_done, int stages_total)>;
+
+// Estimates memory, refuses what will not fit, then runs the stages from last to first.
+Solution solve_backward(const Problem& problem, const Model& model, BellmanStage& stage,
+                        std::size_t memory_limit_bytes, const Progress& progress = {});
+
+struct ForwardResult {
+  int n_dims = 0;
+  std::vector<dp_real> states;       // (n_stages + 1) x n_dims, the true (off-grid) states
+  std::vector<long long> controls;   // flat control index per stage
+  std::vector<dp_real> stage_costs;  // per stage
+  double total_cost = 0;             // sum of stage_costs, in stage order
+  bool feasible = true;
+  int first_infeasible_stage = -1;
+  const dp_real* state_at(int k) const { return states.data() + static_cast<size_t>(k) * n_dims; }
+};
+
+// Re-evaluates every control at the true continuous state against the stored
+// cost-to-go (as DynaProg does). x0 gives the value of every state dimension.
+ForwardResult forward_value_based(const Problem& problem, const Model& model, const Solution& solution,
+                                  const std::vector<dp_real>& x0);
+// Applies the stored policy of the nearest grid state.
+ForwardResult forward_stored_policy(const Problem& problem, const Model& model, const Solution& solution,
+                                    const std::vector<dp_real>& x0);
+
+}  // namespace hevdp::dp

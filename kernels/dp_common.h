@@ -1,0 +1,149 @@
+/*
+ * Generic dynamic-programming arithmetic, shared verbatim by the scalar C++
+ * reference (fallback/) and the OpenCL kernels (the .cl files in kernels/).
+ *
+ * Written in the common subset of C++17 and OpenCL C 1.2: plain structs, no
+ * templates, no std::, only + - * / sqrt and comparisons. Bit identity between
+ * the two sides rests on this file being the one definition of how a
+ * cost-to-go is interpolated and how an argmin breaks ties.
+ *
+ * A model plugs in by providing, in its own shared header, two functions
+ * with these shapes (see model/p2_physics.h):
+ *   void    <model>_prepare_control(params, exo, u, inter)
+ *             per (stage, control): the part of the stage that does not
+ *             depend on the state (DynaProg calls this "splitting the model").
+ *   void    <model>_prepare_state(params, x, sinter)
+ *             per state: what depends on the state only (e.g. table
+ *             lookups), shared by all controls and stages.
+ *   dp_real <model>_transition(params, exo, inter, sinter, x, u, x_next)
+ *             per (stage, state, control): stage cost, or INFINITY when the
+ *             pair is infeasible; fills the next state x_next.
+ */
+#ifndef HEVDP_DP_COMMON_H
+#define HEVDP_DP_COMMON_H
+
+#ifdef __OPENCL_VERSION__
+#pragma OPENCL FP_CONTRACT OFF
+#define DP_GLOBAL __global
+#define DP_INLINE inline
+#else
+#include <math.h> /* INFINITY and sqrt, the C names the kernels use too */
+#define DP_GLOBAL
+#define DP_INLINE static inline
+#endif
+
+#ifdef DP_REAL_FLOAT
+typedef float dp_real;
+#else
+typedef double dp_real;
+#endif
+
+#define DP_MAX_DIMS 4
+#define DP_MAX_CORNERS 16 /* 2^DP_MAX_DIMS */
+#define DP_MAX_CONTROL_DIMS 4
+#define DP_MAX_INTERMEDIATE 8
+#define DP_MAX_STATE_INTERMEDIATE 8
+#define DP_MAX_EXO 4
+
+/* A continuous next state within this many grid steps of a node is taken as
+ * that node. Without it, a state that should stay put (zero battery current
+ * at standstill) lands a rounding error beside its node, its cost-to-go then
+ * depends on a neighbour, and an infeasible grid edge creeps one node inward
+ * per such stage until no state is feasible. */
+#define DP_SNAP_STEPS 1e-9
+
+#define DP_CONTINUOUS 0
+#define DP_DISCRETE 1
+
+/* State grid. Flat index = sum_d index_d * stride_d, the last dimension
+ * fastest. Continuous dimensions are uniform (value = lo + i * step);
+ * discrete dimensions take the values 0 .. size-1. All ints come first and
+ * their count is even, so the layout is the same on host and device. */
+typedef struct {
+  int n_dims;
+  int n_states;
+  int kind[DP_MAX_DIMS];
+  int size[DP_MAX_DIMS];
+  int stride[DP_MAX_DIMS];
+  dp_real lo[DP_MAX_DIMS];
+  dp_real step[DP_MAX_DIMS];
+} dp_state_grid;
+
+DP_INLINE int dp_state_index(const dp_state_grid* g, int flat, int d) {
+  return (flat / g->stride[d]) % g->size[d];
+}
+
+DP_INLINE dp_real dp_state_value(const dp_state_grid* g, int d, int i) {
+  if (g->kind[d] == DP_DISCRETE) return (dp_real)i;
+  return g->lo[d] + (dp_real)i * g->step[d];
+}
+
+/* Linear blend that never turns an infinite cost-to-go with zero weight into
+ * NaN: weight 0 or 1 returns the end itself. */
+DP_INLINE dp_real dp_lerp(dp_real a, dp_real b, dp_real w) {
+  if (w == (dp_real)0) return a;
+  if (w == (dp_real)1) return b;
+  return a * ((dp_real)1 - w) + b * w;
+}
+
+/* Cost-to-go at an arbitrary next state: multilinear in the continuous
+ * dimensions, exact index in the discrete ones. A next state off the grid
+ * (or a discrete value that is not an exact index) costs INFINITY.
+ * (int)(t + 0.5) truncates toward zero, which is rounding for t > -0.5.
+ * Corners are reduced along the continuous dimensions in increasing order. */
+DP_INLINE dp_real dp_interpolate(const dp_state_grid* g, DP_GLOBAL const dp_real* cost_to_go,
+                                 const dp_real* x) {
+  int base = 0;
+  int n_cont = 0;
+  int cont_stride[DP_MAX_DIMS];
+  dp_real cont_weight[DP_MAX_DIMS];
+  for (int d = 0; d < g->n_dims; ++d) {
+    if (g->kind[d] == DP_DISCRETE) {
+      if (!(x[d] >= (dp_real)0 && x[d] <= (dp_real)(g->size[d] - 1))) return INFINITY;
+      int i = (int)x[d];
+      if ((dp_real)i != x[d]) return INFINITY;
+      base += i * g->stride[d];
+    } else {
+      dp_real t = (x[d] - g->lo[d]) / g->step[d];
+      if (!(t >= (dp_real)(-DP_SNAP_STEPS) && t <= (dp_real)(g->size[d] - 1) + (dp_real)DP_SNAP_STEPS)) return INFINITY;
+      int nearest = (int)(t + (dp_real)0.5);
+      if (t - (dp_real)nearest <= (dp_real)DP_SNAP_STEPS && (dp_real)nearest - t <= (dp_real)DP_SNAP_STEPS)
+        t = (dp_real)nearest;
+      int i0 = (int)t;
+      if (i0 > g->size[d] - 2) i0 = g->size[d] - 2;
+      base += i0 * g->stride[d];
+      cont_stride[n_cont] = g->stride[d];
+      cont_weight[n_cont] = t - (dp_real)i0;
+      ++n_cont;
+    }
+  }
+  /* Shortcuts with the same arithmetic as the general reduction below. */
+  if (n_cont == 0) return cost_to_go[base];
+  if (n_cont == 1) return dp_lerp(cost_to_go[base], cost_to_go[base + cont_stride[0]], cont_weight[0]);
+  dp_real corner[DP_MAX_CORNERS];
+  int n_corners = 1 << n_cont;
+  for (int c = 0; c < n_corners; ++c) {
+    int offset = base;
+    for (int j = 0; j < n_cont; ++j)
+      if ((c >> j) & 1) offset += cont_stride[j];
+    corner[c] = cost_to_go[offset];
+  }
+  for (int j = 0; j < n_cont; ++j) {
+    int half = n_corners >> (j + 1);
+    for (int c = 0; c < half; ++c) corner[c] = dp_lerp(corner[2 * c], corner[2 * c + 1], cont_weight[j]);
+  }
+  return corner[0];
+}
+
+/* Stage cost plus cost-to-go; INFINITY when either is. */
+DP_INLINE dp_real dp_total_cost(dp_real stage_cost, const dp_state_grid* g,
+                                DP_GLOBAL const dp_real* cost_to_go_next, const dp_real* x_next) {
+  if (!(stage_cost < INFINITY)) return INFINITY;
+  return stage_cost + dp_interpolate(g, cost_to_go_next, x_next);
+}
+
+/* Argmin step: strict comparison, so ties keep the lowest flat control index
+ * when controls are visited in increasing order. NaN never wins. */
+DP_INLINE int dp_is_better(dp_real candidate, dp_real best) { return candidate < best; }
+
+#endif

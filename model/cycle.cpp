@@ -1,0 +1,247 @@
+#include "model/cycle.hpp"
+
+// The header-only parser copies file names with strncpy into fixed buffers,
+// which GCC flags once inlined here; the truncation is its documented behaviour.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wstringop-truncation"
+#include <libfccp/csv.h>
+#pragma GCC diagnostic pop
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "model/errors.hpp"
+
+namespace hevdp {
+namespace {
+
+constexpr double kKmhPerMps = 3.6;
+constexpr double kStepTol = 1e-9;              // relative, on the time step
+constexpr double kStandstillMps = 0.1 / 3.6;  // joins are allowed only below this
+
+using CsvReader = io::CSVReader<2, io::trim_chars<' ', '\t'>, io::no_quote_escape<','>,
+                                io::throw_on_overflow, io::empty_line_comment>;
+
+std::string num(double x) {
+  std::ostringstream s;
+  s.precision(10);
+  s << x;
+  return s.str();
+}
+
+InputError error_at(const std::string& path, unsigned line, const std::string& what) {
+  return InputError(path + " line " + std::to_string(line) + ": " + what);
+}
+
+// The library's own messages repeat a truncated file name and its own line
+// wording; ours lead with the full path and line, so only the cause is kept.
+std::string describe(const io::error::base& e) {
+  namespace err = io::error;
+  if (auto* m = dynamic_cast<const err::missing_column_in_header*>(&e))
+    return "header lacks column \"" + std::string(m->column_name) + "\" (expected time_s,speed_kmh)";
+  if (auto* d = dynamic_cast<const err::duplicated_column_in_header*>(&e))
+    return "header has column \"" + std::string(d->column_name) + "\" twice";
+  if (dynamic_cast<const err::header_missing*>(&e)) return "no header (expected time_s,speed_kmh)";
+  if (dynamic_cast<const err::too_few_columns*>(&e)) return "truncated row: fewer columns than the header";
+  if (dynamic_cast<const err::too_many_columns*>(&e)) return "more columns than the header";
+  return e.what();
+}
+
+// Not the library's float parser: it reads an empty field (or a lone "-" or
+// ".") as 0 and is not correctly rounded.
+double parse_number(const char* field, const char* column, const std::string& path, unsigned line) {
+  const char* end = field + std::strlen(field);
+  if (field == end) throw error_at(path, line, std::string("empty field in column ") + column);
+  double x = 0;
+  auto [ptr, ec] = std::from_chars(field, end, x);
+  if (ec == std::errc::result_out_of_range)
+    throw error_at(path, line, std::string("value \"") + field + "\" in column " + column + " is out of range");
+  if (ec != std::errc() || ptr != end)
+    throw error_at(path, line, std::string("malformed number \"") + field + "\" in column " + column);
+  if (!std::isfinite(x))
+    throw error_at(path, line, std::string("non-finite value \"") + field + "\" in column " + column);
+  return x;
+}
+
+// Linear interpolation at t = 0, 1, ..., T of samples spaced T/(n-1) apart.
+std::vector<double> resample_to_1s(const std::vector<double>& v, int duration_s) {
+  const int last = static_cast<int>(v.size()) - 1;
+  const double per_second = static_cast<double>(last) / duration_s;  // samples per second
+  std::vector<double> out(duration_s + 1);
+  for (int s = 0; s <= duration_s; ++s) {
+    double u = s * per_second;
+    // Snap to a sample when the second falls on one, so those values are kept exactly.
+    if (std::abs(u - std::round(u)) <= kStepTol * std::max(1.0, u)) u = std::round(u);
+    const int k = std::min(static_cast<int>(std::floor(u)), last);
+    const double frac = u - k;
+    out[s] = (k == last || frac == 0) ? v[k] : v[k] + frac * (v[k + 1] - v[k]);
+  }
+  return out;
+}
+
+struct Segment {
+  int duration_s;
+  double from_kmh;
+  double to_kmh;
+};
+
+// Samples at whole seconds; the speed is linear in time within a segment.
+Cycle from_segments(const std::string& name, const std::vector<Segment>& segments) {
+  Cycle c;
+  c.name = name;
+  c.speed_mps.push_back(segments.front().from_kmh / kKmhPerMps);
+  for (const Segment& g : segments)
+    for (int s = 1; s <= g.duration_s; ++s)
+      c.speed_mps.push_back((g.from_kmh + (g.to_kmh - g.from_kmh) * s / g.duration_s) / kKmhPerMps);
+  c.phases = {{name, 0, c.n_intervals()}};
+  return c;
+}
+
+}  // namespace
+
+double Cycle::distance_m() const {
+  double d = 0;
+  for (int k = 0; k < n_intervals(); ++k) d += dt_s * (speed_mps[k] + speed_mps[k + 1]) / 2;
+  return d;
+}
+
+Cycle load_cycle_csv(const std::string& path) {
+  std::unique_ptr<CsvReader> csv;
+  try {
+    csv = std::make_unique<CsvReader>(path);
+  } catch (const io::error::can_not_open_file& e) {
+    throw InputError(path + ": cannot open file" +
+                     (e.errno_value ? std::string(" (") + std::strerror(e.errno_value) + ")" : ""));
+  }
+  try {
+    csv->read_header(io::ignore_extra_column, "time_s", "speed_kmh");
+  } catch (const io::error::base& e) {
+    throw error_at(path, std::max(1u, csv->get_file_line()), describe(e));
+  }
+
+  std::vector<double> t, v;     // v in m/s
+  std::vector<unsigned> lines;  // file line of each sample
+  try {
+    char* time_field = nullptr;
+    char* speed_field = nullptr;
+    while (csv->read_row(time_field, speed_field)) {
+      const unsigned line = csv->get_file_line();
+      const double ti = parse_number(time_field, "time_s", path, line);
+      const double vi = parse_number(speed_field, "speed_kmh", path, line);
+      if (t.empty() && ti != 0) throw error_at(path, line, "time must start at 0 s, not " + num(ti) + " s");
+      if (!t.empty() && ti <= t.back())
+        throw error_at(path, line,
+                       "time " + num(ti) + " s does not increase (previous " + num(t.back()) + " s)");
+      if (vi < 0) throw error_at(path, line, "negative speed " + num(vi) + " km/h");
+      t.push_back(ti);
+      v.push_back(vi / kKmhPerMps);
+      lines.push_back(line);
+    }
+  } catch (const io::error::base& e) {
+    throw error_at(path, csv->get_file_line(), describe(e));
+  }
+
+  const std::size_t n = t.size();
+  if (n < 2)
+    throw error_at(path, n ? lines.back() : std::max(1u, csv->get_file_line()),
+                   "only " + std::to_string(n) + " sample(s); a cycle needs at least 2");
+  const double step = t[1] - t[0];
+  for (std::size_t k = 2; k < n; ++k)
+    if (std::abs((t[k] - t[k - 1]) - step) > kStepTol * step)
+      throw error_at(path, lines[k],
+                     "irregular time step " + num(t[k] - t[k - 1]) + " s (the file started with " +
+                         num(step) + " s steps)");
+
+  Cycle c;
+  c.name = std::filesystem::path(path).stem().string();
+  if (std::abs(step - 1) <= kStepTol) {
+    c.speed_mps = std::move(v);
+  } else {
+    const double duration = t.back();
+    const double whole = std::round(duration);
+    if (whole < 1 || std::abs(duration - whole) > kStepTol * std::max(1.0, duration))
+      throw error_at(path, lines.back(),
+                     "duration " + num(duration) + " s is not a whole number of seconds, so the " +
+                         num(step) + " s steps cannot be resampled to 1 s");
+    c.speed_mps = resample_to_1s(v, static_cast<int>(whole));
+  }
+  c.phases = {{c.name, 0, c.n_intervals()}};
+  return c;
+}
+
+Cycle concatenate(const std::vector<Cycle>& parts, const std::string& name) {
+  if (parts.empty()) throw InputError("cycle \"" + name + "\": no cycles to concatenate");
+  for (const Cycle& p : parts)
+    if (p.speed_mps.empty()) throw InputError("cycle \"" + p.name + "\" has no samples");
+  if (parts.size() == 1) {
+    Cycle c = parts.front();
+    c.name = name;
+    return c;
+  }
+
+  Cycle out;
+  out.name = name;
+  out.dt_s = parts.front().dt_s;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const Cycle& p = parts[i];
+    std::size_t skip = 0;
+    if (i > 0) {
+      const Cycle& prev = parts[i - 1];
+      if (std::abs(p.dt_s - out.dt_s) > kStepTol * out.dt_s)
+        throw InputError("cannot join cycle \"" + prev.name + "\" (step " + num(out.dt_s) + " s) to \"" +
+                         p.name + "\" (step " + num(p.dt_s) + " s): steps differ");
+      const double end = prev.speed_mps.back(), start = p.speed_mps.front();
+      if (!(end < kStandstillMps && start < kStandstillMps))
+        throw InputError("cannot join cycle \"" + prev.name + "\" (ends at " + num(end * kKmhPerMps) +
+                         " km/h) to \"" + p.name + "\" (starts at " + num(start * kKmhPerMps) +
+                         " km/h): both must be below 0.1 km/h");
+      // Both are standstill, so keeping the earlier sample changes the distance by under 3 cm.
+      skip = 1;
+    }
+    const int first = out.speed_mps.empty() ? 0 : out.n_intervals();
+    out.speed_mps.insert(out.speed_mps.end(), p.speed_mps.begin() + skip, p.speed_mps.end());
+    out.phases.push_back({p.name, first, out.n_intervals()});
+  }
+  return out;
+}
+
+// The modal tables of UNECE R83 Annex 4 / R101 (Directive 70/220/EEC as
+// amended): the elementary urban cycle (ECE-15) and the extra-urban cycle
+// (EUDC), with the same breakpoints as the JRC's CO2MPAS NEDC trace (manual
+// gearbox). Gear changes hold the speed; clutch-disengaged decelerations are
+// ordinary linear decelerations of the speed trace.
+//
+// Figures matched: ECE-15 195 s, EUDC 400 s, NEDC 1180 s (1181 samples), and
+// the EUDC distance 6.9549 km (DieselNet; R101 gives 6.955 km), reproduced
+// exactly. The ECE-15 table integrates to 1.0183 km (3666 km/h*s); neither the
+// regulation's rounded "theoretical distance 1.013 km" nor DieselNet's
+// 0.9941 km follows from the table itself, so the NEDC comes to 11.028 km
+// (regulation, rounded: 4.052 + 6.955 = 11.007 km).
+Cycle nedc() {
+  const std::vector<Segment> ece15 = {
+      {11, 0, 0},   {4, 0, 15},   {8, 15, 15},  {2, 15, 10},  {3, 10, 0},   // 28 s
+      {21, 0, 0},   {5, 0, 15},   {2, 15, 15},  {5, 15, 32},  {24, 32, 32},
+      {8, 32, 10},  {3, 10, 0},                                             // 96 s
+      {21, 0, 0},   {5, 0, 15},   {2, 15, 15},  {9, 15, 35},  {2, 35, 35},
+      {8, 35, 50},  {12, 50, 50}, {8, 50, 35},  {13, 35, 35}, {2, 35, 35},
+      {7, 35, 10},  {3, 10, 0},   {7, 0, 0},                                // 195 s
+  };
+  const std::vector<Segment> eudc = {
+      {20, 0, 0},    {5, 0, 15},     {2, 15, 15},   {9, 15, 35},   {2, 35, 35},
+      {8, 35, 50},   {2, 50, 50},    {13, 50, 70},  {50, 70, 70},  {8, 70, 50},    // 119 s
+      {69, 50, 50},  {13, 50, 70},   {50, 70, 70},  {35, 70, 100}, {30, 100, 100},
+      {20, 100, 120}, {10, 120, 120}, {16, 120, 80}, {8, 80, 50},   {10, 50, 0},
+      {20, 0, 0},                                                               // 400 s
+  };
+  std::vector<Cycle> parts;
+  for (int i = 1; i <= 4; ++i) parts.push_back(from_segments("ECE-15 #" + std::to_string(i), ece15));
+  parts.push_back(from_segments("EUDC", eudc));
+  return concatenate(parts, "NEDC");
+}
+
+}  // namespace hevdp

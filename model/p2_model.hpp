@@ -1,0 +1,26 @@
+// The p2 physics of model/p2_physics.h bound to the generic DP engine.
+#pragma once
+
+#include "dp_common.h"
+#include "fallback/bellman_stage.hpp"
+#include "p2_physics.h"
+
+namespace hevdp {
+
+struct P2Functions {
+  static constexpr const char* kName = "p2";
+  static constexpr int kIntermediate = P2_N_INTERMEDIATE;
+  static void prepare_control(const dp_real* p, const dp_real* exo, const dp_real* u, dp_real* inter) {
+    p2_prepare_control(p, exo, u, inter);
+  }
+  static constexpr int kStateIntermediate = P2_N_STATE_INTERMEDIATE;
+  static void prepare_state(const dp_real* p, const dp_real* x, dp_real* sinter) { p2_prepare_state(p, x, sinter); }
+  static dp_real transition(const dp_real* p, const dp_real* exo, const dp_real* inter, const dp_real* sinter,
+                            const dp_real* x, const dp_real* u, dp_real* x_next) {
+    return p2_transition(p, exo, inter, sinter, x, u, x_next);
+  }
+};
+
+using P2Model = dp::SharedHeaderModel<P2Functions>;
+
+}  // namespace hevdp

@@ -1,0 +1,20 @@
+// The flat parameter array that model/p2_physics.h reads: vehicle tables and
+// scalars plus the driveability penalty factors, in the P2_* slot layout.
+#pragma once
+
+#include <vector>
+
+#include "dp_common.h"
+#include "vehicle.hpp"
+
+namespace hevdp {
+
+struct Penalties {
+  double gear_g = 0;     // phi_gear: grams of fuel per gear change
+  double start_g = 0;    // phi_start: grams per engine start
+  double reserve_g = 0;  // phi_reserve: grams per step at full torque use
+};
+
+std::vector<dp_real> pack_p2_params(const Vehicle& vehicle, const Penalties& penalties, double dt_s);
+
+}  // namespace hevdp

@@ -1,0 +1,78 @@
+#include "p2_problem.hpp"
+
+#include <fmt/format.h>
+
+#include "errors.hpp"
+#include "p2_physics.h"
+
+namespace hevdp {
+
+std::vector<dp_real> p2_stage_inputs(const Cycle& cycle) {
+  std::vector<dp_real> exo(static_cast<size_t>(cycle.n_intervals()) * P2_N_EXO);
+  for (int k = 0; k < cycle.n_intervals(); ++k) {
+    const double v0 = cycle.speed_mps[k];
+    const double v1 = cycle.speed_mps[k + 1];
+    exo[k * P2_N_EXO + P2_EXO_SPEED_MPS] = (v0 + v1) / 2.0;
+    exo[k * P2_N_EXO + P2_EXO_ACCEL_MPS2] = (v1 - v0) / cycle.dt_s;
+  }
+  return exo;
+}
+
+namespace {
+
+void check_options(const Vehicle& vehicle, const P2Options& o) {
+  const double soc_hi = o.soc_grid.values().back();
+  if (o.soc_grid.lo < 0 || soc_hi > 1)
+    throw InputError(fmt::format("--soc-grid {}: soc must lie within [0, 1]", o.soc_grid.to_string()));
+  if (o.alpha_grid.lo < 0)
+    throw InputError(fmt::format("--alpha-grid {}: alpha must be >= 0 (alpha = T_eng / T_d)", o.alpha_grid.to_string()));
+  if (!(o.soc_init >= o.soc_grid.lo && o.soc_init <= soc_hi))
+    throw InputError(fmt::format("--soc-init {} lies outside --soc-grid {}", o.soc_init, o.soc_grid.to_string()));
+  if (!(o.final_soc_min() <= o.final_soc_max()))
+    throw InputError(fmt::format("final soc window [{}, {}] is empty", o.final_soc_min(), o.final_soc_max()));
+  if (o.initial_gear < 0 || o.initial_gear >= vehicle.n_gears())
+    throw InputError(fmt::format("initial gear {} outside 1..{}", o.initial_gear + 1, vehicle.n_gears()));
+  for (double g : {o.penalties.gear_g, o.penalties.start_g, o.penalties.reserve_g})
+    if (!(g >= 0) || !std::isfinite(g)) throw InputError(fmt::format("penalty factors must be finite and >= 0, got {}", g));
+}
+
+}  // namespace
+
+dp::Problem build_p2_problem(const Vehicle& vehicle, const Cycle& cycle, const P2Options& o) {
+  check_options(vehicle, o);
+  dp::Problem p;
+  p.states.add_continuous("soc", o.soc_grid);
+  p.states.add_discrete("previous_gear", vehicle.n_gears());
+  p.states.add_discrete("previous_engine_on", 2);
+  p.controls.add("alpha", o.alpha_grid.values());
+  std::vector<double> gears(vehicle.n_gears());
+  for (int g = 0; g < vehicle.n_gears(); ++g) gears[g] = g;
+  p.controls.add("gear", gears);
+  p.n_stages = cycle.n_intervals();
+  p.n_exo = P2_N_EXO;
+  p.exo = p2_stage_inputs(cycle);
+  p.params = pack_p2_params(vehicle, o.penalties, cycle.dt_s);
+
+  // Final-state window on soc; a node counts as inside when within a
+  // billionth of a step, so a window edge on a node is not lost to rounding.
+  const dp_state_grid g = p.states.to_shared();
+  const double tol = 1e-9 * o.soc_grid.step;
+  const double final_min = o.final_soc_min() - tol;
+  const double final_max = o.final_soc_max() + tol;
+  if (!(o.final_soc_penalty_g > 0))
+    throw InputError(fmt::format("final soc penalty must be > 0, got {}", o.final_soc_penalty_g));
+  p.terminal_cost.resize(static_cast<size_t>(g.n_states));
+  for (int s = 0; s < g.n_states; ++s) {
+    const double soc = dp_state_value(&g, P2_X_SOC, dp_state_index(&g, s, P2_X_SOC));
+    const double outside = soc < final_min ? final_min - soc : (soc > final_max ? soc - final_max : 0.0);
+    p.terminal_cost[s] = outside > 0 ? o.final_soc_penalty_g * outside : 0.0;
+  }
+  p.check();
+  return p;
+}
+
+std::vector<dp_real> p2_initial_state(const P2Options& o) {
+  return {o.soc_init, static_cast<dp_real>(o.initial_gear), o.initial_engine_on ? 1.0 : 0.0};
+}
+
+}  // namespace hevdp

@@ -1,0 +1,44 @@
+// The p2 driveability problem of the paper's section 3 as a generic DP
+// problem: state (soc, previous gear, previous engine on/off), controls
+// (torque split alpha, gear), stages from the cycle.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "cycle.hpp"
+#include "host/dp_problem.hpp"
+#include "p2_params.hpp"
+#include "vehicle.hpp"
+
+namespace hevdp {
+
+struct P2Options {
+  Penalties penalties;
+  dp::UniformRange soc_grid{0.40, 0.001, 0.80};
+  dp::UniformRange alpha_grid{0.0, 0.05, 2.0};
+  double soc_init = 0.6;
+  std::optional<double> soc_final_min;  // default soc_init: charge-sustaining
+  std::optional<double> soc_final_max;  // default: top of the soc grid
+  // Terminal cost per unit of soc outside the final window. A finite, steep
+  // exterior penalty rather than infinity: with infinity, linear
+  // interpolation between an infeasible and a feasible node is infinite, so on
+  // grids whose step exceeds one stage's soc change the feasible region can
+  // never grow downward from the window and every state becomes infeasible.
+  // 1e6 g per unit soc is about 2500 times the fuel needed to recharge it.
+  double final_soc_penalty_g = 1e6;
+  int initial_gear = 0;                 // gear index (0 = 1st)
+  bool initial_engine_on = false;
+
+  double final_soc_min() const { return soc_final_min.value_or(soc_init); }
+  double final_soc_max() const { return soc_final_max.value_or(soc_grid.values().back()); }
+};
+
+// Per-stage exogenous inputs (P2_EXO_*): speed = mean of the two ends,
+// acceleration = forward difference.
+std::vector<dp_real> p2_stage_inputs(const Cycle& cycle);
+
+dp::Problem build_p2_problem(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options);
+std::vector<dp_real> p2_initial_state(const P2Options& options);
+
+}  // namespace hevdp

@@ -1,0 +1,73 @@
+// What a solved p2 strategy did, step by step and in summary: the metrics of
+// the paper's Tables 2 and 3.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cycle.hpp"
+#include "host/dp_solver.hpp"
+#include "p2_problem.hpp"
+
+namespace hevdp {
+
+struct P2Step {
+  double time_s = 0;
+  double speed_mps = 0;  // stage mean
+  double accel_mps2 = 0;
+  int gear = 0;  // 1-based
+  double alpha = 0;
+  int mode = 0;  // P2_MODE_*
+  int engine_on = 0;
+  double engine_speed_rad_s = 0, engine_torque_Nm = 0;
+  double em_speed_rad_s = 0, em_torque_Nm = 0;
+  double torque_demand_Nm = 0, friction_brake_torque_Nm = 0;
+  double fuel_rate_g_s = 0;
+  double battery_power_W = 0, battery_current_A = 0;
+  double soc = 0;  // at the start of the step
+  double powertrain_torque_Nm = 0, powertrain_torque_max_Nm = 0;
+  int reserve_applies = 0;
+  double gear_penalty_g = 0, start_penalty_g = 0, reserve_penalty_g = 0;
+  double stage_cost_g = 0;
+};
+
+struct ModeShares {
+  double pure_electric = 0;  // includes braking and standstill (engine off, as the paper's shares sum to 1)
+  double pure_thermal = 0;
+  double power_split = 0;
+  double battery_charging = 0;
+  double braking = 0;     // part of pure_electric
+  double standstill = 0;  // part of pure_electric
+};
+
+struct P2Summary {
+  std::string name;
+  Penalties penalties;
+  std::string cycle_name;
+  double distance_km = 0, duration_s = 0;
+  double fuel_g = 0, fuel_l_per_100km = 0;
+  double soc_initial = 0, soc_final = 0;
+  bool soc_final_in_window = true;  // the final-state window was met
+  int gear_shifts = 0, engine_starts = 0;
+  double gear_shifts_per_min = 0, engine_starts_per_min = 0;
+  double torque_reserve_mean = 0;  // mean of 1 - T_pwt/T_pwt,max where the reserve penalty applies
+  ModeShares mode_shares;
+  double total_cost_g = 0;  // the DP objective of the forward simulation
+  bool feasible = true;
+  dp::UniformRange soc_grid, alpha_grid;
+  double solve_seconds = 0;
+  std::string backend, device, precision = "double";
+};
+
+struct P2Run {
+  P2Summary summary;
+  std::vector<P2Step> steps;
+};
+
+// Re-evaluates each step of a forward simulation through the shared physics.
+P2Run describe_p2_run(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options, const dp::Problem& problem,
+                      const dp::ForwardResult& forward);
+
+const char* p2_mode_name(int mode);
+
+}  // namespace hevdp

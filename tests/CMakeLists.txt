@@ -1,0 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared data lives beside the project; tests fail (not skip) when it is missing.
+set(HEVDP_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Folder with the shared test data")
+
+file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(src ${TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE hevdp_cli GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    HEVDP_SHARED_DATA="${HEVDP_SHARED_DATA}"
+    HEVDP_BINARY="$<TARGET_FILE:hevdp>"
+    HEVDP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(${name} hevdp)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endforeach()

@@ -1,0 +1,195 @@
+// The generic DP engine on a tiny model whose optimum can be enumerated:
+// DP equals brute force, the forward pass adds up, ties and interpolation
+// behave as specified, results are deterministic, memory is checked first.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <functional>
+
+#include "fallback/bellman_stage.hpp"
+#include "host/dp_solver.hpp"
+#include "integrator_model.h"
+#include "model/errors.hpp"
+
+namespace hevdp::dp {
+namespace {
+
+struct IntegratorFunctions {
+  static constexpr const char* kName = "integrator";
+  static constexpr int kIntermediate = INTEGRATOR_N_INTERMEDIATE;
+  static constexpr int kStateIntermediate = INTEGRATOR_N_STATE_INTERMEDIATE;
+  static void prepare_control(const dp_real* p, const dp_real* e, const dp_real* u, dp_real* i) {
+    integrator_prepare_control(p, e, u, i);
+  }
+  static void prepare_state(const dp_real* p, const dp_real* x, dp_real* s) { integrator_prepare_state(p, x, s); }
+  static dp_real transition(const dp_real* p, const dp_real* e, const dp_real* i, const dp_real* s, const dp_real* x,
+                            const dp_real* u, dp_real* xn) {
+    return integrator_transition(p, e, i, s, x, u, xn);
+  }
+};
+using IntegratorModel = SharedHeaderModel<IntegratorFunctions>;
+
+// Positions -4..4, controls -2..2, terminal window |x| <= 1.
+Problem integrator_problem(std::vector<dp_real> disturbance, double switch_cost) {
+  Problem p;
+  p.states.add_continuous("position", {-4.0, 1.0, 4.0});
+  p.states.add_discrete("moving", 2);
+  p.controls.add("step", {-2, -1, 0, 1, 2});
+  p.n_stages = static_cast<int>(disturbance.size());
+  p.n_exo = 1;
+  p.exo = disturbance;
+  p.params = {1.0, 0.5, switch_cost};
+  const dp_state_grid g = p.states.to_shared();
+  for (int s = 0; s < g.n_states; ++s) {
+    const double x = dp_state_value(&g, 0, dp_state_index(&g, s, 0));
+    p.terminal_cost.push_back(x >= -1 && x <= 1 ? 0.0 : INFINITY);
+  }
+  return p;
+}
+
+// Every control sequence, simulated with the same model functions.
+double brute_force(const Problem& p, double x0, double moving0) {
+  const IntegratorModel model;
+  const std::vector<dp_real> u = p.controls.flat_values();
+  double best = INFINITY;
+  std::function<void(int, double, double, double)> go = [&](int k, double x, double m, double acc) {
+    if (x < -4 || x > 4) return;  // off the grid
+    if (k == p.n_stages) {
+      if (x >= -1 && x <= 1 && acc < best) best = acc;
+      return;
+    }
+    for (long long c = 0; c < p.controls.n_controls(); ++c) {
+      dp_real inter, sinter, xs[2] = {x, m}, xn[2];
+      model.prepare_control(p.params.data(), p.exo_at(k), &u[c], &inter);
+      model.prepare_state(p.params.data(), xs, &sinter);
+      const dp_real cost = model.transition(p.params.data(), p.exo_at(k), &inter, &sinter, xs, &u[c], xn);
+      go(k + 1, xn[0], xn[1], acc + cost);
+    }
+  };
+  go(0, x0, moving0, 0.0);
+  return best;
+}
+
+Solution solve(const Problem& p) {
+  const IntegratorModel model;
+  auto stage = model.make_reference_stage(p);
+  return solve_backward(p, model, *stage, std::size_t(1) << 30);
+}
+
+long long state_index(const Problem&, double x, int moving) {
+  return static_cast<long long>(x + 4) * 2 + moving;
+}
+
+TEST(DpEngine, EqualsExhaustiveEnumeration) {
+  const Problem p = integrator_problem({1, -2, 0, 2, 1, -1}, 1.5);
+  const Solution sol = solve(p);
+  for (double x0 : {-4.0, -2.0, 0.0, 1.0, 3.0})
+    for (int m : {0, 1}) {
+      const double expected = brute_force(p, x0, m);
+      EXPECT_EQ(sol.cost_to_go_at(0)[state_index(p, x0, m)], expected) << "x0 " << x0 << " moving " << m;
+    }
+}
+
+TEST(DpEngine, ForwardPassesAddUpToTheOptimum) {
+  const Problem p = integrator_problem({1, -2, 0, 2, 1, -1}, 1.5);
+  const Solution sol = solve(p);
+  const IntegratorModel model;
+  for (auto forward : {forward_value_based, forward_stored_policy}) {
+    const ForwardResult r = forward(p, model, sol, {3.0, 0.0});
+    ASSERT_TRUE(r.feasible);
+    double sum = 0;
+    for (dp_real c : r.stage_costs) sum += c;
+    EXPECT_EQ(r.total_cost, sum);
+    EXPECT_EQ(r.total_cost, brute_force(p, 3.0, 0.0));
+    const double x_final = r.state_at(p.n_stages)[0];
+    EXPECT_TRUE(x_final >= -1 && x_final <= 1);
+  }
+}
+
+TEST(DpEngine, TiesBreakToTheLowestControlIndex) {
+  // No cost at all: every feasible control ties; the policy must be index 0
+  // wherever step -2 keeps the state on the grid and inside the window's reach.
+  Problem p = integrator_problem({0}, 0.0);
+  p.params = {0.0, 0.0, 0.0};
+  const Solution sol = solve(p);
+  EXPECT_EQ(sol.policy.get(0, state_index(p, 1.0, 0)), 0u);   // 1 - 2 = -1, inside
+  EXPECT_EQ(sol.policy.get(0, state_index(p, -1.0, 0)), 2u);  // -3 and -2 are outside: step 0 is the first feasible
+  EXPECT_EQ(sol.cost_to_go_at(0)[state_index(p, 4.0, 0)], INFINITY);  // 4 - 2 = 2 is outside the window
+}
+
+TEST(DpEngine, NextStatesOffTheGridAreInfeasible) {
+  const Problem p = integrator_problem({3}, 0.0);  // the disturbance pushes +3
+  const Solution sol = solve(p);
+  // From x = 4 every control lands at 5..9 or in the window only through -2 + 3 = +1 -> 5 + ... all off
+  EXPECT_EQ(sol.cost_to_go_at(0)[state_index(p, 4.0, 0)], INFINITY);
+  EXPECT_LT(sol.cost_to_go_at(0)[state_index(p, -4.0, 0)], INFINITY);  // -4 + 2 + 3 = 1
+}
+
+TEST(DpEngine, DeterministicBits) {
+  const Problem p = integrator_problem({1, -2, 0, 2, 1, -1, 1, 1, -2}, 0.7);
+  const Solution a = solve(p);
+  const Solution b = solve(p);
+  ASSERT_EQ(a.cost_to_go.size(), b.cost_to_go.size());
+  EXPECT_EQ(std::memcmp(a.cost_to_go.data(), b.cost_to_go.data(), a.cost_to_go.size() * sizeof(dp_real)), 0);
+  EXPECT_EQ(a.policy.bytes(), b.policy.bytes());
+}
+
+TEST(DpEngine, RefusesAGridThatDoesNotFitWithTheEstimate) {
+  const Problem p = integrator_problem({1, 2}, 0);
+  const IntegratorModel model;
+  auto stage = model.make_reference_stage(p);
+  const MemoryEstimate e = estimate_memory(p, model);
+  EXPECT_EQ(e.cost_to_go_bytes, 3 * 18 * sizeof(dp_real));
+  EXPECT_EQ(e.policy_bytes, 2u * 18u * 1u);
+  try {
+    solve_backward(p, model, *stage, e.total() - 1);
+    FAIL() << "expected InputError";
+  } catch (const InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("grid too large"), std::string::npos);
+  }
+  EXPECT_NO_THROW(solve_backward(p, model, *stage, e.total()));
+}
+
+TEST(DpEngine, PolicyUsesTheSmallestIntegerType) {
+  EXPECT_EQ(PolicyStore::bytes_per_entry(256), 1);
+  EXPECT_EQ(PolicyStore::bytes_per_entry(257), 2);
+  EXPECT_EQ(PolicyStore::bytes_per_entry(65536), 2);
+  EXPECT_EQ(PolicyStore::bytes_per_entry(65537), 4);
+  PolicyStore s(1, 3, 70000);
+  const uint32_t row[3] = {0, 65535, 69999};
+  s.set_stage(0, row);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(s.get(0, i), row[i]);
+}
+
+TEST(DpInterpolate, BilinearByHandAndOffGrid) {
+  StateGrid grid;
+  grid.add_continuous("a", {0.0, 0.5, 1.0});  // 3 nodes
+  grid.add_discrete("k", 2);
+  grid.add_continuous("b", {10.0, 2.0, 14.0});  // 3 nodes
+  const dp_state_grid g = grid.to_shared();
+  // f = 1 + 2a + 3b + 4ab + 100k is reproduced exactly by multilinear interpolation.
+  std::vector<dp_real> f(g.n_states);
+  for (int s = 0; s < g.n_states; ++s) {
+    const double a = dp_state_value(&g, 0, dp_state_index(&g, s, 0));
+    const double k = dp_state_value(&g, 1, dp_state_index(&g, s, 1));
+    const double b = dp_state_value(&g, 2, dp_state_index(&g, s, 2));
+    f[s] = 1 + 2 * a + 3 * b + 4 * a * b + 100 * k;
+  }
+  const dp_real x[3] = {0.3, 1.0, 11.5};
+  EXPECT_NEAR(dp_interpolate(&g, f.data(), x), 1 + 0.6 + 34.5 + 4 * 0.3 * 11.5 + 100, 1e-12);
+  const dp_real top[3] = {1.0, 0.0, 14.0};  // the last node itself
+  EXPECT_EQ(dp_interpolate(&g, f.data(), top), f[g.n_states - 1 - g.stride[1]]);
+  const dp_real off[3] = {1.0000001, 0.0, 12.0};
+  EXPECT_EQ(dp_interpolate(&g, f.data(), off), INFINITY);
+  const dp_real not_index[3] = {0.5, 0.5, 12.0};
+  EXPECT_EQ(dp_interpolate(&g, f.data(), not_index), INFINITY);
+  // An infinite neighbour with zero weight does not poison the value.
+  f[0] = INFINITY;
+  const dp_real on_node[3] = {0.5, 0.0, 10.0};
+  EXPECT_EQ(dp_interpolate(&g, f.data(), on_node), 1 + 1.0 + 30 + 20);
+  const dp_real near_inf[3] = {0.25, 0.0, 10.0};
+  EXPECT_EQ(dp_interpolate(&g, f.data(), near_inf), INFINITY);
+}
+
+}  // namespace
+}  // namespace hevdp::dp
