@@ -18,9 +18,9 @@ struct Strategy {
 // Factors (g) that meet the paper's targets on the Artemis mission with the
 // default vehicle and grids; found by the sweeps recorded in docs/study.md.
 struct StudyFactors {
-  double gear_g = 9.0;
-  double start_g = 2.5;
-  double reserve_g = 0.6;
+  double gear_g = 0.3;
+  double start_g = 8.0;
+  double reserve_g = 1.0;
 };
 
 std::vector<Strategy> paper_strategies(const StudyFactors& factors);

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs every Debian package hevdp needs to build, test and run (as root on a fresh Debian 12).
+set -euo pipefail
+packages=(
+  g++ cmake make
+  libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev libfccp-dev
+  libgtest-dev libbenchmark-dev
+  ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

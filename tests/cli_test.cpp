@@ -1,0 +1,149 @@
+// The hevdp program as a user runs it: outputs on success, exit code 2 with
+// a message naming the file, line or field on bad input, and no partial
+// output folder on failure.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  fs::path dir;
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("hevdp_cli_" + std::to_string(::getpid()) + "_" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  Result hevdp(const std::string& args) {
+    const std::string err = (dir / "stderr.txt").string();
+    const std::string cmd = std::string(HEVDP_BINARY) + " " + args + " > /dev/null 2> " + err;
+    const int status = std::system(cmd.c_str());
+    std::ifstream in(err);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+  }
+  std::string write(const std::string& name, const std::string& content) {
+    const fs::path p = dir / name;
+    std::ofstream(p) << content;
+    return p.string();
+  }
+  // A short cycle: accelerate, cruise, brake.
+  std::string good_cycle() {
+    std::string csv = "time_s,speed_kmh\n";
+    const double v[] = {0, 5, 12, 20, 28, 35, 40, 40, 40, 38, 30, 20, 10, 3, 0, 0};
+    for (int t = 0; t < 16; ++t) csv += std::to_string(t) + "," + std::to_string(v[t]) + "\n";
+    return write("good.csv", csv);
+  }
+  static constexpr const char* kFast = " --soc-grid 0.5:0.002:0.7 --alpha-grid 0:0.25:2 -q ";
+  nlohmann::json default_vehicle_json() {
+    const Result r = hevdp("vehicle export --out " + (dir / "veh").string());
+    EXPECT_EQ(r.code, 0) << r.err;
+    std::ifstream in(dir / "veh" / "vehicle.json");
+    return nlohmann::json::parse(in);
+  }
+  void expect_bad(const std::string& args, const std::string& must_mention) {
+    const fs::path out = dir / "out_bad";
+    const Result r = hevdp(args + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(must_mention), std::string::npos) << "stderr: " << r.err;
+    EXPECT_FALSE(fs::exists(out / "summary.json")) << "a failed run left output behind";
+  }
+};
+
+TEST_F(Cli, SolveWritesSummaryAndTrajectory) {
+  const fs::path out = dir / "out";
+  const Result r = hevdp("solve --cycle " + good_cycle() + kFast + "--gear-penalty 1 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  for (const char* key : {"name", "penalties", "fuel_g", "fuel_l_per_100km", "distance_km", "duration_s", "soc_initial",
+                          "soc_final", "gear_shifts_per_min", "engine_starts_per_min", "torque_reserve_mean",
+                          "mode_shares", "grid", "solve_seconds", "backend", "device", "precision"})
+    EXPECT_TRUE(s.contains(key)) << key;
+  for (const char* key : {"pure_electric", "pure_thermal", "power_split", "battery_charging"})
+    EXPECT_TRUE(s["mode_shares"].contains(key)) << key;
+  for (const char* key : {"gear", "start", "reserve"}) EXPECT_TRUE(s["penalties"].contains(key)) << key;
+  EXPECT_EQ(s["penalties"]["gear"], 1.0);
+  EXPECT_EQ(s["duration_s"], 15.0);
+  EXPECT_GE(s["soc_final"].get<double>(), 0.6);
+  std::ifstream traj(out / "trajectory.csv");
+  std::string line;
+  int rows = 0;
+  while (std::getline(traj, line)) ++rows;
+  EXPECT_EQ(rows, 16);  // header + 15 steps
+}
+
+TEST_F(Cli, StudyWritesFourStrategiesAndTables) {
+  const fs::path out = dir / "study";
+  const Result r = hevdp("study --cycle " + good_cycle() + kFast + "--out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(out / "study.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  ASSERT_EQ(s["strategies"].size(), 4u);
+  const char* names[] = {"fuel_optimal", "gear_shift_penalty", "engine_start_penalty", "torque_reserve_penalty"};
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(s["strategies"][i]["name"], names[i]);
+  EXPECT_TRUE(fs::exists(out / "table_performance.md"));
+  EXPECT_TRUE(fs::exists(out / "table_mode_shares.csv"));
+}
+
+TEST_F(Cli, BadCyclesAreRefusedWithFileAndLine) {
+  expect_bad("solve --cycle " + write("m.csv", "time_s,speed_kmh\n0,0\n1,abc\n") + kFast, "line 3");
+  expect_bad("solve --cycle " + write("t.csv", "time_s,speed_kmh\n0,0\n1\n") + kFast, "t.csv");
+  expect_bad("solve --cycle " + write("n.csv", "time_s,speed_kmh\n0,0\n2,3\n1,4\n") + kFast, "line 4");
+  expect_bad("solve --cycle " + write("neg.csv", "time_s,speed_kmh\n0,0\n1,-3\n2,0\n") + kFast, "line 3");
+  expect_bad("solve --cycle " + (dir / "missing.csv").string() + kFast, "missing.csv");
+}
+
+TEST_F(Cli, BadVehiclesAreRefusedWithTheField) {
+  nlohmann::json v = default_vehicle_json();
+  nlohmann::json missing = v;
+  missing["body"].erase("mass_kg");
+  expect_bad("solve --vehicle " + write("v1.json", missing.dump()) + kFast, "body.mass_kg");
+  nlohmann::json mistyped = v;
+  mistyped["transmission"]["final_drive_ratio"] = "3.9";
+  expect_bad("solve --vehicle " + write("v2.json", mistyped.dump()) + kFast, "transmission.final_drive_ratio");
+  nlohmann::json unsorted = v;
+  std::swap(unsorted["engine"]["fuel_rate"]["torque_Nm"][2], unsorted["engine"]["fuel_rate"]["torque_Nm"][3]);
+  expect_bad("solve --vehicle " + write("v3.json", unsorted.dump()) + kFast, "engine.fuel_rate.torque_Nm");
+  expect_bad("solve --vehicle " + write("v4.json", "{ \"name\": ") + kFast, "v4.json");
+}
+
+TEST_F(Cli, BadOptionsAndGridsAreRefused) {
+  expect_bad("solve --soc-grid 0.5:0.01:0.5 -q", "--soc-grid");
+  expect_bad("solve --alpha-grid 0:0:2 -q", "--alpha-grid");
+  expect_bad("solve --soc-grid 0.4:abc -q", "--soc-grid");
+  expect_bad("solve --no-such-option 1 -q", "no-such-option");
+  expect_bad("solve --soc-init 0.95 -q", "--soc-init");
+  expect_bad("solve --cycle " + good_cycle() + " --soc-grid 0.4:0.0001:0.8 --memory-limit-mib 0.5 -q",
+             "grid too large");
+}
+
+TEST_F(Cli, VehicleExportRoundTrips) {
+  const nlohmann::json v = default_vehicle_json();
+  EXPECT_TRUE(fs::exists(dir / "veh" / "maps" / "engine_fuel_rate.csv"));
+  const std::string path = write("v.json", v.dump());
+  const fs::path out = dir / "again";
+  ASSERT_EQ(hevdp("vehicle export --vehicle " + path + " --out " + out.string()).code, 0);
+  std::ifstream in(out / "vehicle.json");
+  EXPECT_EQ(nlohmann::json::parse(in), v);
+}
+
+}  // namespace
