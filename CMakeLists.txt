@@ -16,12 +16,30 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(OpenCL REQUIRED)
+
+# Embeds source files into a generated C++ file (see cmake/embed_sources.cmake).
+function(hevdp_embed_sources out)
+  string(REPLACE ";" "|" files "${ARGN}")  # a list would split into several arguments
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} "-DOUT=${out}" "-DFILES=${files}" -P ${CMAKE_SOURCE_DIR}/cmake/embed_sources.cmake
+    VERBATIM
+    DEPENDS ${ARGN} ${CMAKE_SOURCE_DIR}/cmake/embed_sources.cmake
+    COMMENT "Embedding kernel sources")
+endfunction()
+hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_kernels.cpp
+  ${CMAKE_SOURCE_DIR}/kernels/dp_common.h
+  ${CMAKE_SOURCE_DIR}/kernels/bellman_stage.cl
+  ${CMAKE_SOURCE_DIR}/model/p2_physics.h)
 
 # Generic DP engine (host/) and its scalar reference stage (fallback/): no vehicle knowledge.
 file(GLOB DP_SOURCES CONFIGURE_DEPENDS host/*.cpp fallback/*.cpp)
-add_library(hevdp_dp STATIC ${DP_SOURCES})
+add_library(hevdp_dp STATIC ${DP_SOURCES} ${CMAKE_BINARY_DIR}/embedded_kernels.cpp)
 target_include_directories(hevdp_dp PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/kernels)
-target_link_libraries(hevdp_dp PUBLIC fmt::fmt OpenMP::OpenMP_CXX)
+target_link_libraries(hevdp_dp PUBLIC fmt::fmt OpenMP::OpenMP_CXX OpenCL::OpenCL)
+target_compile_definitions(hevdp_dp PUBLIC
+  CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
 
 # Vehicles, cycles and the p2 driveability problem.
 file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp)

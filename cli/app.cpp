@@ -13,6 +13,7 @@
 #include "model/errors.hpp"
 #include "model/p2_solve.hpp"
 #include "model/p2_study.hpp"
+#include "host/opencl_device.hpp"
 #include "model/vehicle_io.hpp"
 
 namespace hevdp::cli {
@@ -30,6 +31,7 @@ struct MissionOptions {
   int initial_gear = 1;
   double memory_limit_mib = 0;
   bool stored_policy = false;
+  dp::BackendChoice backend;
   bool quiet = false;
   std::string out;
 };
@@ -50,7 +52,13 @@ void add_mission_options(CLI::App* cmd, MissionOptions& o) {
   cmd->add_option("--memory-limit-mib", o.memory_limit_mib, "Memory the solve may use (default: what is available)");
   cmd->add_flag("--stored-policy", o.stored_policy,
                 "Forward pass with the stored policy of the nearest grid state instead of re-evaluating controls");
-  cmd->add_flag("-q,--quiet", o.quiet, "No progress bar or tables");
+  cmd->add_option("--backend", o.backend.kind, "auto (OpenCL if usable, else CPU), opencl or cpu")
+      ->check(CLI::IsMember({"auto", "opencl", "cpu", "reference"}))
+      ->capture_default_str();
+  cmd->add_option("--device", o.backend.device, "OpenCL device number from `hevdp devices` (default: first with fp64)");
+  cmd->add_option("--work-group-size", o.backend.opencl.local_size, "OpenCL work-group size (0: the runtime's choice)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("-q,--quiet", o.quiet, "No progress bar, tables or backend notice (warnings still print)");
   cmd->add_option("--out", o.out, "Output folder")->required();
 }
 
@@ -87,6 +95,11 @@ SolveSettings solve_settings(const MissionOptions& o) {
   SolveSettings s;
   s.memory_limit_bytes = static_cast<std::size_t>(o.memory_limit_mib * 1024 * 1024);
   s.stored_policy = o.stored_policy;
+  s.backend = o.backend;
+  const bool quiet = o.quiet;
+  s.notice = [quiet](const std::string& message, bool warning) {
+    if (warning || !quiet) fmt::print(stderr, "hevdp: {}\n", message);
+  };
   return s;
 }
 
@@ -174,6 +187,21 @@ int cmd_vehicle_export(const std::string& vehicle_file, const std::string& out_d
   return 0;
 }
 
+int cmd_devices() {
+  const std::vector<dp::OpenClDevice> devices = dp::list_opencl_devices();
+  if (devices.empty()) {
+    fmt::print("no OpenCL platform or device found; `--backend auto` uses the CPU reference\n");
+    return 0;
+  }
+  fmt::print("| device | platform | name | type | fp64 | global memory MiB | largest buffer MiB | version |\n");
+  fmt::print("|---|---|---|---|---|---|---|---|\n");
+  for (const auto& d : devices)
+    fmt::print("| {} | {} | {} | {} | {} | {:.0f} | {:.0f} | {} |\n", d.index, d.platform, d.name,
+               d.is_gpu ? "gpu" : "other", d.fp64 ? "yes" : "no", d.global_memory_bytes / 1048576.0,
+               d.max_allocation_bytes / 1048576.0, d.version);
+  return 0;
+}
+
 int cmd_cycle_info(const std::vector<std::string>& files) {
   MissionOptions o;
   o.cycle_files = files;
@@ -221,8 +249,11 @@ int run(int argc, char** argv) {
   auto* cycle = app.add_subcommand("cycle", "Duration, distance and phases of a mission");
   cycle->add_option("--cycle", cycle_files, "Cycle CSV, repeatable (default: NEDC)")->check(CLI::ExistingFile);
 
+  auto* devices = app.add_subcommand("devices", "List OpenCL platforms and devices with fp64 support and memory");
+
   try {
     app.parse(argc, argv);
+    if (*devices) return cmd_devices();
     if (*solve) return cmd_solve(solve_opts, penalties, name);
     if (*study) return cmd_study(study_opts, factors);
     if (*vexport) return cmd_vehicle_export(vehicle_file, vehicle_out);

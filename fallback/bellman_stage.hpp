@@ -31,7 +31,8 @@ class ReferenceBellmanStage : public BellmanStage {
     }
   }
 
-  std::string backend_name() const override { return "reference"; }
+  std::string backend_name() const override { return "cpu"; }
+  std::string device_name() const override { return "scalar reference"; }
 
   void run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) override {
     const dp_real* params = problem_.params.data();
@@ -78,6 +79,7 @@ class SharedHeaderModel : public Model {
 
  public:
   std::string name() const override { return Functions::kName; }
+  std::string kernel_source() const override { return Functions::kernel_source(); }
   int n_intermediate() const override { return Functions::kIntermediate; }
   void prepare_control(const dp_real* params, const dp_real* exo, const dp_real* u, dp_real* inter) const override {
     Functions::prepare_control(params, exo, u, inter);

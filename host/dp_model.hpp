@@ -26,13 +26,17 @@ class Model {
   // Per (stage, state, control): the stage cost (INFINITY if infeasible) and next state.
   virtual dp_real transition(const dp_real* params, const dp_real* exo, const dp_real* inter, const dp_real* sinter,
                              const dp_real* x, const dp_real* u, dp_real* x_next) const = 0;
+  // The model's shared header, embedded in the binary, and the prefix of its
+  // function names (<prefix>_prepare_control ...), for the OpenCL build.
+  virtual std::string kernel_source() const = 0;
   // The scalar reference Bellman stage for this model (fallback/).
   virtual std::unique_ptr<BellmanStage> make_reference_stage(const Problem& problem) const = 0;
 };
 
 // Adapts a struct of static functions that forward to the shared header.
-// Functions must provide: kName, kIntermediate, kStateIntermediate, prepare_control,
-// prepare_state, transition.
+// Functions must provide: kName (the function prefix), kIntermediate,
+// kStateIntermediate, prepare_control, prepare_state, transition and
+// kernel_source() (the embedded header text).
 template <class Functions>
 class SharedHeaderModel;
 

@@ -51,13 +51,17 @@ Solution solve_backward(const Problem& problem, const Model& model, BellmanStage
   sol.policy = PolicyStore(sol.n_stages, sol.n_states, problem.controls.n_controls());
   std::copy(problem.terminal_cost.begin(), problem.terminal_cost.end(),
             sol.cost_to_go.begin() + static_cast<std::ptrdiff_t>(sol.n_stages * sol.n_states));
+  stage.run_backward(sol, progress);
+  return sol;
+}
+
+void BellmanStage::run_backward(Solution& sol, const Progress& progress) {
   std::vector<uint32_t> policy_row(static_cast<std::size_t>(sol.n_states));
   for (int k = sol.n_stages - 1; k >= 0; --k) {
-    stage.run(k, sol.cost_to_go_at(k + 1), sol.cost_to_go.data() + k * sol.n_states, policy_row.data());
+    run(k, sol.cost_to_go_at(k + 1), sol.cost_to_go.data() + k * sol.n_states, policy_row.data());
     sol.policy.set_stage(k, policy_row.data());
     if (progress) progress(sol.n_stages - k, sol.n_stages);
   }
-  return sol;
 }
 
 namespace {

@@ -15,11 +15,18 @@ namespace hevdp::dp {
 
 // One stage of the backward pass: cost-to-go of `stage` from that of
 // stage+1, and the argmin control of every state (ties: lowest flat index).
+struct Solution;
+using Progress = std::function<void(int stages_done, int stages_total)>;
+
 class BellmanStage {
  public:
   virtual ~BellmanStage() = default;
-  virtual std::string backend_name() const = 0;
+  virtual std::string backend_name() const = 0;  // "reference", "opencl"
+  virtual std::string device_name() const = 0;
   virtual void run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) = 0;
+  // All stages, last to first, into a solution whose terminal row is set.
+  // The default runs one stage at a time; a device backend batches transfers.
+  virtual void run_backward(Solution& solution, const Progress& progress);
 };
 
 struct MemoryEstimate {
@@ -41,8 +48,6 @@ struct Solution {
   PolicyStore policy;
   const dp_real* cost_to_go_at(int stage) const { return cost_to_go.data() + stage * n_states; }
 };
-
-using Progress = std::function<void(int stages_done, int stages_total)>;
 
 // Estimates memory, refuses what will not fit, then runs the stages from last to first.
 Solution solve_backward(const Problem& problem, const Model& model, BellmanStage& stage,

@@ -129,8 +129,8 @@ DP_INLINE dp_real dp_interpolate(const dp_state_grid* g, DP_GLOBAL const dp_real
     corner[c] = cost_to_go[offset];
   }
   for (int j = 0; j < n_cont; ++j) {
-    int half = n_corners >> (j + 1);
-    for (int c = 0; c < half; ++c) corner[c] = dp_lerp(corner[2 * c], corner[2 * c + 1], cont_weight[j]);
+    int n_pairs = n_corners >> (j + 1); /* not "half": a type in OpenCL C */
+    for (int c = 0; c < n_pairs; ++c) corner[c] = dp_lerp(corner[2 * c], corner[2 * c + 1], cont_weight[j]);
   }
   return corner[0];
 }

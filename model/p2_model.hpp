@@ -5,9 +5,12 @@
 #include "fallback/bellman_stage.hpp"
 #include "p2_physics.h"
 
+const char* hevdp_embedded_p2_physics_h();
+
 namespace hevdp {
 
 struct P2Functions {
+  static const char* kernel_source() { return hevdp_embedded_p2_physics_h(); }
   static constexpr const char* kName = "p2";
   static constexpr int kIntermediate = P2_N_INTERMEDIATE;
   static void prepare_control(const dp_real* p, const dp_real* exo, const dp_real* u, dp_real* inter) {

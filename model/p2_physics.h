@@ -13,7 +13,9 @@
 #ifndef HEVDP_P2_PHYSICS_H
 #define HEVDP_P2_PHYSICS_H
 
+#ifndef HEVDP_DP_COMMON_H /* the kernel build concatenates dp_common.h first */
 #include "dp_common.h"
+#endif
 
 #define P2_MAX_GEARS 8
 

@@ -11,7 +11,7 @@ P2Run solve_p2(const Vehicle& vehicle, const Cycle& cycle, const P2Options& opti
   const auto start = std::chrono::steady_clock::now();
   const dp::Problem problem = build_p2_problem(vehicle, cycle, options);
   const P2Model model;
-  auto stage = model.make_reference_stage(problem);
+  auto stage = dp::make_bellman_stage(problem, model, settings.backend, settings.notice);
   const std::size_t limit = settings.memory_limit_bytes ? settings.memory_limit_bytes : dp::available_memory_bytes();
   const dp::Solution solution = dp::solve_backward(problem, model, *stage, limit, settings.progress);
   const std::vector<dp_real> x0 = p2_initial_state(options);
@@ -20,7 +20,7 @@ P2Run solve_p2(const Vehicle& vehicle, const Cycle& cycle, const P2Options& opti
   P2Run run = describe_p2_run(vehicle, cycle, options, problem, forward);
   run.summary.name = name;
   run.summary.backend = stage->backend_name();
-  run.summary.device = "cpu";
+  run.summary.device = stage->device_name();
   run.summary.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }

@@ -4,11 +4,16 @@ include(GoogleTest)
 # Shared data lives beside the project; tests fail (not skip) when it is missing.
 set(HEVDP_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Folder with the shared test data")
 
+# The tests' own model, embedded for the OpenCL build like the real ones.
+hevdp_embed_sources(${CMAKE_CURRENT_BINARY_DIR}/embedded_test_models.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/integrator_model.h)
+add_library(hevdp_test_models STATIC ${CMAKE_CURRENT_BINARY_DIR}/embedded_test_models.cpp)
+
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE hevdp_cli GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE hevdp_cli hevdp_test_models GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     HEVDP_SHARED_DATA="${HEVDP_SHARED_DATA}"
     HEVDP_BINARY="$<TARGET_FILE:hevdp>"

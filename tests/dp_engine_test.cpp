@@ -8,44 +8,11 @@
 
 #include "fallback/bellman_stage.hpp"
 #include "host/dp_solver.hpp"
-#include "integrator_model.h"
+#include "integrator_problem.hpp"
 #include "model/errors.hpp"
 
 namespace hevdp::dp {
 namespace {
-
-struct IntegratorFunctions {
-  static constexpr const char* kName = "integrator";
-  static constexpr int kIntermediate = INTEGRATOR_N_INTERMEDIATE;
-  static constexpr int kStateIntermediate = INTEGRATOR_N_STATE_INTERMEDIATE;
-  static void prepare_control(const dp_real* p, const dp_real* e, const dp_real* u, dp_real* i) {
-    integrator_prepare_control(p, e, u, i);
-  }
-  static void prepare_state(const dp_real* p, const dp_real* x, dp_real* s) { integrator_prepare_state(p, x, s); }
-  static dp_real transition(const dp_real* p, const dp_real* e, const dp_real* i, const dp_real* s, const dp_real* x,
-                            const dp_real* u, dp_real* xn) {
-    return integrator_transition(p, e, i, s, x, u, xn);
-  }
-};
-using IntegratorModel = SharedHeaderModel<IntegratorFunctions>;
-
-// Positions -4..4, controls -2..2, terminal window |x| <= 1.
-Problem integrator_problem(std::vector<dp_real> disturbance, double switch_cost) {
-  Problem p;
-  p.states.add_continuous("position", {-4.0, 1.0, 4.0});
-  p.states.add_discrete("moving", 2);
-  p.controls.add("step", {-2, -1, 0, 1, 2});
-  p.n_stages = static_cast<int>(disturbance.size());
-  p.n_exo = 1;
-  p.exo = disturbance;
-  p.params = {1.0, 0.5, switch_cost};
-  const dp_state_grid g = p.states.to_shared();
-  for (int s = 0; s < g.n_states; ++s) {
-    const double x = dp_state_value(&g, 0, dp_state_index(&g, s, 0));
-    p.terminal_cost.push_back(x >= -1 && x <= 1 ? 0.0 : INFINITY);
-  }
-  return p;
-}
 
 // Every control sequence, simulated with the same model functions.
 double brute_force(const Problem& p, double x0, double moving0) {

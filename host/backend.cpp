@@ -1,0 +1,33 @@
+#include "host/backend.hpp"
+
+#include <fmt/format.h>
+
+#include "model/errors.hpp"
+
+namespace hevdp::dp {
+
+std::unique_ptr<BellmanStage> make_bellman_stage(const Problem& problem, const Model& model,
+                                                 const BackendChoice& choice,
+                                                 const std::function<void(const std::string& message, bool warning)>& notice) {
+  auto say = [&](const std::string& text, bool warning = false) {
+    if (notice) notice(text, warning);
+  };
+  if (choice.kind == "cpu" || choice.kind == "reference") {
+    say("backend: cpu (scalar reference)");
+    return model.make_reference_stage(problem);
+  }
+  if (choice.kind != "auto" && choice.kind != "opencl")
+    throw InputError(fmt::format("--backend {}: expected auto, opencl or cpu", choice.kind));
+  try {
+    const OpenClDevice device = select_opencl_device(choice.device);
+    auto stage = std::make_unique<OpenClBellmanStage>(problem, model, device, choice.opencl);
+    say(fmt::format("backend: opencl on device {} '{}' ({})", device.index, device.name, device.platform));
+    return stage;
+  } catch (const OpenClUnavailable& e) {
+    if (choice.kind == "opencl") throw InputError(fmt::format("--backend opencl: {}", e.what()));
+    say(fmt::format("backend: cpu (scalar reference); OpenCL is not usable: {}", e.what()), true);
+    return model.make_reference_stage(problem);
+  }
+}
+
+}  // namespace hevdp::dp

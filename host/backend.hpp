@@ -1,0 +1,28 @@
+// Which backend runs the Bellman stage: `auto` (an OpenCL device with fp64 if
+// one is usable, else the CPU reference), `opencl`, or `cpu`.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "host/dp_model.hpp"
+#include "host/dp_solver.hpp"
+#include "host/opencl_bellman_stage.hpp"
+
+namespace hevdp::dp {
+
+struct BackendChoice {
+  std::string kind = "auto";  // auto | opencl | cpu
+  int device = -1;            // OpenCL device number; -1: the first with fp64, GPUs first
+  OpenClOptions opencl;
+};
+
+// Throws InputError for an unknown kind, and for `opencl` when no usable
+// device is there. `notice` hears which backend runs and, as a warning, why
+// `auto` fell back to the CPU.
+std::unique_ptr<BellmanStage> make_bellman_stage(const Problem& problem, const Model& model,
+                                                 const BackendChoice& choice,
+                                                 const std::function<void(const std::string& message, bool warning)>& notice);
+
+}  // namespace hevdp::dp

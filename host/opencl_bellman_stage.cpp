@@ -1,0 +1,171 @@
+#include "host/opencl_bellman_stage.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+const char* hevdp_embedded_dp_common_h();
+const char* hevdp_embedded_bellman_stage_cl();
+
+namespace hevdp::dp {
+namespace {
+
+std::string program_source(const Model& model) {
+  const std::string prefix = model.name();
+  return fmt::format(
+      "#pragma OPENCL EXTENSION cl_khr_fp64 : enable\n"
+      "#define DP_MODEL_PREPARE_CONTROL {0}_prepare_control\n"
+      "#define DP_MODEL_PREPARE_STATE {0}_prepare_state\n"
+      "#define DP_MODEL_TRANSITION {0}_transition\n"
+      "#define DP_MODEL_N_INTERMEDIATE {1}\n"
+      "#define DP_MODEL_N_STATE_INTERMEDIATE {2}\n"
+      "{3}\n{4}\n{5}\n",
+      prefix, model.n_intermediate(), model.n_state_intermediate(), hevdp_embedded_dp_common_h(),
+      model.kernel_source(), hevdp_embedded_bellman_stage_cl());
+}
+
+template <class T>
+cl::Buffer upload(const cl::Context& context, const std::vector<T>& data) {
+  // A zero-size buffer is invalid in OpenCL; keep one element.
+  std::vector<T> copy = data.empty() ? std::vector<T>(1) : data;
+  return cl::Buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, copy.size() * sizeof(T), copy.data());
+}
+
+}  // namespace
+
+std::size_t OpenClBellmanStage::device_bytes(const Problem& p, const Model& model, int batch) {
+  const std::size_t s = static_cast<std::size_t>(p.states.n_states());
+  const std::size_t c = static_cast<std::size_t>(p.controls.n_controls());
+  return sizeof(dp_real) * (p.params.size() + p.exo.size() + c * (p.controls.n_dims() + model.n_intermediate()) +
+                            s * (DP_MAX_DIMS + model.n_state_intermediate()) + (batch + 1) * s) +
+         sizeof(cl_uint) * batch * s + sizeof(dp_state_grid);
+}
+
+OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& model, const OpenClDevice& device,
+                                       const OpenClOptions& options)
+    : problem_(problem), device_(device), options_(options) {
+  n_states_ = problem.states.n_states();
+  n_controls_ = problem.controls.n_controls();
+  batch_ = std::max(1, std::min(options.batch_stages, problem.n_stages));
+  constexpr double MiB = 1024.0 * 1024.0;
+  const std::size_t need = device_bytes(problem, model, batch_);
+  const std::size_t ring = sizeof(dp_real) * (batch_ + 1) * n_states_;
+  if (need > device.global_memory_bytes * 0.9 || ring > device.max_allocation_bytes)
+    throw OpenClUnavailable(fmt::format(
+        "grid too large for OpenCL device '{}': needs {:.1f} MiB (largest buffer {:.1f} MiB), the device has "
+        "{:.1f} MiB (largest buffer {:.1f} MiB)",
+        device.name, need / MiB, ring / MiB, device.global_memory_bytes / MiB, device.max_allocation_bytes / MiB));
+  try {
+    context_ = cl::Context(device.device);
+    queue_ = cl::CommandQueue(context_, device.device);
+    program_ = cl::Program(context_, program_source(model));
+    try {
+      program_.build({device.device}, "");  // no -cl-mad-enable or fast-math: bits must match the reference
+    } catch (const cl::BuildError& e) {
+      std::string log;
+      for (const auto& [dev, text] : e.getBuildLog()) log += text;
+      throw OpenClUnavailable(fmt::format("OpenCL program build failed on '{}':\n{}", device.name, log));
+    }
+    prepare_controls_ = cl::Kernel(program_, "dp_prepare_controls");
+    bellman_ = cl::Kernel(program_, "dp_bellman_stage");
+    cl::Kernel prepare_states(program_, "dp_prepare_states");
+
+    const dp_state_grid grid = problem.states.to_shared();
+    params_ = upload(context_, problem.params);
+    grid_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(grid), const_cast<dp_state_grid*>(&grid));
+    exo_ = upload(context_, problem.exo);
+    controls_ = upload(context_, problem.controls.flat_values());
+    inter_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(dp_real) * std::max(1LL, n_controls_ * model.n_intermediate()));
+    states_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(dp_real) * n_states_ * DP_MAX_DIMS);
+    sinter_ = cl::Buffer(context_, CL_MEM_READ_WRITE,
+                         sizeof(dp_real) * std::max(1LL, n_states_ * model.n_state_intermediate()));
+    cost_to_go_ring_ = cl::Buffer(context_, CL_MEM_READ_WRITE, ring);
+    policy_ring_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(cl_uint) * batch_ * n_states_);
+
+    prepare_states.setArg(0, params_);
+    prepare_states.setArg(1, grid_);
+    prepare_states.setArg(2, states_);
+    prepare_states.setArg(3, sinter_);
+    queue_.enqueueNDRangeKernel(prepare_states, cl::NullRange, global_range(n_states_), cl::NullRange);
+
+    prepare_controls_.setArg(0, params_);
+    prepare_controls_.setArg(1, exo_);
+    prepare_controls_.setArg(2, static_cast<cl_int>(problem.n_exo));
+    prepare_controls_.setArg(4, controls_);
+    prepare_controls_.setArg(5, static_cast<cl_int>(problem.controls.n_dims()));
+    prepare_controls_.setArg(6, static_cast<cl_int>(n_controls_));
+    prepare_controls_.setArg(7, inter_);
+
+    bellman_.setArg(0, params_);
+    bellman_.setArg(1, grid_);
+    bellman_.setArg(2, exo_);
+    bellman_.setArg(3, static_cast<cl_int>(problem.n_exo));
+    bellman_.setArg(5, controls_);
+    bellman_.setArg(6, static_cast<cl_int>(problem.controls.n_dims()));
+    bellman_.setArg(7, static_cast<cl_int>(n_controls_));
+    bellman_.setArg(8, inter_);
+    bellman_.setArg(9, states_);
+    bellman_.setArg(10, sinter_);
+    bellman_.setArg(11, cost_to_go_ring_);
+    bellman_.setArg(14, policy_ring_);
+    queue_.finish();
+  } catch (const cl::Error& e) {
+    throw OpenClUnavailable(fmt::format("OpenCL device '{}': {}", device.name, describe_cl_error(e)));
+  }
+}
+
+cl::NDRange OpenClBellmanStage::global_range(long long items) const {
+  if (options_.local_size <= 0) return cl::NDRange(static_cast<std::size_t>(items));
+  const long long l = options_.local_size;
+  return cl::NDRange(static_cast<std::size_t>((items + l - 1) / l * l));
+}
+
+void OpenClBellmanStage::enqueue_stage(int stage, int next_row, int out_row, int policy_row) {
+  const cl::NDRange local = options_.local_size > 0 ? cl::NDRange(options_.local_size) : cl::NullRange;
+  prepare_controls_.setArg(3, static_cast<cl_int>(stage));
+  queue_.enqueueNDRangeKernel(prepare_controls_, cl::NullRange, cl::NDRange(n_controls_), cl::NullRange);
+  bellman_.setArg(4, static_cast<cl_int>(stage));
+  bellman_.setArg(12, static_cast<cl_int>(next_row * n_states_));
+  bellman_.setArg(13, static_cast<cl_int>(out_row * n_states_));
+  bellman_.setArg(15, static_cast<cl_int>(policy_row * n_states_));
+  queue_.enqueueNDRangeKernel(bellman_, cl::NullRange, global_range(n_states_), local);
+}
+
+void OpenClBellmanStage::run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) {
+  try {
+    const std::size_t row = sizeof(dp_real) * n_states_;
+    queue_.enqueueWriteBuffer(cost_to_go_ring_, CL_FALSE, row, row, cost_to_go_next);
+    enqueue_stage(stage, 1, 0, 0);
+    queue_.enqueueReadBuffer(cost_to_go_ring_, CL_FALSE, 0, row, cost_to_go);
+    queue_.enqueueReadBuffer(policy_ring_, CL_TRUE, 0, sizeof(cl_uint) * n_states_, policy);
+  } catch (const cl::Error& e) {
+    throw std::runtime_error(describe_cl_error(e));
+  }
+}
+
+void OpenClBellmanStage::run_backward(Solution& sol, const Progress& progress) {
+  static_assert(sizeof(cl_uint) == sizeof(uint32_t));
+  const std::size_t row = sizeof(dp_real) * n_states_;
+  std::vector<uint32_t> policy(static_cast<std::size_t>(batch_) * n_states_);
+  try {
+    int top = sol.n_stages - 1;  // highest stage of the next batch
+    int n = std::min(batch_, top + 1);
+    queue_.enqueueWriteBuffer(cost_to_go_ring_, CL_FALSE, n * row, row, sol.cost_to_go_at(sol.n_stages));
+    while (top >= 0) {
+      const int low = top - n + 1;
+      for (int k = top; k >= low; --k) enqueue_stage(k, k - low + 1, k - low, k - low);
+      queue_.enqueueReadBuffer(cost_to_go_ring_, CL_FALSE, 0, n * row, sol.cost_to_go.data() + low * n_states_);
+      queue_.enqueueReadBuffer(policy_ring_, CL_TRUE, 0, sizeof(cl_uint) * n * n_states_, policy.data());
+      for (int k = low; k <= top; ++k) sol.policy.set_stage(k, policy.data() + (k - low) * n_states_);
+      if (progress) progress(sol.n_stages - low, sol.n_stages);
+      top = low - 1;
+      const int next_n = std::min(batch_, top + 1);
+      if (next_n > 0) queue_.enqueueCopyBuffer(cost_to_go_ring_, cost_to_go_ring_, 0, next_n * row, row);
+      n = next_n;
+    }
+  } catch (const cl::Error& e) {
+    throw std::runtime_error(describe_cl_error(e));
+  }
+}
+
+}  // namespace hevdp::dp

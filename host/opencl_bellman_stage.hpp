@@ -1,0 +1,54 @@
+// The Bellman stage on an OpenCL device (kernels/bellman_stage.cl), generic
+// in the model: the program is built from the sources embedded in the binary
+// and the model's own shared header. Cost-to-go stays on the device between
+// stages; cost-to-go and policy come back in batches of stages.
+#pragma once
+
+#include <CL/opencl.hpp>
+
+#include "host/dp_model.hpp"
+#include "host/dp_problem.hpp"
+#include "host/dp_solver.hpp"
+#include "host/opencl_device.hpp"
+
+namespace hevdp::dp {
+
+struct OpenClOptions {
+  int local_size = 0;   // work-group size; 0 lets the runtime choose
+  int batch_stages = 64;  // stages per read-back of cost-to-go and policy
+};
+
+class OpenClBellmanStage : public BellmanStage {
+ public:
+  // Throws OpenClUnavailable when the program does not build or the problem
+  // does not fit the device's memory.
+  OpenClBellmanStage(const Problem& problem, const Model& model, const OpenClDevice& device,
+                     const OpenClOptions& options = {});
+
+  std::string backend_name() const override { return "opencl"; }
+  std::string device_name() const override { return device_.name; }
+  void run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) override;
+  void run_backward(Solution& solution, const Progress& progress) override;
+
+  // Device memory the solve needs with a given batch size.
+  static std::size_t device_bytes(const Problem& problem, const Model& model, int batch_stages);
+
+ private:
+  void enqueue_stage(int stage, int next_row, int out_row, int policy_row);
+  cl::NDRange global_range(long long items) const;
+
+  const Problem& problem_;
+  OpenClDevice device_;
+  OpenClOptions options_;
+  int batch_ = 1;
+  long long n_states_ = 0;
+  long long n_controls_ = 0;
+  cl::Context context_;
+  cl::CommandQueue queue_;
+  cl::Program program_;
+  cl::Kernel prepare_controls_;
+  cl::Kernel bellman_;
+  cl::Buffer params_, grid_, exo_, controls_, inter_, states_, sinter_, cost_to_go_ring_, policy_ring_;
+};
+
+}  // namespace hevdp::dp

@@ -1,0 +1,78 @@
+/*
+ * The Bellman stage on an OpenCL device, generic in the model. The host
+ * builds one program from dp_common.h, the model's shared header and this
+ * file, and names the model's functions with
+ *   DP_MODEL_PREPARE_CONTROL, DP_MODEL_PREPARE_STATE, DP_MODEL_TRANSITION,
+ *   DP_MODEL_N_INTERMEDIATE, DP_MODEL_N_STATE_INTERMEDIATE.
+ * Each kernel does, per work item, exactly what the scalar reference
+ * (fallback/bellman_stage.hpp) does per loop iteration, in the same order.
+ */
+#pragma OPENCL FP_CONTRACT OFF
+
+/* Once per stage: the state-independent part of every control. */
+__kernel void dp_prepare_controls(__global const dp_real* params, __global const dp_real* exo, int n_exo, int stage,
+                                  __global const dp_real* controls, int n_u, int n_controls,
+                                  __global dp_real* inter) {
+  int c = get_global_id(0);
+  if (c >= n_controls) return;
+  dp_real e[DP_MAX_EXO];
+  for (int i = 0; i < n_exo; ++i) e[i] = exo[stage * n_exo + i];
+  dp_real u[DP_MAX_CONTROL_DIMS];
+  for (int j = 0; j < n_u; ++j) u[j] = controls[c * n_u + j];
+  dp_real out[DP_MAX_INTERMEDIATE];
+  DP_MODEL_PREPARE_CONTROL(params, e, u, out);
+  for (int i = 0; i < DP_MODEL_N_INTERMEDIATE; ++i) inter[c * DP_MODEL_N_INTERMEDIATE + i] = out[i];
+}
+
+/* Once per solve: state values and their state-only intermediates. */
+__kernel void dp_prepare_states(__global const dp_real* params, __global const dp_state_grid* grid_in,
+                                __global dp_real* states, __global dp_real* sinter) {
+  int s = get_global_id(0);
+  dp_state_grid g = *grid_in;
+  if (s >= g.n_states) return;
+  dp_real x[DP_MAX_DIMS];
+  for (int d = 0; d < g.n_dims; ++d) {
+    x[d] = dp_state_value(&g, d, dp_state_index(&g, s, d));
+    states[s * DP_MAX_DIMS + d] = x[d];
+  }
+  dp_real out[DP_MAX_STATE_INTERMEDIATE];
+  DP_MODEL_PREPARE_STATE(params, x, out);
+  for (int i = 0; i < DP_MODEL_N_STATE_INTERMEDIATE; ++i) sinter[s * DP_MODEL_N_STATE_INTERMEDIATE + i] = out[i];
+}
+
+/* One work item per state: min and argmin over all controls, in increasing
+ * flat control order so that ties keep the lowest index. */
+__kernel void dp_bellman_stage(__global const dp_real* params, __global const dp_state_grid* grid_in,
+                               __global const dp_real* exo, int n_exo, int stage,
+                               __global const dp_real* controls, int n_u, int n_controls,
+                               __global const dp_real* inter, __global const dp_real* states,
+                               __global const dp_real* sinter, __global dp_real* cost_to_go_ring,
+                               int next_offset, int out_offset, __global uint* policy_ring, int policy_offset) {
+  int s = get_global_id(0);
+  dp_state_grid g = *grid_in;
+  if (s >= g.n_states) return;
+  dp_real e[DP_MAX_EXO];
+  for (int i = 0; i < n_exo; ++i) e[i] = exo[stage * n_exo + i];
+  dp_real x[DP_MAX_DIMS];
+  for (int d = 0; d < g.n_dims; ++d) x[d] = states[s * DP_MAX_DIMS + d];
+  dp_real si[DP_MAX_STATE_INTERMEDIATE];
+  for (int i = 0; i < DP_MODEL_N_STATE_INTERMEDIATE; ++i) si[i] = sinter[s * DP_MODEL_N_STATE_INTERMEDIATE + i];
+  __global const dp_real* cost_to_go_next = cost_to_go_ring + next_offset;
+  dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
+  dp_real best = INFINITY;
+  uint best_c = 0;
+  for (int c = 0; c < n_controls; ++c) {
+    dp_real u[DP_MAX_CONTROL_DIMS];
+    for (int j = 0; j < n_u; ++j) u[j] = controls[c * n_u + j];
+    dp_real in[DP_MAX_INTERMEDIATE];
+    for (int i = 0; i < DP_MODEL_N_INTERMEDIATE; ++i) in[i] = inter[c * DP_MODEL_N_INTERMEDIATE + i];
+    dp_real cost = DP_MODEL_TRANSITION(params, e, in, si, x, u, x_next);
+    dp_real total = dp_total_cost(cost, &g, cost_to_go_next, x_next);
+    if (dp_is_better(total, best)) {
+      best = total;
+      best_c = (uint)c;
+    }
+  }
+  cost_to_go_ring[out_offset + s] = best;
+  policy_ring[policy_offset + s] = best_c;
+}
