@@ -57,6 +57,7 @@ void add_mission_options(CLI::App* cmd, MissionOptions& o) {
       ->capture_default_str();
   cmd->add_option("--device", o.backend.device, "OpenCL device number from `hevdp devices` (default: first with fp64)");
   cmd->add_option("--work-group-size", o.backend.opencl.local_size, "OpenCL work-group size (0: the runtime's choice)")
+      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("-q,--quiet", o.quiet, "No progress bar, tables or backend notice (warnings still print)");
   cmd->add_option("--out", o.out, "Output folder")->required();

@@ -14,7 +14,9 @@
 namespace hevdp::dp {
 
 struct OpenClOptions {
-  int local_size = 0;   // work-group size; 0 lets the runtime choose
+  // Work-group size; 0 lets the runtime choose (PoCL then runs the whole
+  // stage on one thread, so the default is explicit).
+  int local_size = 64;
   int batch_stages = 64;  // stages per read-back of cost-to-go and policy
 };
 

@@ -12,6 +12,13 @@
 namespace hevdp {
 namespace {
 
+// The CPU reference; tests/opencl_test.cpp proves the OpenCL backend gives the same bits.
+SolveSettings cpu() {
+  SolveSettings s;
+  s.backend.kind = "cpu";
+  return s;
+}
+
 Cycle artemis_mission() {
   const std::string dir = std::string(HEVDP_SHARED_DATA) + "/cycles/";
   // No skip: a missing data folder is a failure (load_cycle_csv throws).
@@ -28,7 +35,7 @@ TEST(ArtemisStudy, StrategiesMeetThePaperTargets) {
   for (const Strategy& strategy : paper_strategies(StudyFactors{})) {
     P2Options o;  // the default grid
     o.penalties = strategy.penalties;
-    s.push_back(solve_p2(vehicle, mission, o, {}, strategy.name).summary);
+    s.push_back(solve_p2(vehicle, mission, o, cpu(), strategy.name).summary);
     ASSERT_TRUE(s.back().feasible) << strategy.name;
     EXPECT_GE(s.back().soc_final, o.soc_init) << strategy.name;
   }

@@ -13,6 +13,13 @@
 namespace hevdp {
 namespace {
 
+// The CPU reference; tests/opencl_test.cpp proves the OpenCL backend gives the same bits.
+SolveSettings cpu() {
+  SolveSettings s;
+  s.backend.kind = "cpu";
+  return s;
+}
+
 P2Options coarse(Penalties pen = {}) {
   P2Options o;
   o.soc_grid = {0.4, 0.002, 0.8};  // coarse, yet fine enough that grid-edge infeasibility does not creep in (docs/dp_engine.md)
@@ -25,7 +32,7 @@ TEST(P2Solve, TrajectoryAgreesWithThePhysicsStepByStep) {
   const Vehicle v = default_vehicle();
   const Cycle c = nedc();
   const P2Options o = coarse({0.5, 1.0, 0.3});
-  const P2Run run = solve_p2(v, c, o, {}, "nedc");
+  const P2Run run = solve_p2(v, c, o, cpu(), "nedc");
   ASSERT_TRUE(run.summary.feasible);
   ASSERT_EQ(run.steps.size(), 1180u);
   const std::vector<dp_real> p = pack_p2_params(v, o.penalties, 1.0);
@@ -72,8 +79,8 @@ TEST(P2Solve, ForwardCostMatchesTheCostToGoOfTheInitialState) {
 TEST(P2Solve, DeterministicToTheBit) {
   const Vehicle v = default_vehicle();
   const Cycle c = nedc();
-  const P2Run a = solve_p2(v, c, coarse({1, 1, 1}), {}, "a");
-  const P2Run b = solve_p2(v, c, coarse({1, 1, 1}), {}, "b");
+  const P2Run a = solve_p2(v, c, coarse({1, 1, 1}), cpu(), "a");
+  const P2Run b = solve_p2(v, c, coarse({1, 1, 1}), cpu(), "b");
   ASSERT_EQ(a.steps.size(), b.steps.size());
   for (size_t k = 0; k < a.steps.size(); ++k) {
     EXPECT_EQ(std::memcmp(&a.steps[k].soc, &b.steps[k].soc, sizeof(double)), 0);
@@ -86,10 +93,10 @@ TEST(P2Solve, DeterministicToTheBit) {
 TEST(P2Solve, EachPenaltyReducesItsMetricAndCostsFuel) {
   const Vehicle v = default_vehicle();
   const Cycle c = nedc();
-  const P2Summary base = solve_p2(v, c, coarse(), {}, "a").summary;
-  const P2Summary gear = solve_p2(v, c, coarse({2, 0, 0}), {}, "b").summary;
-  const P2Summary start = solve_p2(v, c, coarse({0, 5, 0}), {}, "c").summary;
-  const P2Summary reserve = solve_p2(v, c, coarse({0, 0, 2}), {}, "d").summary;
+  const P2Summary base = solve_p2(v, c, coarse(), cpu(), "a").summary;
+  const P2Summary gear = solve_p2(v, c, coarse({2, 0, 0}), cpu(), "b").summary;
+  const P2Summary start = solve_p2(v, c, coarse({0, 5, 0}), cpu(), "c").summary;
+  const P2Summary reserve = solve_p2(v, c, coarse({0, 0, 2}), cpu(), "d").summary;
   EXPECT_LT(gear.gear_shifts_per_min, base.gear_shifts_per_min);
   EXPECT_LT(start.engine_starts_per_min, base.engine_starts_per_min);
   EXPECT_GT(reserve.torque_reserve_mean, base.torque_reserve_mean);

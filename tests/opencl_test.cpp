@@ -1,0 +1,187 @@
+// The OpenCL backend (on PoCL in CI) against the scalar reference: cost-to-go
+// of every stage and the whole policy byte for byte, then the forward
+// trajectories and summaries; and the fallback paths. Nothing here skips: a
+// machine without a usable OpenCL device fails these tests.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "host/opencl_bellman_stage.hpp"
+#include "integrator_problem.hpp"
+#include "model/default_vehicle.hpp"
+#include "model/p2_model.hpp"
+#include "model/p2_solve.hpp"
+#include "model/p2_study.hpp"
+
+namespace hevdp::dp {
+namespace {
+
+void expect_same_bits(const Solution& a, const Solution& b, const std::string& what) {
+  ASSERT_EQ(a.cost_to_go.size(), b.cost_to_go.size()) << what;
+  for (int k = 0; k <= a.n_stages; ++k)
+    ASSERT_EQ(std::memcmp(a.cost_to_go_at(k), b.cost_to_go_at(k), a.n_states * sizeof(dp_real)), 0)
+        << what << ": cost-to-go differs at stage " << k;
+  ASSERT_EQ(a.policy.bytes(), b.policy.bytes()) << what << ": policy differs";
+}
+
+Solution solve_with(const Problem& p, const Model& model, BellmanStage& stage) {
+  return solve_backward(p, model, stage, std::size_t(1) << 34);
+}
+
+Solution reference(const Problem& p, const Model& model) {
+  auto stage = model.make_reference_stage(p);
+  return solve_with(p, model, *stage);
+}
+
+Solution opencl(const Problem& p, const Model& model, int local_size, int batch = 64) {
+  OpenClBellmanStage stage(p, model, select_opencl_device(-1), {local_size, batch});
+  return solve_with(p, model, stage);
+}
+
+TEST(OpenCl, DeviceWithDoublePrecisionIsThere) {
+  const std::vector<OpenClDevice> devices = list_opencl_devices();
+  ASSERT_FALSE(devices.empty()) << "no OpenCL device: install pocl-opencl-icd (scripts/install-deps.sh)";
+  EXPECT_TRUE(select_opencl_device(-1).fp64);
+}
+
+TEST(OpenCl, TinyModelBitIdenticalAcrossWorkGroupSizesAndBatches) {
+  const Problem p = integrator_problem({1, -2, 0, 2, 1, -1, 1, 1, -2, 0, 1}, 0.7);
+  const IntegratorModel model;
+  const Solution ref = reference(p, model);
+  for (int local : {0, 1, 16})
+    for (int batch : {1, 4, 64})
+      expect_same_bits(ref, opencl(p, model, local, batch), fmt::format("local {} batch {}", local, batch));
+}
+
+Cycle artemis_urban() { return load_cycle_csv(std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv"); }
+
+void expect_p2_identical(const P2Options& o, const std::vector<int>& local_sizes) {
+  const Vehicle v = default_vehicle();
+  const Cycle c = artemis_urban();
+  const Problem p = build_p2_problem(v, c, o);
+  const P2Model model;
+  const Solution ref = reference(p, model);
+  const std::vector<dp_real> x0 = p2_initial_state(o);
+  const ForwardResult fref = forward_value_based(p, model, ref, x0);
+  const std::string what = fmt::format("penalties {}/{}/{} soc {} alpha {}", o.penalties.gear_g, o.penalties.start_g,
+                                       o.penalties.reserve_g, o.soc_grid.to_string(), o.alpha_grid.to_string());
+  for (int local : local_sizes) {
+    const Solution ocl = opencl(p, model, local);
+    expect_same_bits(ref, ocl, what + fmt::format(" local {}", local));
+    const ForwardResult f = forward_value_based(p, model, ocl, x0);
+    ASSERT_EQ(f.states.size(), fref.states.size());
+    EXPECT_EQ(std::memcmp(f.states.data(), fref.states.data(), f.states.size() * sizeof(dp_real)), 0) << what;
+    EXPECT_EQ(f.controls, fref.controls) << what;
+    EXPECT_EQ(std::memcmp(&f.total_cost, &fref.total_cost, sizeof(double)), 0) << what;
+  }
+}
+
+std::vector<Penalties> four_strategies() {
+  std::vector<Penalties> out;
+  for (const Strategy& s : paper_strategies(StudyFactors{})) out.push_back(s.penalties);
+  return out;
+}
+
+TEST(OpenCl, P2CoarseGridArtemisUrbanAllStrategies) {
+  for (const Penalties& pen : four_strategies()) {
+    P2Options o;
+    o.soc_grid = {0.4, 0.002, 0.8};
+    o.alpha_grid = {0.0, 0.1, 2.0};
+    o.penalties = pen;
+    expect_p2_identical(o, {64, 0});
+  }
+}
+
+TEST(OpenCl, P2DefaultGridArtemisUrbanAllStrategies) {
+  for (const Penalties& pen : four_strategies()) {
+    P2Options o;  // the default grid
+    o.penalties = pen;
+    expect_p2_identical(o, {64});
+  }
+}
+
+TEST(OpenCl, SummariesEqualThroughTheSolvePath) {
+  const Vehicle v = default_vehicle();
+  const Cycle c = artemis_urban();
+  P2Options o;
+  o.soc_grid = {0.4, 0.002, 0.8};
+  o.alpha_grid = {0.0, 0.1, 2.0};
+  o.penalties = {0.3, 8, 1};
+  SolveSettings cpu, ocl;
+  cpu.backend.kind = "cpu";
+  ocl.backend.kind = "opencl";
+  const P2Run a = solve_p2(v, c, o, cpu, "x");
+  const P2Run b = solve_p2(v, c, o, ocl, "x");
+  EXPECT_EQ(a.summary.backend, "cpu");
+  EXPECT_EQ(b.summary.backend, "opencl");
+  EXPECT_EQ(std::memcmp(&a.summary.fuel_g, &b.summary.fuel_g, sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(&a.summary.soc_final, &b.summary.soc_final, sizeof(double)), 0);
+  EXPECT_EQ(a.summary.gear_shifts, b.summary.gear_shifts);
+  EXPECT_EQ(a.summary.engine_starts, b.summary.engine_starts);
+  EXPECT_EQ(std::memcmp(&a.summary.torque_reserve_mean, &b.summary.torque_reserve_mean, sizeof(double)), 0);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (size_t k = 0; k < a.steps.size(); ++k)
+    ASSERT_EQ(std::memcmp(&a.steps[k].soc, &b.steps[k].soc, sizeof(double)), 0) << "step " << k;
+}
+
+// ---- fallback paths, through the program as a user runs it ----
+
+struct CliRun {
+  int code;
+  std::string err;
+};
+
+CliRun hevdp_with_env(const std::string& env, const std::string& args) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hevdp_ocl_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string cycle = (dir / "short.csv").string();
+  std::ofstream(cycle) << "time_s,speed_kmh\n0,0\n1,8\n2,16\n3,24\n4,30\n5,30\n6,20\n7,10\n8,0\n";
+  const std::string err = (dir / "err.txt").string();
+  const std::string cmd = env + " " + HEVDP_BINARY + " " + args + " --cycle " + cycle + " --out " +
+                          (dir / "out").string() + " --soc-grid 0.5:0.002:0.7 --alpha-grid 0:0.25:2 > /dev/null 2> " + err;
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::filesystem::remove_all(dir);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+}
+
+TEST(OpenCl, NoPlatformFallsBackWithAutoAndFailsWithOpencl) {
+  const auto empty = std::filesystem::temp_directory_path() / ("hevdp_no_icd_" + std::to_string(getpid()));
+  std::filesystem::create_directories(empty);
+  const std::string env = "OCL_ICD_VENDORS=" + empty.string();
+  const CliRun a = hevdp_with_env(env, "solve --backend auto");
+  EXPECT_EQ(a.code, 0) << a.err;
+  EXPECT_NE(a.err.find("OpenCL is not usable"), std::string::npos) << a.err;
+  const CliRun o = hevdp_with_env(env, "solve --backend opencl");
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find("no OpenCL platform"), std::string::npos) << o.err;
+  std::filesystem::remove_all(empty);
+}
+
+TEST(OpenCl, UnknownDeviceFallsBackWithAutoAndFailsWithOpencl) {
+  const CliRun a = hevdp_with_env("", "solve --backend auto --device 99");
+  EXPECT_EQ(a.code, 0) << a.err;
+  EXPECT_NE(a.err.find("--device 99"), std::string::npos) << a.err;
+  const CliRun o = hevdp_with_env("", "solve --backend opencl --device 99");
+  EXPECT_EQ(o.code, 2) << o.err;
+}
+
+TEST(OpenCl, GridTooLargeForTheDeviceIsRefused) {
+  Problem p = integrator_problem({1, 2}, 0);
+  const IntegratorModel model;
+  OpenClDevice d = select_opencl_device(-1);
+  d.global_memory_bytes = 1024;  // pretend a tiny device
+  EXPECT_THROW(OpenClBellmanStage(p, model, d), OpenClUnavailable);
+}
+
+}  // namespace
+}  // namespace hevdp::dp
