@@ -7,17 +7,13 @@
 
 #include "model/default_vehicle.hpp"
 #include "model/p2_solve.hpp"
+#include "test_support.hpp"
 #include "model/p2_study.hpp"
 
 namespace hevdp {
 namespace {
 
-// The CPU reference; tests/opencl_test.cpp proves the OpenCL backend gives the same bits.
-SolveSettings cpu() {
-  SolveSettings s;
-  s.backend.kind = "cpu";
-  return s;
-}
+using testing::cpu_reference;
 
 Cycle artemis_mission() {
   const std::string dir = std::string(HEVDP_SHARED_DATA) + "/cycles/";
@@ -35,7 +31,7 @@ TEST(ArtemisStudy, StrategiesMeetThePaperTargets) {
   for (const Strategy& strategy : paper_strategies(StudyFactors{})) {
     P2Options o;  // the default grid
     o.penalties = strategy.penalties;
-    s.push_back(solve_p2(vehicle, mission, o, cpu(), strategy.name).summary);
+    s.push_back(solve_p2(vehicle, mission, o, cpu_reference(), strategy.name).summary);
     ASSERT_TRUE(s.back().feasible) << strategy.name;
     EXPECT_GE(s.back().soc_final, o.soc_init) << strategy.name;
   }

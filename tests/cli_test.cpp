@@ -11,14 +11,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "test_support.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Result {
-  int code;
-  std::string err;
-};
 
 class Cli : public ::testing::Test {
  protected:
@@ -31,15 +28,7 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir); }
 
-  Result hevdp(const std::string& args) {
-    const std::string err = (dir / "stderr.txt").string();
-    const std::string cmd = std::string(HEVDP_BINARY) + " " + args + " > /dev/null 2> " + err;
-    const int status = std::system(cmd.c_str());
-    std::ifstream in(err);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
-  }
+  hevdp::testing::ProgramRun hevdp(const std::string& args) { return hevdp::testing::run_hevdp("", args, dir); }
   std::string write(const std::string& name, const std::string& content) {
     const fs::path p = dir / name;
     std::ofstream(p) << content;
@@ -54,24 +43,24 @@ class Cli : public ::testing::Test {
   }
   static constexpr const char* kFast = " --soc-grid 0.5:0.002:0.7 --alpha-grid 0:0.25:2 -q ";
   nlohmann::json default_vehicle_json() {
-    const Result r = hevdp("vehicle export --out " + (dir / "veh").string());
-    EXPECT_EQ(r.code, 0) << r.err;
+    const hevdp::testing::ProgramRun r = hevdp("vehicle export --out " + (dir / "veh").string());
+    EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
     std::ifstream in(dir / "veh" / "vehicle.json");
     return nlohmann::json::parse(in);
   }
   void expect_bad(const std::string& args, const std::string& must_mention) {
     const fs::path out = dir / "out_bad";
-    const Result r = hevdp(args + " --out " + out.string());
-    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
-    EXPECT_NE(r.err.find(must_mention), std::string::npos) << "stderr: " << r.err;
+    const hevdp::testing::ProgramRun r = hevdp(args + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.stderr_text;
+    EXPECT_NE(r.stderr_text.find(must_mention), std::string::npos) << "stderr: " << r.stderr_text;
     EXPECT_FALSE(fs::exists(out / "summary.json")) << "a failed run left output behind";
   }
 };
 
 TEST_F(Cli, SolveWritesSummaryAndTrajectory) {
   const fs::path out = dir / "out";
-  const Result r = hevdp("solve --cycle " + good_cycle() + kFast + "--gear-penalty 1 --out " + out.string());
-  ASSERT_EQ(r.code, 0) << r.err;
+  const hevdp::testing::ProgramRun r = hevdp("solve --cycle " + good_cycle() + kFast + "--gear-penalty 1 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
   std::ifstream in(out / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
   for (const char* key : {"name", "penalties", "fuel_g", "fuel_l_per_100km", "distance_km", "duration_s", "soc_initial",
@@ -93,8 +82,8 @@ TEST_F(Cli, SolveWritesSummaryAndTrajectory) {
 
 TEST_F(Cli, StudyWritesFourStrategiesAndTables) {
   const fs::path out = dir / "study";
-  const Result r = hevdp("study --cycle " + good_cycle() + kFast + "--out " + out.string());
-  ASSERT_EQ(r.code, 0) << r.err;
+  const hevdp::testing::ProgramRun r = hevdp("study --cycle " + good_cycle() + kFast + "--out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
   std::ifstream in(out / "study.json");
   const nlohmann::json s = nlohmann::json::parse(in);
   ASSERT_EQ(s["strategies"].size(), 4u);
@@ -141,7 +130,7 @@ TEST_F(Cli, VehicleExportRoundTrips) {
   EXPECT_TRUE(fs::exists(dir / "veh" / "maps" / "engine_fuel_rate.csv"));
   const std::string path = write("v.json", v.dump());
   const fs::path out = dir / "again";
-  ASSERT_EQ(hevdp("vehicle export --vehicle " + path + " --out " + out.string()).code, 0);
+  ASSERT_EQ(hevdp("vehicle export --vehicle " + path + " --out " + out.string()).exit_code, 0);
   std::ifstream in(out / "vehicle.json");
   EXPECT_EQ(nlohmann::json::parse(in), v);
 }

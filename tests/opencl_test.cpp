@@ -19,6 +19,7 @@
 #include "model/p2_model.hpp"
 #include "model/p2_solve.hpp"
 #include "model/p2_study.hpp"
+#include "test_support.hpp"
 
 namespace hevdp::dp {
 namespace {
@@ -114,8 +115,8 @@ TEST(OpenCl, SummariesEqualThroughTheSolvePath) {
   o.soc_grid = {0.4, 0.002, 0.8};
   o.alpha_grid = {0.0, 0.1, 2.0};
   o.penalties = {0.3, 8, 1};
-  SolveSettings cpu, ocl;
-  cpu.backend.kind = "cpu";
+  const SolveSettings cpu = testing::cpu_reference();
+  SolveSettings ocl;
   ocl.backend.kind = "opencl";
   const P2Run a = solve_p2(v, c, o, cpu, "x");
   const P2Run b = solve_p2(v, c, o, ocl, "x");
@@ -133,46 +134,37 @@ TEST(OpenCl, SummariesEqualThroughTheSolvePath) {
 
 // ---- fallback paths, through the program as a user runs it ----
 
-struct CliRun {
-  int code;
-  std::string err;
-};
-
-CliRun hevdp_with_env(const std::string& env, const std::string& args) {
+testing::ProgramRun hevdp_with_env(const std::string& env, const std::string& args) {
   const auto dir = std::filesystem::temp_directory_path() / ("hevdp_ocl_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   const std::string cycle = (dir / "short.csv").string();
   std::ofstream(cycle) << "time_s,speed_kmh\n0,0\n1,8\n2,16\n3,24\n4,30\n5,30\n6,20\n7,10\n8,0\n";
-  const std::string err = (dir / "err.txt").string();
-  const std::string cmd = env + " " + HEVDP_BINARY + " " + args + " --cycle " + cycle + " --out " +
-                          (dir / "out").string() + " --soc-grid 0.5:0.002:0.7 --alpha-grid 0:0.25:2 > /dev/null 2> " + err;
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(err);
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const testing::ProgramRun r = testing::run_hevdp(
+      env, args + " --cycle " + cycle + " --out " + (dir / "out").string() + " --soc-grid 0.5:0.002:0.7 --alpha-grid 0:0.25:2",
+      dir);
   std::filesystem::remove_all(dir);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
+  return r;
 }
 
 TEST(OpenCl, NoPlatformFallsBackWithAutoAndFailsWithOpencl) {
   const auto empty = std::filesystem::temp_directory_path() / ("hevdp_no_icd_" + std::to_string(getpid()));
   std::filesystem::create_directories(empty);
   const std::string env = "OCL_ICD_VENDORS=" + empty.string();
-  const CliRun a = hevdp_with_env(env, "solve --backend auto");
-  EXPECT_EQ(a.code, 0) << a.err;
-  EXPECT_NE(a.err.find("OpenCL is not usable"), std::string::npos) << a.err;
-  const CliRun o = hevdp_with_env(env, "solve --backend opencl");
-  EXPECT_EQ(o.code, 2) << o.err;
-  EXPECT_NE(o.err.find("no OpenCL platform"), std::string::npos) << o.err;
+  const testing::ProgramRun a = hevdp_with_env(env, "solve --backend auto");
+  EXPECT_EQ(a.exit_code, 0) << a.stderr_text;
+  EXPECT_NE(a.stderr_text.find("OpenCL is not usable"), std::string::npos) << a.stderr_text;
+  const testing::ProgramRun o = hevdp_with_env(env, "solve --backend opencl");
+  EXPECT_EQ(o.exit_code, 2) << o.stderr_text;
+  EXPECT_NE(o.stderr_text.find("no OpenCL platform"), std::string::npos) << o.stderr_text;
   std::filesystem::remove_all(empty);
 }
 
 TEST(OpenCl, UnknownDeviceFallsBackWithAutoAndFailsWithOpencl) {
-  const CliRun a = hevdp_with_env("", "solve --backend auto --device 99");
-  EXPECT_EQ(a.code, 0) << a.err;
-  EXPECT_NE(a.err.find("--device 99"), std::string::npos) << a.err;
-  const CliRun o = hevdp_with_env("", "solve --backend opencl --device 99");
-  EXPECT_EQ(o.code, 2) << o.err;
+  const testing::ProgramRun a = hevdp_with_env("", "solve --backend auto --device 99");
+  EXPECT_EQ(a.exit_code, 0) << a.stderr_text;
+  EXPECT_NE(a.stderr_text.find("--device 99"), std::string::npos) << a.stderr_text;
+  const testing::ProgramRun o = hevdp_with_env("", "solve --backend opencl --device 99");
+  EXPECT_EQ(o.exit_code, 2) << o.stderr_text;
 }
 
 TEST(OpenCl, GridTooLargeForTheDeviceIsRefused) {

@@ -9,16 +9,12 @@
 #include "model/p2_model.hpp"
 #include "model/p2_physics.h"
 #include "model/p2_solve.hpp"
+#include "test_support.hpp"
 
 namespace hevdp {
 namespace {
 
-// The CPU reference; tests/opencl_test.cpp proves the OpenCL backend gives the same bits.
-SolveSettings cpu() {
-  SolveSettings s;
-  s.backend.kind = "cpu";
-  return s;
-}
+using testing::cpu_reference;
 
 P2Options coarse(Penalties pen = {}) {
   P2Options o;
@@ -32,7 +28,7 @@ TEST(P2Solve, TrajectoryAgreesWithThePhysicsStepByStep) {
   const Vehicle v = default_vehicle();
   const Cycle c = nedc();
   const P2Options o = coarse({0.5, 1.0, 0.3});
-  const P2Run run = solve_p2(v, c, o, cpu(), "nedc");
+  const P2Run run = solve_p2(v, c, o, cpu_reference(), "nedc");
   ASSERT_TRUE(run.summary.feasible);
   ASSERT_EQ(run.steps.size(), 1180u);
   const std::vector<dp_real> p = pack_p2_params(v, o.penalties, 1.0);
@@ -79,8 +75,8 @@ TEST(P2Solve, ForwardCostMatchesTheCostToGoOfTheInitialState) {
 TEST(P2Solve, DeterministicToTheBit) {
   const Vehicle v = default_vehicle();
   const Cycle c = nedc();
-  const P2Run a = solve_p2(v, c, coarse({1, 1, 1}), cpu(), "a");
-  const P2Run b = solve_p2(v, c, coarse({1, 1, 1}), cpu(), "b");
+  const P2Run a = solve_p2(v, c, coarse({1, 1, 1}), cpu_reference(), "a");
+  const P2Run b = solve_p2(v, c, coarse({1, 1, 1}), cpu_reference(), "b");
   ASSERT_EQ(a.steps.size(), b.steps.size());
   for (size_t k = 0; k < a.steps.size(); ++k) {
     EXPECT_EQ(std::memcmp(&a.steps[k].soc, &b.steps[k].soc, sizeof(double)), 0);
@@ -93,10 +89,10 @@ TEST(P2Solve, DeterministicToTheBit) {
 TEST(P2Solve, EachPenaltyReducesItsMetricAndCostsFuel) {
   const Vehicle v = default_vehicle();
   const Cycle c = nedc();
-  const P2Summary base = solve_p2(v, c, coarse(), cpu(), "a").summary;
-  const P2Summary gear = solve_p2(v, c, coarse({2, 0, 0}), cpu(), "b").summary;
-  const P2Summary start = solve_p2(v, c, coarse({0, 5, 0}), cpu(), "c").summary;
-  const P2Summary reserve = solve_p2(v, c, coarse({0, 0, 2}), cpu(), "d").summary;
+  const P2Summary base = solve_p2(v, c, coarse(), cpu_reference(), "a").summary;
+  const P2Summary gear = solve_p2(v, c, coarse({2, 0, 0}), cpu_reference(), "b").summary;
+  const P2Summary start = solve_p2(v, c, coarse({0, 5, 0}), cpu_reference(), "c").summary;
+  const P2Summary reserve = solve_p2(v, c, coarse({0, 0, 2}), cpu_reference(), "d").summary;
   EXPECT_LT(gear.gear_shifts_per_min, base.gear_shifts_per_min);
   EXPECT_LT(start.engine_starts_per_min, base.engine_starts_per_min);
   EXPECT_GT(reserve.torque_reserve_mean, base.torque_reserve_mean);
