@@ -9,6 +9,7 @@
 
 #include "host/dp_model.hpp"
 #include "host/dp_problem.hpp"
+#include "fallback/structure_aware_stage.hpp"
 #include "host/dp_solver.hpp"
 
 namespace hevdp::dp {
@@ -31,16 +32,16 @@ class ReferenceBellmanStage : public BellmanStage {
     }
   }
 
-  std::string backend_name() const override { return "cpu"; }
-  std::string device_name() const override { return "scalar reference"; }
+  std::string backend_name() const override { return "reference"; }
+  std::string device_name() const override { return "scalar full-grid reference"; }
 
   void run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) override {
     const dp_real* params = problem_.params.data();
     const dp_real* exo = problem_.exo_at(stage);
     const int nu = problem_.controls.n_dims();
-    const long long nc = problem_.controls.n_controls();
+    const int nc = static_cast<int>(problem_.controls.n_controls());
     constexpr int ni = Functions::kIntermediate;
-    for (long long c = 0; c < nc; ++c) Functions::prepare_control(params, exo, &controls_[c * nu], &inter_[c * ni]);
+    for (int c = 0; c < nc; ++c) Functions::prepare_control(params, exo, &controls_[c * nu], &inter_[c * ni]);
     constexpr int nsi = Functions::kStateIntermediate;
     // States are independent, so threads change nothing in the result bits.
 #pragma omp parallel for schedule(static)
@@ -48,18 +49,15 @@ class ReferenceBellmanStage : public BellmanStage {
       dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
       const dp_real* x = &states_[static_cast<std::size_t>(s) * DP_MAX_DIMS];
       const dp_real* sinter = &sinter_[static_cast<std::size_t>(s) * nsi];
-      dp_real best = INFINITY;
-      uint32_t best_c = 0;
-      for (long long c = 0; c < nc; ++c) {
-        dp_real cost = Functions::transition(params, exo, &inter_[c * ni], sinter, x, &controls_[c * nu], x_next);
-        dp_real total = dp_total_cost(cost, &grid_, cost_to_go_next, x_next);
-        if (dp_is_better(total, best)) {
-          best = total;
-          best_c = static_cast<uint32_t>(c);
-        }
+      dp_candidate best = dp_no_candidate();
+      for (int c = 0; c < nc; ++c) {
+        const dp_real cost = Functions::transition(params, exo, &inter_[c * ni], sinter, x, &controls_[c * nu], x_next);
+        const dp_real before = dp_total_cost(cost, &grid_, cost_to_go_next, x_next);
+        const dp_real total = dp_add_memory_penalty(before, Functions::memory_penalty(params, x, x_next));
+        if (dp_is_better(total, before, c, &best)) dp_take(&best, total, before, c);
       }
-      cost_to_go[s] = best;
-      policy[s] = best_c;
+      cost_to_go[s] = best.total;
+      policy[s] = static_cast<uint32_t>(best.control);
     }
   }
 
@@ -92,8 +90,14 @@ class SharedHeaderModel : public Model {
                      const dp_real* x, const dp_real* u, dp_real* x_next) const override {
     return Functions::transition(params, exo, inter, sinter, x, u, x_next);
   }
+  dp_real memory_penalty(const dp_real* params, const dp_real* x, const dp_real* x_next) const override {
+    return Functions::memory_penalty(params, x, x_next);
+  }
   std::unique_ptr<BellmanStage> make_reference_stage(const Problem& problem) const override {
     return std::make_unique<ReferenceBellmanStage<Functions>>(problem);
+  }
+  std::unique_ptr<BellmanStage> make_structure_aware_stage(const Problem& problem) const override {
+    return std::make_unique<StructureAwareBellmanStage<Functions>>(problem);
   }
 };
 

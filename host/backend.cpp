@@ -12,12 +12,16 @@ std::unique_ptr<BellmanStage> make_bellman_stage(const Problem& problem, const M
   auto say = [&](const std::string& text, bool warning = false) {
     if (notice) notice(text, warning);
   };
-  if (choice.kind == "cpu" || choice.kind == "reference") {
-    say("backend: cpu (scalar reference)");
+  if (choice.kind == "reference") {
+    say("backend: reference (scalar, full state x control grid)");
     return model.make_reference_stage(problem);
   }
+  if (choice.kind == "cpu") {
+    say("backend: cpu (structure-aware, all cores)");
+    return model.make_structure_aware_stage(problem);
+  }
   if (choice.kind != "auto" && choice.kind != "opencl")
-    throw InputError(fmt::format("--backend {}: expected auto, opencl or cpu", choice.kind));
+    throw InputError(fmt::format("--backend {}: expected auto, opencl, cpu or reference", choice.kind));
   try {
     const OpenClDevice device = select_opencl_device(choice.device);
     auto stage = std::make_unique<OpenClBellmanStage>(problem, model, device, choice.opencl);
@@ -25,8 +29,8 @@ std::unique_ptr<BellmanStage> make_bellman_stage(const Problem& problem, const M
     return stage;
   } catch (const OpenClUnavailable& e) {
     if (choice.kind == "opencl") throw InputError(fmt::format("--backend opencl: {}", e.what()));
-    say(fmt::format("backend: cpu (scalar reference); OpenCL is not usable: {}", e.what()), true);
-    return model.make_reference_stage(problem);
+    say(fmt::format("backend: cpu (structure-aware); OpenCL is not usable: {}", e.what()), true);
+    return model.make_structure_aware_stage(problem);
   }
 }
 

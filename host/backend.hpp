@@ -1,5 +1,6 @@
 // Which backend runs the Bellman stage: `auto` (an OpenCL device with fp64 if
-// one is usable, else the CPU reference), `opencl`, or `cpu`.
+// one is usable, else the CPU), `opencl`, `cpu` (structure-aware, all cores)
+// or `reference` (the scalar full-grid definition). All give the same bits.
 #pragma once
 
 #include <functional>
@@ -13,7 +14,7 @@
 namespace hevdp::dp {
 
 struct BackendChoice {
-  std::string kind = "auto";  // auto | opencl | cpu
+  std::string kind = "auto";  // auto | opencl | cpu | reference
   int device = -1;            // OpenCL device number; -1: the first with fp64, GPUs first
   OpenClOptions opencl;
 };

@@ -36,13 +36,13 @@ UniformRange parse_range(const std::string& text, const std::string& what) {
 void StateGrid::add_continuous(const std::string& name, const UniformRange& range) {
   if (range.count() < 2) throw InputError(fmt::format("state '{}': a continuous grid needs at least 2 points", name));
   if (dims_.size() >= DP_MAX_DIMS) throw InputError(fmt::format("at most {} state dimensions", DP_MAX_DIMS));
-  dims_.push_back({name, DP_CONTINUOUS, range.count(), range.lo, range.step});
+  dims_.push_back({name, DP_CONTINUOUS, range.count(), range.lo, range.step, false});
 }
 
-void StateGrid::add_discrete(const std::string& name, int size) {
+void StateGrid::add_discrete(const std::string& name, int size, bool memory) {
   if (size < 1) throw InputError(fmt::format("state '{}': a discrete dimension needs at least 1 value", name));
   if (dims_.size() >= DP_MAX_DIMS) throw InputError(fmt::format("at most {} state dimensions", DP_MAX_DIMS));
-  dims_.push_back({name, DP_DISCRETE, size, 0, 0});
+  dims_.push_back({name, DP_DISCRETE, size, 0, 0, memory});
 }
 
 long long StateGrid::n_states() const {

@@ -26,12 +26,15 @@ struct StateDim {
   int size = 0;
   double lo = 0;    // continuous only
   double step = 0;  // continuous only
+  // Discrete only: a memory dimension remembers the last control and enters
+  // the stage cost only through the model's memory penalty (dp_common.h).
+  bool memory = false;
 };
 
 class StateGrid {
  public:
   void add_continuous(const std::string& name, const UniformRange& range);
-  void add_discrete(const std::string& name, int size);
+  void add_discrete(const std::string& name, int size, bool memory = false);
 
   const std::vector<StateDim>& dims() const { return dims_; }
   int n_dims() const { return static_cast<int>(dims_.size()); }

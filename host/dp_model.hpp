@@ -23,19 +23,24 @@ class Model {
   virtual int n_state_intermediate() const = 0;
   // Per state: what depends on the state alone.
   virtual void prepare_state(const dp_real* params, const dp_real* x, dp_real* sinter) const = 0;
-  // Per (stage, state, control): the stage cost (INFINITY if infeasible) and next state.
+  // Per (stage, state, control): the stage cost without the memory penalty
+  // (INFINITY if infeasible) and the next state.
   virtual dp_real transition(const dp_real* params, const dp_real* exo, const dp_real* inter, const dp_real* sinter,
                              const dp_real* x, const dp_real* u, dp_real* x_next) const = 0;
+  // The stage cost's part that depends on the memory dimensions (dp_common.h).
+  virtual dp_real memory_penalty(const dp_real* params, const dp_real* x, const dp_real* x_next) const = 0;
   // The model's shared header, embedded in the binary, and the prefix of its
   // function names (<prefix>_prepare_control ...), for the OpenCL build.
   virtual std::string kernel_source() const = 0;
   // The scalar reference Bellman stage for this model (fallback/).
   virtual std::unique_ptr<BellmanStage> make_reference_stage(const Problem& problem) const = 0;
+  // The CPU stage that evaluates each pair once per non-memory state (fallback/).
+  virtual std::unique_ptr<BellmanStage> make_structure_aware_stage(const Problem& problem) const = 0;
 };
 
 // Adapts a struct of static functions that forward to the shared header.
 // Functions must provide: kName (the function prefix), kIntermediate,
-// kStateIntermediate, prepare_control, prepare_state, transition and
+// kStateIntermediate, prepare_control, prepare_state, transition, memory_penalty and
 // kernel_source() (the embedded header text).
 template <class Functions>
 class SharedHeaderModel;

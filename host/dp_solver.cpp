@@ -100,7 +100,9 @@ ForwardResult simulate(const Problem& problem, const Model& model, const std::ve
     const dp_real* x = r.state_at(k);
     model.prepare_state(problem.params.data(), x, sinter.data());
     long long c = choose(k, x, sinter.data(), u.data(), inter.data());
-    dp_real cost = model.transition(problem.params.data(), exo, &inter[c * ni], sinter.data(), x, &u[c * nu], x_next.data());
+    const dp_real partial =
+        model.transition(problem.params.data(), exo, &inter[c * ni], sinter.data(), x, &u[c * nu], x_next.data());
+    const dp_real cost = dp_add_memory_penalty(partial, model.memory_penalty(problem.params.data(), x, x_next.data()));
     if (!(cost < INFINITY) && r.feasible) {
       r.feasible = false;
       r.first_infeasible_stage = k;
@@ -122,23 +124,20 @@ ForwardResult forward_value_based(const Problem& problem, const Model& model, co
                                   const std::vector<dp_real>& x0) {
   const dp_state_grid grid = problem.states.to_shared();
   const int nu = problem.controls.n_dims();
-  const long long nc = problem.controls.n_controls();
+  const int nc = static_cast<int>(problem.controls.n_controls());
   const int ni = model.n_intermediate();
   std::vector<dp_real> x_next(problem.states.n_dims());
   return simulate(problem, model, x0, [&](int k, const dp_real* x, const dp_real* sinter, const dp_real* u,
                                           const dp_real* inter) {
-    long long best_c = 0;
-    dp_real best = INFINITY;
-    for (long long c = 0; c < nc; ++c) {
-      dp_real cost =
+    dp_candidate best = dp_no_candidate();
+    for (int c = 0; c < nc; ++c) {
+      const dp_real cost =
           model.transition(problem.params.data(), problem.exo_at(k), inter + c * ni, sinter, x, u + c * nu, x_next.data());
-      dp_real total = dp_total_cost(cost, &grid, solution.cost_to_go_at(k + 1), x_next.data());
-      if (dp_is_better(total, best)) {
-        best = total;
-        best_c = c;
-      }
+      const dp_real before = dp_total_cost(cost, &grid, solution.cost_to_go_at(k + 1), x_next.data());
+      const dp_real total = dp_add_memory_penalty(before, model.memory_penalty(problem.params.data(), x, x_next.data()));
+      if (dp_is_better(total, before, c, &best)) dp_take(&best, total, before, c);
     }
-    return best_c;
+    return static_cast<long long>(best.control);
   });
 }
 

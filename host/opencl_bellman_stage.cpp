@@ -17,6 +17,7 @@ std::string program_source(const Model& model) {
       "#define DP_MODEL_PREPARE_CONTROL {0}_prepare_control\n"
       "#define DP_MODEL_PREPARE_STATE {0}_prepare_state\n"
       "#define DP_MODEL_TRANSITION {0}_transition\n"
+      "#define DP_MODEL_MEMORY_PENALTY {0}_memory_penalty\n"
       "#define DP_MODEL_N_INTERMEDIATE {1}\n"
       "#define DP_MODEL_N_STATE_INTERMEDIATE {2}\n"
       "{3}\n{4}\n{5}\n",

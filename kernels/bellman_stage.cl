@@ -3,6 +3,7 @@
  * builds one program from dp_common.h, the model's shared header and this
  * file, and names the model's functions with
  *   DP_MODEL_PREPARE_CONTROL, DP_MODEL_PREPARE_STATE, DP_MODEL_TRANSITION,
+ *   DP_MODEL_MEMORY_PENALTY,
  *   DP_MODEL_N_INTERMEDIATE, DP_MODEL_N_STATE_INTERMEDIATE.
  * Each kernel does, per work item, exactly what the scalar reference
  * (fallback/bellman_stage.hpp) does per loop iteration, in the same order.
@@ -40,8 +41,8 @@ __kernel void dp_prepare_states(__global const dp_real* params, __global const d
   for (int i = 0; i < DP_MODEL_N_STATE_INTERMEDIATE; ++i) sinter[s * DP_MODEL_N_STATE_INTERMEDIATE + i] = out[i];
 }
 
-/* One work item per state: min and argmin over all controls, in increasing
- * flat control order so that ties keep the lowest index. */
+/* One work item per state: min and argmin over all controls in the order of
+ * dp_is_better. */
 __kernel void dp_bellman_stage(__global const dp_real* params, __global const dp_state_grid* grid_in,
                                __global const dp_real* exo, int n_exo, int stage,
                                __global const dp_real* controls, int n_u, int n_controls,
@@ -59,20 +60,17 @@ __kernel void dp_bellman_stage(__global const dp_real* params, __global const dp
   for (int i = 0; i < DP_MODEL_N_STATE_INTERMEDIATE; ++i) si[i] = sinter[s * DP_MODEL_N_STATE_INTERMEDIATE + i];
   __global const dp_real* cost_to_go_next = cost_to_go_ring + next_offset;
   dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
-  dp_real best = INFINITY;
-  uint best_c = 0;
+  dp_candidate best = dp_no_candidate();
   for (int c = 0; c < n_controls; ++c) {
     dp_real u[DP_MAX_CONTROL_DIMS];
     for (int j = 0; j < n_u; ++j) u[j] = controls[c * n_u + j];
     dp_real in[DP_MAX_INTERMEDIATE];
     for (int i = 0; i < DP_MODEL_N_INTERMEDIATE; ++i) in[i] = inter[c * DP_MODEL_N_INTERMEDIATE + i];
     dp_real cost = DP_MODEL_TRANSITION(params, e, in, si, x, u, x_next);
-    dp_real total = dp_total_cost(cost, &g, cost_to_go_next, x_next);
-    if (dp_is_better(total, best)) {
-      best = total;
-      best_c = (uint)c;
-    }
+    dp_real before = dp_total_cost(cost, &g, cost_to_go_next, x_next);
+    dp_real total = dp_add_memory_penalty(before, DP_MODEL_MEMORY_PENALTY(params, x, x_next));
+    if (dp_is_better(total, before, c, &best)) dp_take(&best, total, before, c);
   }
-  cost_to_go_ring[out_offset + s] = best;
-  policy_ring[policy_offset + s] = best_c;
+  cost_to_go_ring[out_offset + s] = best.total;
+  policy_ring[policy_offset + s] = (uint)best.control;
 }

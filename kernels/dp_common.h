@@ -7,7 +7,7 @@
  * the two sides rests on this file being the one definition of how a
  * cost-to-go is interpolated and how an argmin breaks ties.
  *
- * A model plugs in by providing, in its own shared header, two functions
+ * A model plugs in by providing, in its own shared header, four functions
  * with these shapes (see model/p2_physics.h):
  *   void    <model>_prepare_control(params, exo, u, inter)
  *             per (stage, control): the part of the stage that does not
@@ -16,8 +16,21 @@
  *             per state: what depends on the state only (e.g. table
  *             lookups), shared by all controls and stages.
  *   dp_real <model>_transition(params, exo, inter, sinter, x, u, x_next)
- *             per (stage, state, control): stage cost, or INFINITY when the
- *             pair is infeasible; fills the next state x_next.
+ *             per (stage, state, control): the stage cost without the memory
+ *             penalty, or INFINITY when the pair is infeasible; fills x_next.
+ *             It must not read the memory dimensions of x.
+ *   dp_real <model>_memory_penalty(params, x, x_next)
+ *             the part of the stage cost that depends on the memory
+ *             dimensions: discrete state dimensions that remember the last
+ *             control (p2: previous gear, previous engine state). It reads
+ *             only the memory dimensions of x and x_next.
+ *
+ * The total of a pair is ((stage cost + cost-to-go at x_next) + memory
+ * penalty). Candidates are ordered by total, then by the part before the
+ * memory penalty, then by flat control index. This order lets a
+ * structure-aware stage evaluate each pair once per non-memory state, keep
+ * the best per next memory value, and add the penalties per state, with the
+ * same bits as the full grid.
  */
 #ifndef HEVDP_DP_COMMON_H
 #define HEVDP_DP_COMMON_H
@@ -142,8 +155,39 @@ DP_INLINE dp_real dp_total_cost(dp_real stage_cost, const dp_state_grid* g,
   return stage_cost + dp_interpolate(g, cost_to_go_next, x_next);
 }
 
-/* Argmin step: strict comparison, so ties keep the lowest flat control index
- * when controls are visited in increasing order. NaN never wins. */
-DP_INLINE int dp_is_better(dp_real candidate, dp_real best) { return candidate < best; }
+/* Total of a pair from the part before the memory penalty. */
+DP_INLINE dp_real dp_add_memory_penalty(dp_real before_memory, dp_real memory_penalty) {
+  if (!(before_memory < INFINITY)) return INFINITY;
+  return before_memory + memory_penalty;
+}
+
+/* The argmin's order (see the top of this file). Infinite or NaN totals never
+ * win; the initial best is {INFINITY, INFINITY, 0}. */
+typedef struct {
+  dp_real total;
+  dp_real before_memory;
+  int control;
+} dp_candidate;
+
+DP_INLINE dp_candidate dp_no_candidate(void) {
+  dp_candidate c;
+  c.total = INFINITY;
+  c.before_memory = INFINITY;
+  c.control = 0;
+  return c;
+}
+
+DP_INLINE int dp_is_better(dp_real total, dp_real before_memory, int control, const dp_candidate* best) {
+  if (!(total < INFINITY)) return 0;
+  if (total != best->total) return total < best->total;
+  if (before_memory != best->before_memory) return before_memory < best->before_memory;
+  return control < best->control;
+}
+
+DP_INLINE void dp_take(dp_candidate* best, dp_real total, dp_real before_memory, int control) {
+  best->total = total;
+  best->before_memory = before_memory;
+  best->control = control;
+}
 
 #endif

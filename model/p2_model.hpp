@@ -22,6 +22,9 @@ struct P2Functions {
                             const dp_real* x, const dp_real* u, dp_real* x_next) {
     return p2_transition(p, exo, inter, sinter, x, u, x_next);
   }
+  static dp_real memory_penalty(const dp_real* p, const dp_real* x, const dp_real* x_next) {
+    return p2_memory_penalty(p, x, x_next);
+  }
 };
 
 using P2Model = dp::SharedHeaderModel<P2Functions>;

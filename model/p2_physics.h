@@ -309,7 +309,10 @@ DP_INLINE void p2_prepare_control(DP_GLOBAL const dp_real* p, const dp_real* exo
   inter[P2_INTER_RESERVE_RATIO] = op.reserve_ratio;
 }
 
-/* Running cost L = fuel + L_gear + L_start + L_reserve, summed in that order. */
+/* Running cost L = fuel + L_gear + L_start + L_reserve. The transition
+ * returns fuel + L_reserve; the memory penalty L_gear + L_start, which
+ * depends on the previous gear and engine state, is added after the
+ * cost-to-go (kernels/dp_common.h). */
 DP_INLINE dp_real p2_transition(DP_GLOBAL const dp_real* p, const dp_real* exo, const dp_real* inter,
                                 const dp_real* sinter, const dp_real* x, const dp_real* u, dp_real* x_next) {
   (void)exo; /* the stage's exogenous part was consumed by p2_prepare_control */
@@ -317,16 +320,15 @@ DP_INLINE dp_real p2_transition(DP_GLOBAL const dp_real* p, const dp_real* exo, 
   if (!(fuel_g < INFINITY)) return INFINITY;
   dp_real current_A;
   if (p2_battery_current(p, sinter, inter[P2_INTER_BATTERY_POWER_W], &current_A) != 0) return INFINITY;
-  int gear = (int)u[P2_U_GEAR];
-  int engine_on = (int)inter[P2_INTER_ENGINE_ON];
   x_next[P2_X_SOC] = p2_next_soc(p, x[P2_X_SOC], current_A);
-  x_next[P2_X_PREV_GEAR] = (dp_real)gear;
-  x_next[P2_X_PREV_ENGINE_ON] = (dp_real)engine_on;
-  dp_real cost = fuel_g;
-  cost = cost + p2_gear_shift_penalty(p, gear, (int)x[P2_X_PREV_GEAR]);
-  cost = cost + p2_engine_start_penalty(p, engine_on, (int)x[P2_X_PREV_ENGINE_ON]);
-  cost = cost + p2_torque_reserve_penalty(p, inter[P2_INTER_RESERVE_RATIO]);
-  return cost;
+  x_next[P2_X_PREV_GEAR] = u[P2_U_GEAR];
+  x_next[P2_X_PREV_ENGINE_ON] = inter[P2_INTER_ENGINE_ON];
+  return fuel_g + p2_torque_reserve_penalty(p, inter[P2_INTER_RESERVE_RATIO]);
+}
+
+DP_INLINE dp_real p2_memory_penalty(DP_GLOBAL const dp_real* p, const dp_real* x, const dp_real* x_next) {
+  return p2_gear_shift_penalty(p, (int)x_next[P2_X_PREV_GEAR], (int)x[P2_X_PREV_GEAR]) +
+         p2_engine_start_penalty(p, (int)x_next[P2_X_PREV_ENGINE_ON], (int)x[P2_X_PREV_ENGINE_ON]);
 }
 
 #endif

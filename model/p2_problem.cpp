@@ -42,8 +42,8 @@ dp::Problem build_p2_problem(const Vehicle& vehicle, const Cycle& cycle, const P
   check_options(vehicle, o);
   dp::Problem p;
   p.states.add_continuous("soc", o.soc_grid);
-  p.states.add_discrete("previous_gear", vehicle.n_gears());
-  p.states.add_discrete("previous_engine_on", 2);
+  p.states.add_discrete("previous_gear", vehicle.n_gears(), /*memory=*/true);
+  p.states.add_discrete("previous_engine_on", 2, /*memory=*/true);
   p.controls.add("alpha", o.alpha_grid.values());
   std::vector<double> gears(vehicle.n_gears());
   for (int g = 0; g < vehicle.n_gears(); ++g) gears[g] = g;

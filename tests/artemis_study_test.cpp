@@ -13,7 +13,7 @@
 namespace hevdp {
 namespace {
 
-using testing::cpu_reference;
+using testing::cpu_backend;
 
 Cycle artemis_mission() {
   const std::string dir = std::string(HEVDP_SHARED_DATA) + "/cycles/";
@@ -31,7 +31,7 @@ TEST(ArtemisStudy, StrategiesMeetThePaperTargets) {
   for (const Strategy& strategy : paper_strategies(StudyFactors{})) {
     P2Options o;  // the default grid
     o.penalties = strategy.penalties;
-    s.push_back(solve_p2(vehicle, mission, o, cpu_reference(), strategy.name).summary);
+    s.push_back(solve_p2(vehicle, mission, o, cpu_backend(), strategy.name).summary);
     ASSERT_TRUE(s.back().feasible) << strategy.name;
     EXPECT_GE(s.back().soc_final, o.soc_init) << strategy.name;
   }

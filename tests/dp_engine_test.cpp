@@ -29,7 +29,8 @@ double brute_force(const Problem& p, double x0, double moving0) {
       dp_real inter, sinter, xs[2] = {x, m}, xn[2];
       model.prepare_control(p.params.data(), p.exo_at(k), &u[c], &inter);
       model.prepare_state(p.params.data(), xs, &sinter);
-      const dp_real cost = model.transition(p.params.data(), p.exo_at(k), &inter, &sinter, xs, &u[c], xn);
+      const dp_real cost = model.transition(p.params.data(), p.exo_at(k), &inter, &sinter, xs, &u[c], xn) +
+                           model.memory_penalty(p.params.data(), xs, xn);
       go(k + 1, xn[0], xn[1], acc + cost);
     }
   };

@@ -7,6 +7,7 @@
  *   exo    e0: disturbance added to the position
  *   x0' = x0 + u0 + e0,  x1' = (u0 != 0)
  *   L   = q x0^2 + r u0^2 + (u0 != 0 and x1 == 0 ? s : 0)
+ * x1 is a memory dimension: the switch-on charge is the memory penalty.
  * params: [q, r, s]. With integer grids every transition lands on a node.
  */
 #ifndef HEVDP_TEST_INTEGRATOR_MODEL_H
@@ -32,12 +33,14 @@ DP_INLINE void integrator_prepare_state(DP_GLOBAL const dp_real* p, const dp_rea
 DP_INLINE dp_real integrator_transition(DP_GLOBAL const dp_real* p, const dp_real* exo, const dp_real* inter,
                                         const dp_real* sinter, const dp_real* x, const dp_real* u,
                                         dp_real* x_next) {
-  int moving = u[0] != (dp_real)0;
+  (void)p;
   x_next[0] = x[0] + u[0] + exo[0];
-  x_next[1] = (dp_real)moving;
-  dp_real cost = sinter[0] + inter[0];
-  if (moving && x[1] == (dp_real)0) cost = cost + p[2];
-  return cost;
+  x_next[1] = (dp_real)(u[0] != (dp_real)0);
+  return sinter[0] + inter[0];
+}
+
+DP_INLINE dp_real integrator_memory_penalty(DP_GLOBAL const dp_real* p, const dp_real* x, const dp_real* x_next) {
+  return (x_next[1] != (dp_real)0 && x[1] == (dp_real)0) ? p[2] : (dp_real)0;
 }
 
 #endif

@@ -24,6 +24,9 @@ struct IntegratorFunctions {
                             const dp_real* u, dp_real* xn) {
     return integrator_transition(p, e, i, s, x, u, xn);
   }
+  static dp_real memory_penalty(const dp_real* p, const dp_real* x, const dp_real* xn) {
+    return integrator_memory_penalty(p, x, xn);
+  }
 };
 using IntegratorModel = SharedHeaderModel<IntegratorFunctions>;
 
@@ -31,7 +34,7 @@ using IntegratorModel = SharedHeaderModel<IntegratorFunctions>;
 inline Problem integrator_problem(std::vector<dp_real> disturbance, double switch_cost) {
   Problem p;
   p.states.add_continuous("position", {-4.0, 1.0, 4.0});
-  p.states.add_discrete("moving", 2);
+  p.states.add_discrete("moving", 2, /*memory=*/true);
   p.controls.add("step", {-2, -1, 0, 1, 2});
   p.n_stages = static_cast<int>(disturbance.size());
   p.n_exo = 1;

@@ -115,7 +115,7 @@ TEST(OpenCl, SummariesEqualThroughTheSolvePath) {
   o.soc_grid = {0.4, 0.002, 0.8};
   o.alpha_grid = {0.0, 0.1, 2.0};
   o.penalties = {0.3, 8, 1};
-  const SolveSettings cpu = testing::cpu_reference();
+  const SolveSettings cpu = testing::cpu_backend();
   SolveSettings ocl;
   ocl.backend.kind = "opencl";
   const P2Run a = solve_p2(v, c, o, cpu, "x");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "hand_vehicle.hpp"
 #include "model/p2_params.hpp"
@@ -120,7 +121,7 @@ TEST_F(P2Physics, ModesFollowAlpha) {
   EXPECT_LT(at(10, 10.5, 1.5, 1).em_torque_Nm, 0.0);
 }
 
-TEST_F(P2Physics, RunningCostSumsPenaltiesInOrder) {
+TEST_F(P2Physics, RunningCostSplitsIntoTransitionAndMemoryPenalty) {
   Penalties pen{3.0, 5.0, 7.0};
   std::vector<dp_real> q = pack_p2_params(vehicle, pen, 1.0);
   const dp_real exo[2] = {11.0, 2.0};
@@ -134,12 +135,16 @@ TEST_F(P2Physics, RunningCostSumsPenaltiesInOrder) {
   const dp_real cost = p2_transition(q.data(), exo, inter, sinter, x, u, x_next);
   p2_operating_point op;
   p2_operating_point_at(q.data(), 11.0, 2.0, 0.5, 0, &op);
-  EXPECT_EQ(cost, op.fuel_rate_g_s * 1.0 + 3.0 + 5.0 + 7.0 * op.reserve_ratio);
+  EXPECT_EQ(cost, op.fuel_rate_g_s * 1.0 + 7.0 * op.reserve_ratio);
   EXPECT_EQ(x_next[P2_X_PREV_GEAR], 0.0);
   EXPECT_EQ(x_next[P2_X_PREV_ENGINE_ON], 1.0);
+  EXPECT_EQ(p2_memory_penalty(q.data(), x, x_next), 3.0 + 5.0);
   const dp_real x_same[3] = {0.6, 0.0, 1.0};  // no shift, engine already on
-  EXPECT_EQ(p2_transition(q.data(), exo, inter, sinter, x_same, u, x_next),
-            op.fuel_rate_g_s * 1.0 + 0.0 + 0.0 + 7.0 * op.reserve_ratio);
+  EXPECT_EQ(p2_memory_penalty(q.data(), x_same, x_next), 0.0);
+  // The transition does not read the memory dimensions.
+  dp_real x_next_same[3];
+  EXPECT_EQ(p2_transition(q.data(), exo, inter, sinter, x_same, u, x_next_same), cost);
+  EXPECT_EQ(std::memcmp(x_next, x_next_same, sizeof(x_next)), 0);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@
 namespace hevdp {
 namespace {
 
-using testing::cpu_reference;
+using testing::cpu_backend;
 
 P2Options coarse(Penalties pen = {}) {
   P2Options o;
@@ -28,15 +28,15 @@ TEST(P2Solve, TrajectoryAgreesWithThePhysicsStepByStep) {
   const Vehicle v = default_vehicle();
   const Cycle c = nedc();
   const P2Options o = coarse({0.5, 1.0, 0.3});
-  const P2Run run = solve_p2(v, c, o, cpu_reference(), "nedc");
+  const P2Run run = solve_p2(v, c, o, cpu_backend(), "nedc");
   ASSERT_TRUE(run.summary.feasible);
   ASSERT_EQ(run.steps.size(), 1180u);
   const std::vector<dp_real> p = pack_p2_params(v, o.penalties, 1.0);
   double fuel = 0, cost = 0;
   for (size_t k = 0; k < run.steps.size(); ++k) {
     const P2Step& s = run.steps[k];
-    // The DP's stage cost is the fuel plus the three penalties, summed in that order.
-    EXPECT_EQ(s.stage_cost_g, s.fuel_rate_g_s * 1.0 + s.gear_penalty_g + s.start_penalty_g + s.reserve_penalty_g)
+    // The DP's stage cost is fuel + L_reserve, then the memory penalty L_gear + L_start.
+    EXPECT_EQ(s.stage_cost_g, (s.fuel_rate_g_s * 1.0 + s.reserve_penalty_g) + (s.gear_penalty_g + s.start_penalty_g))
         << "step " << k;
     // The next soc follows from this step's battery current.
     const double soc_next = k + 1 < run.steps.size() ? run.steps[k + 1].soc : run.summary.soc_final;
@@ -75,8 +75,8 @@ TEST(P2Solve, ForwardCostMatchesTheCostToGoOfTheInitialState) {
 TEST(P2Solve, DeterministicToTheBit) {
   const Vehicle v = default_vehicle();
   const Cycle c = nedc();
-  const P2Run a = solve_p2(v, c, coarse({1, 1, 1}), cpu_reference(), "a");
-  const P2Run b = solve_p2(v, c, coarse({1, 1, 1}), cpu_reference(), "b");
+  const P2Run a = solve_p2(v, c, coarse({1, 1, 1}), cpu_backend(), "a");
+  const P2Run b = solve_p2(v, c, coarse({1, 1, 1}), cpu_backend(), "b");
   ASSERT_EQ(a.steps.size(), b.steps.size());
   for (size_t k = 0; k < a.steps.size(); ++k) {
     EXPECT_EQ(std::memcmp(&a.steps[k].soc, &b.steps[k].soc, sizeof(double)), 0);
@@ -89,10 +89,10 @@ TEST(P2Solve, DeterministicToTheBit) {
 TEST(P2Solve, EachPenaltyReducesItsMetricAndCostsFuel) {
   const Vehicle v = default_vehicle();
   const Cycle c = nedc();
-  const P2Summary base = solve_p2(v, c, coarse(), cpu_reference(), "a").summary;
-  const P2Summary gear = solve_p2(v, c, coarse({2, 0, 0}), cpu_reference(), "b").summary;
-  const P2Summary start = solve_p2(v, c, coarse({0, 5, 0}), cpu_reference(), "c").summary;
-  const P2Summary reserve = solve_p2(v, c, coarse({0, 0, 2}), cpu_reference(), "d").summary;
+  const P2Summary base = solve_p2(v, c, coarse(), cpu_backend(), "a").summary;
+  const P2Summary gear = solve_p2(v, c, coarse({2, 0, 0}), cpu_backend(), "b").summary;
+  const P2Summary start = solve_p2(v, c, coarse({0, 5, 0}), cpu_backend(), "c").summary;
+  const P2Summary reserve = solve_p2(v, c, coarse({0, 0, 2}), cpu_backend(), "d").summary;
   EXPECT_LT(gear.gear_shifts_per_min, base.gear_shifts_per_min);
   EXPECT_LT(start.engine_starts_per_min, base.engine_starts_per_min);
   EXPECT_GT(reserve.torque_reserve_mean, base.torque_reserve_mean);

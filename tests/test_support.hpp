@@ -14,8 +14,9 @@
 
 namespace hevdp::testing {
 
-// The CPU reference; tests/opencl_test.cpp proves the OpenCL backend gives the same bits.
-inline SolveSettings cpu_reference() {
+// The structure-aware CPU backend; structure_aware_test.cpp and opencl_test.cpp
+// prove that every backend gives the scalar reference's bits.
+inline SolveSettings cpu_backend() {
   SolveSettings s;
   s.backend.kind = "cpu";
   return s;

@@ -1,0 +1,61 @@
+// The structure-aware CPU stage against the scalar full-grid reference:
+// cost-to-go of every stage and the whole policy, byte for byte, on the tiny
+// model and on the p2 problem (coarse and default grids, all four strategies).
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "integrator_problem.hpp"
+#include "model/default_vehicle.hpp"
+#include "model/p2_model.hpp"
+#include "model/p2_problem.hpp"
+#include "model/p2_study.hpp"
+
+namespace hevdp::dp {
+namespace {
+
+void expect_identical(const Problem& p, const Model& model, const std::string& what) {
+  auto reference = model.make_reference_stage(p);
+  auto structured = model.make_structure_aware_stage(p);
+  const Solution a = solve_backward(p, model, *reference, std::size_t(1) << 34);
+  const Solution b = solve_backward(p, model, *structured, std::size_t(1) << 34);
+  for (int k = 0; k <= a.n_stages; ++k)
+    ASSERT_EQ(std::memcmp(a.cost_to_go_at(k), b.cost_to_go_at(k), a.n_states * sizeof(dp_real)), 0)
+        << what << ": cost-to-go differs at stage " << k;
+  ASSERT_EQ(a.policy.bytes(), b.policy.bytes()) << what << ": policy differs";
+}
+
+TEST(StructureAware, TinyModelIdenticalToTheFullGrid) {
+  const IntegratorModel model;
+  for (double switch_cost : {0.0, 0.7, 3.0})
+    expect_identical(integrator_problem({1, -2, 0, 2, 1, -1, 1, 1, -2, 0, 1}, switch_cost), model, "integrator");
+}
+
+void expect_p2_identical(const dp::UniformRange& soc, const dp::UniformRange& alpha) {
+  const Cycle urban = load_cycle_csv(std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv");
+  const Vehicle v = default_vehicle();
+  const P2Model model;
+  for (const Strategy& s : paper_strategies(StudyFactors{})) {
+    P2Options o;
+    o.soc_grid = soc;
+    o.alpha_grid = alpha;
+    o.penalties = s.penalties;
+    expect_identical(build_p2_problem(v, urban, o), model, s.name + " " + soc.to_string());
+  }
+}
+
+TEST(StructureAware, P2CoarseGridIdenticalToTheFullGrid) { expect_p2_identical({0.4, 0.002, 0.8}, {0.0, 0.1, 2.0}); }
+
+TEST(StructureAware, P2DefaultGridIdenticalToTheFullGrid) { expect_p2_identical({0.4, 0.001, 0.8}, {0.0, 0.05, 2.0}); }
+
+TEST(StructureAware, TiesAcrossGroupsKeepTheLowestControlIndex) {
+  // Zero costs: every feasible control ties on total and on the part before
+  // the memory penalty, so both stages must pick the lowest flat index.
+  Problem p = integrator_problem({0, 0, 0}, 0.0);
+  p.params = {0.0, 0.0, 0.0};
+  const IntegratorModel model;
+  expect_identical(p, model, "all ties");
+}
+
+}  // namespace
+}  // namespace hevdp::dp
