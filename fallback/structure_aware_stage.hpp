@@ -8,6 +8,7 @@
 
 #include <vector>
 
+#include "host/dp_memory_layout.hpp"
 #include "host/dp_problem.hpp"
 #include "host/dp_solver.hpp"
 
@@ -20,36 +21,14 @@ class StructureAwareBellmanStage : public BellmanStage {
       : problem_(problem),
         grid_(problem.states.to_shared()),
         controls_(problem.controls.flat_values()),
-        inter_(static_cast<std::size_t>(problem.controls.n_controls()) * Functions::kIntermediate) {
-    const auto& dims = problem.states.dims();
-    int group_stride = 1;
-    for (int d = grid_.n_dims - 1; d >= 0; --d)
-      if (dims[d].memory) {
-        memory_dims_.insert(memory_dims_.begin(), d);
-        group_strides_.insert(group_strides_.begin(), group_stride);
-        group_stride *= dims[d].size;
-      }
-    n_groups_ = group_stride;
-    // Offsets of every memory combination from its base state, group order.
-    for (int m = 0; m < n_groups_; ++m) {
-      int offset = 0;
-      for (size_t j = 0; j < memory_dims_.size(); ++j)
-        offset += (m / group_strides_[j]) % dims[memory_dims_[j]].size * grid_.stride[memory_dims_[j]];
-      memory_offsets_.push_back(offset);
-    }
-    // Base states: memory dimensions at index 0. The transition and the state
-    // intermediates do not read memory dimensions, so one base stands for all.
-    for (int s = 0; s < grid_.n_states; ++s) {
-      bool base = true;
-      for (int d : memory_dims_) base = base && dp_state_index(&grid_, s, d) == 0;
-      if (!base) continue;
-      base_states_.push_back(s);
-      for (int d = 0; d < DP_MAX_DIMS; ++d)
-        base_values_.push_back(d < grid_.n_dims ? dp_state_value(&grid_, d, dp_state_index(&grid_, s, d)) : 0);
-      sinter_.resize(sinter_.size() + Functions::kStateIntermediate);
-      Functions::prepare_state(problem.params.data(), &base_values_[base_values_.size() - DP_MAX_DIMS],
-                               &sinter_[sinter_.size() - Functions::kStateIntermediate]);
-    }
+        inter_(static_cast<std::size_t>(problem.controls.n_controls()) * Functions::kIntermediate),
+        layout_(problem.states),
+        sinter_(layout_.base_states.size() * Functions::kStateIntermediate) {
+    // The transition and the state intermediates do not read memory
+    // dimensions, so one base state stands for all its memory combinations.
+    for (size_t b = 0; b < layout_.base_states.size(); ++b)
+      Functions::prepare_state(problem.params.data(), &layout_.base_values[b * DP_MAX_DIMS],
+                               &sinter_[b * Functions::kStateIntermediate]);
   }
 
   std::string backend_name() const override { return "cpu"; }
@@ -63,13 +42,13 @@ class StructureAwareBellmanStage : public BellmanStage {
     constexpr int ni = Functions::kIntermediate;
     constexpr int nsi = Functions::kStateIntermediate;
     for (int c = 0; c < nc; ++c) Functions::prepare_control(params, exo, &controls_[c * nu], &inter_[c * ni]);
-    const int n_base = static_cast<int>(base_states_.size());
+    const int n_base = static_cast<int>(layout_.base_states.size());
 #pragma omp parallel
     {
-      std::vector<Group> groups(n_groups_);
+      std::vector<Group> groups(layout_.n_groups);
 #pragma omp for schedule(static)
       for (int b = 0; b < n_base; ++b) {
-        const dp_real* x = &base_values_[static_cast<std::size_t>(b) * DP_MAX_DIMS];
+        const dp_real* x = &layout_.base_values[static_cast<std::size_t>(b) * DP_MAX_DIMS];
         const dp_real* sinter = &sinter_[static_cast<std::size_t>(b) * nsi];
         for (Group& g : groups) g = Group{};
         dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
@@ -77,7 +56,7 @@ class StructureAwareBellmanStage : public BellmanStage {
           const dp_real cost = Functions::transition(params, exo, &inter_[c * ni], sinter, x, &controls_[c * nu], x_next);
           const dp_real before = dp_total_cost(cost, &grid_, cost_to_go_next, x_next);
           if (!(before < INFINITY)) continue;
-          Group& g = groups[group_of(x_next)];
+          Group& g = groups[layout_.group_of(x_next)];
           if (before < g.before_memory) {  // strict: the lowest index among equals
             g.before_memory = before;
             g.control = c;
@@ -85,17 +64,16 @@ class StructureAwareBellmanStage : public BellmanStage {
           }
         }
         dp_real xm[DP_MAX_DIMS];
-        for (int m = 0; m < n_groups_; ++m) {
+        for (int m = 0; m < layout_.n_groups; ++m) {
           for (int d = 0; d < DP_MAX_DIMS; ++d) xm[d] = x[d];
-          for (size_t j = 0; j < memory_dims_.size(); ++j)
-            xm[memory_dims_[j]] = (dp_real)((m / group_strides_[j]) % grid_.size[memory_dims_[j]]);
+          layout_.set_memory_values(m, grid_, xm);
           dp_candidate best = dp_no_candidate();
           for (const Group& g : groups) {
             if (!(g.before_memory < INFINITY)) continue;
             const dp_real total = dp_add_memory_penalty(g.before_memory, Functions::memory_penalty(params, xm, g.x_next));
             if (dp_is_better(total, g.before_memory, g.control, &best)) dp_take(&best, total, g.before_memory, g.control);
           }
-          const int s = base_states_[b] + memory_offsets_[m];
+          const int s = layout_.base_states[b] + layout_.offsets[m];
           cost_to_go[s] = best.total;
           policy[s] = static_cast<uint32_t>(best.control);
         }
@@ -110,21 +88,12 @@ class StructureAwareBellmanStage : public BellmanStage {
     dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
   };
 
-  int group_of(const dp_real* x_next) const {
-    int g = 0;
-    for (size_t j = 0; j < memory_dims_.size(); ++j) g += static_cast<int>(x_next[memory_dims_[j]]) * group_strides_[j];
-    return g;
-  }
-
   const Problem& problem_;
   dp_state_grid grid_;
   std::vector<dp_real> controls_;
   std::vector<dp_real> inter_;
-  std::vector<int> memory_dims_, group_strides_, memory_offsets_;
-  int n_groups_ = 1;
-  std::vector<int> base_states_;
-  std::vector<dp_real> base_values_;  // DP_MAX_DIMS per base state
-  std::vector<dp_real> sinter_;       // per base state
+  MemoryLayout layout_;
+  std::vector<dp_real> sinter_;  // per base state
 };
 
 }  // namespace hevdp::dp

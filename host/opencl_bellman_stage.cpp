@@ -10,10 +10,11 @@ const char* hevdp_embedded_bellman_stage_cl();
 namespace hevdp::dp {
 namespace {
 
-std::string program_source(const Model& model) {
+std::string program_source(const Model& model, int n_groups) {
   const std::string prefix = model.name();
   return fmt::format(
       "#pragma OPENCL EXTENSION cl_khr_fp64 : enable\n"
+      "#define DP_N_GROUPS {6}\n"
       "#define DP_MODEL_PREPARE_CONTROL {0}_prepare_control\n"
       "#define DP_MODEL_PREPARE_STATE {0}_prepare_state\n"
       "#define DP_MODEL_TRANSITION {0}_transition\n"
@@ -22,7 +23,7 @@ std::string program_source(const Model& model) {
       "#define DP_MODEL_N_STATE_INTERMEDIATE {2}\n"
       "{3}\n{4}\n{5}\n",
       prefix, model.n_intermediate(), model.n_state_intermediate(), hevdp_embedded_dp_common_h(),
-      model.kernel_source(), hevdp_embedded_bellman_stage_cl());
+      model.kernel_source(), hevdp_embedded_bellman_stage_cl(), n_groups);
 }
 
 template <class T>
@@ -59,7 +60,8 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
   try {
     context_ = cl::Context(device.device);
     queue_ = cl::CommandQueue(context_, device.device);
-    program_ = cl::Program(context_, program_source(model));
+    const MemoryLayout layout(problem.states);
+    program_ = cl::Program(context_, program_source(model, layout.n_groups));
     try {
       program_.build({device.device}, "");  // no -cl-mad-enable or fast-math: bits must match the reference
     } catch (const cl::BuildError& e) {
@@ -68,7 +70,7 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
       throw OpenClUnavailable(fmt::format("OpenCL program build failed on '{}':\n{}", device.name, log));
     }
     prepare_controls_ = cl::Kernel(program_, "dp_prepare_controls");
-    bellman_ = cl::Kernel(program_, "dp_bellman_stage");
+    bellman_ = cl::Kernel(program_, options.structure_aware ? "dp_bellman_stage_structured" : "dp_bellman_stage");
     cl::Kernel prepare_states(program_, "dp_prepare_states");
 
     const dp_state_grid grid = problem.states.to_shared();
@@ -97,18 +99,30 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
     prepare_controls_.setArg(6, static_cast<cl_int>(n_controls_));
     prepare_controls_.setArg(7, inter_);
 
-    bellman_.setArg(0, params_);
-    bellman_.setArg(1, grid_);
-    bellman_.setArg(2, exo_);
-    bellman_.setArg(3, static_cast<cl_int>(problem.n_exo));
-    bellman_.setArg(5, controls_);
-    bellman_.setArg(6, static_cast<cl_int>(problem.controls.n_dims()));
-    bellman_.setArg(7, static_cast<cl_int>(n_controls_));
-    bellman_.setArg(8, inter_);
-    bellman_.setArg(9, states_);
-    bellman_.setArg(10, sinter_);
-    bellman_.setArg(11, cost_to_go_ring_);
-    bellman_.setArg(14, policy_ring_);
+    int arg = 0;
+    bellman_.setArg(arg++, params_);
+    bellman_.setArg(arg++, grid_);
+    bellman_.setArg(arg++, exo_);
+    bellman_.setArg(arg++, static_cast<cl_int>(problem.n_exo));
+    stage_arg_ = arg++;
+    bellman_.setArg(arg++, controls_);
+    bellman_.setArg(arg++, static_cast<cl_int>(problem.controls.n_dims()));
+    bellman_.setArg(arg++, static_cast<cl_int>(n_controls_));
+    bellman_.setArg(arg++, inter_);
+    bellman_.setArg(arg++, states_);
+    bellman_.setArg(arg++, sinter_);
+    work_items_ = n_states_;
+    if (options.structure_aware) {
+      base_states_ = upload(context_, layout.base_states);
+      memory_layout_ = upload(context_, layout.packed());
+      work_items_ = static_cast<long long>(layout.base_states.size());
+      bellman_.setArg(arg++, base_states_);
+      bellman_.setArg(arg++, static_cast<cl_int>(work_items_));
+      bellman_.setArg(arg++, memory_layout_);
+    }
+    bellman_.setArg(arg++, cost_to_go_ring_);
+    offsets_arg_ = arg;  // next row, out row, policy ring, policy row
+    bellman_.setArg(arg + 2, policy_ring_);
     queue_.finish();
   } catch (const cl::Error& e) {
     throw OpenClUnavailable(fmt::format("OpenCL device '{}': {}", device.name, describe_cl_error(e)));
@@ -125,11 +139,11 @@ void OpenClBellmanStage::enqueue_stage(int stage, int next_row, int out_row, int
   const cl::NDRange local = options_.local_size > 0 ? cl::NDRange(options_.local_size) : cl::NullRange;
   prepare_controls_.setArg(3, static_cast<cl_int>(stage));
   queue_.enqueueNDRangeKernel(prepare_controls_, cl::NullRange, cl::NDRange(n_controls_), cl::NullRange);
-  bellman_.setArg(4, static_cast<cl_int>(stage));
-  bellman_.setArg(12, static_cast<cl_int>(next_row * n_states_));
-  bellman_.setArg(13, static_cast<cl_int>(out_row * n_states_));
-  bellman_.setArg(15, static_cast<cl_int>(policy_row * n_states_));
-  queue_.enqueueNDRangeKernel(bellman_, cl::NullRange, global_range(n_states_), local);
+  bellman_.setArg(stage_arg_, static_cast<cl_int>(stage));
+  bellman_.setArg(offsets_arg_, static_cast<cl_int>(next_row * n_states_));
+  bellman_.setArg(offsets_arg_ + 1, static_cast<cl_int>(out_row * n_states_));
+  bellman_.setArg(offsets_arg_ + 3, static_cast<cl_int>(policy_row * n_states_));
+  queue_.enqueueNDRangeKernel(bellman_, cl::NullRange, global_range(work_items_), local);
 }
 
 void OpenClBellmanStage::run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) {

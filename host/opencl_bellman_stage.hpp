@@ -6,6 +6,7 @@
 
 #include <CL/opencl.hpp>
 
+#include "host/dp_memory_layout.hpp"
 #include "host/dp_model.hpp"
 #include "host/dp_problem.hpp"
 #include "host/dp_solver.hpp"
@@ -18,6 +19,9 @@ struct OpenClOptions {
   // stage on one thread, so the default is explicit).
   int local_size = 64;
   int batch_stages = 64;  // stages per read-back of cost-to-go and policy
+  // One work item per non-memory state (dp_bellman_stage_structured) rather
+  // than per state over the full control grid (dp_bellman_stage); same bits.
+  bool structure_aware = true;
 };
 
 class OpenClBellmanStage : public BellmanStage {
@@ -50,7 +54,10 @@ class OpenClBellmanStage : public BellmanStage {
   cl::Program program_;
   cl::Kernel prepare_controls_;
   cl::Kernel bellman_;
+  long long work_items_ = 0;  // states, or base states when structure-aware
+  int stage_arg_ = 0, offsets_arg_ = 0;  // positions of the per-stage kernel arguments
   cl::Buffer params_, grid_, exo_, controls_, inter_, states_, sinter_, cost_to_go_ring_, policy_ring_;
+  cl::Buffer base_states_, memory_layout_;
 };
 
 }  // namespace hevdp::dp

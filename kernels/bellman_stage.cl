@@ -74,3 +74,76 @@ __kernel void dp_bellman_stage(__global const dp_real* params, __global const dp
   cost_to_go_ring[out_offset + s] = best.total;
   policy_ring[policy_offset + s] = (uint)best.control;
 }
+
+/* The structure-aware stage (fallback/structure_aware_stage.hpp, line for
+ * line): one work item per base state (memory dimensions at 0). Every control
+ * is evaluated once; the best pair is kept per next memory value (group);
+ * then each memory combination adds its penalties and takes the best group.
+ * memory_layout = [n_memory_dims, dims.., group strides.., group offsets..]
+ * (DP_N_GROUPS offsets, one per memory combination), host/dp_memory_layout.hpp. */
+__kernel void dp_bellman_stage_structured(__global const dp_real* params, __global const dp_state_grid* grid_in,
+                                          __global const dp_real* exo, int n_exo, int stage,
+                                          __global const dp_real* controls, int n_u, int n_controls,
+                                          __global const dp_real* inter, __global const dp_real* states,
+                                          __global const dp_real* sinter, __global const int* base_states,
+                                          int n_base, __global const int* memory_layout,
+                                          __global dp_real* cost_to_go_ring, int next_offset, int out_offset,
+                                          __global uint* policy_ring, int policy_offset) {
+  int b = get_global_id(0);
+  if (b >= n_base) return;
+  dp_state_grid g = *grid_in;
+  int n_mem = memory_layout[0];
+  __global const int* mem_dims = memory_layout + 1;
+  __global const int* group_strides = memory_layout + 1 + n_mem;
+  __global const int* mem_offsets = memory_layout + 1 + 2 * n_mem;
+  dp_real e[DP_MAX_EXO];
+  for (int i = 0; i < n_exo; ++i) e[i] = exo[stage * n_exo + i];
+  int base = base_states[b];
+  dp_real x[DP_MAX_DIMS] = {0, 0, 0, 0};
+  for (int d = 0; d < g.n_dims; ++d) x[d] = states[base * DP_MAX_DIMS + d];
+  dp_real si[DP_MAX_STATE_INTERMEDIATE];
+  for (int i = 0; i < DP_MODEL_N_STATE_INTERMEDIATE; ++i) si[i] = sinter[base * DP_MODEL_N_STATE_INTERMEDIATE + i];
+  __global const dp_real* cost_to_go_next = cost_to_go_ring + next_offset;
+
+  dp_real group_before[DP_N_GROUPS];
+  int group_control[DP_N_GROUPS];
+  dp_real group_x_next[DP_N_GROUPS * DP_MAX_DIMS];
+  for (int k = 0; k < DP_N_GROUPS; ++k) {
+    group_before[k] = INFINITY;
+    group_control[k] = 0;
+    for (int d = 0; d < DP_MAX_DIMS; ++d) group_x_next[k * DP_MAX_DIMS + d] = 0;
+  }
+  dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
+  for (int c = 0; c < n_controls; ++c) {
+    dp_real u[DP_MAX_CONTROL_DIMS];
+    for (int j = 0; j < n_u; ++j) u[j] = controls[c * n_u + j];
+    dp_real in[DP_MAX_INTERMEDIATE];
+    for (int i = 0; i < DP_MODEL_N_INTERMEDIATE; ++i) in[i] = inter[c * DP_MODEL_N_INTERMEDIATE + i];
+    dp_real cost = DP_MODEL_TRANSITION(params, e, in, si, x, u, x_next);
+    dp_real before = dp_total_cost(cost, &g, cost_to_go_next, x_next);
+    if (!(before < INFINITY)) continue;
+    int k = 0;
+    for (int j = 0; j < n_mem; ++j) k += (int)x_next[mem_dims[j]] * group_strides[j];
+    if (before < group_before[k]) { /* strict: the lowest index among equals */
+      group_before[k] = before;
+      group_control[k] = c;
+      for (int d = 0; d < DP_MAX_DIMS; ++d) group_x_next[k * DP_MAX_DIMS + d] = x_next[d];
+    }
+  }
+  for (int m = 0; m < DP_N_GROUPS; ++m) {
+    dp_real xm[DP_MAX_DIMS];
+    for (int d = 0; d < DP_MAX_DIMS; ++d) xm[d] = x[d];
+    for (int j = 0; j < n_mem; ++j) xm[mem_dims[j]] = (dp_real)((m / group_strides[j]) % g.size[mem_dims[j]]);
+    dp_candidate best = dp_no_candidate();
+    for (int k = 0; k < DP_N_GROUPS; ++k) {
+      if (!(group_before[k] < INFINITY)) continue;
+      dp_real gx[DP_MAX_DIMS];
+      for (int d = 0; d < DP_MAX_DIMS; ++d) gx[d] = group_x_next[k * DP_MAX_DIMS + d];
+      dp_real total = dp_add_memory_penalty(group_before[k], DP_MODEL_MEMORY_PENALTY(params, xm, gx));
+      if (dp_is_better(total, group_before[k], group_control[k], &best)) dp_take(&best, total, group_before[k], group_control[k]);
+    }
+    int s = base + mem_offsets[m];
+    cost_to_go_ring[out_offset + s] = best.total;
+    policy_ring[policy_offset + s] = (uint)best.control;
+  }
+}

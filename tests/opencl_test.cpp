@@ -41,8 +41,8 @@ Solution reference(const Problem& p, const Model& model) {
   return solve_with(p, model, *stage);
 }
 
-Solution opencl(const Problem& p, const Model& model, int local_size, int batch = 64) {
-  OpenClBellmanStage stage(p, model, select_opencl_device(-1), {local_size, batch});
+Solution opencl(const Problem& p, const Model& model, int local_size, int batch = 64, bool structure_aware = true) {
+  OpenClBellmanStage stage(p, model, select_opencl_device(-1), {local_size, batch, structure_aware});
   return solve_with(p, model, stage);
 }
 
@@ -56,14 +56,16 @@ TEST(OpenCl, TinyModelBitIdenticalAcrossWorkGroupSizesAndBatches) {
   const Problem p = integrator_problem({1, -2, 0, 2, 1, -1, 1, 1, -2, 0, 1}, 0.7);
   const IntegratorModel model;
   const Solution ref = reference(p, model);
-  for (int local : {0, 1, 16})
-    for (int batch : {1, 4, 64})
-      expect_same_bits(ref, opencl(p, model, local, batch), fmt::format("local {} batch {}", local, batch));
+  for (bool structured : {true, false})
+    for (int local : {0, 1, 16})
+      for (int batch : {1, 4, 64})
+        expect_same_bits(ref, opencl(p, model, local, batch, structured),
+                         fmt::format("structure-aware {} local {} batch {}", structured, local, batch));
 }
 
 Cycle artemis_urban() { return load_cycle_csv(std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv"); }
 
-void expect_p2_identical(const P2Options& o, const std::vector<int>& local_sizes) {
+void expect_p2_identical(const P2Options& o, const std::vector<int>& local_sizes, bool structured) {
   const Vehicle v = default_vehicle();
   const Cycle c = artemis_urban();
   const Problem p = build_p2_problem(v, c, o);
@@ -74,8 +76,8 @@ void expect_p2_identical(const P2Options& o, const std::vector<int>& local_sizes
   const std::string what = fmt::format("penalties {}/{}/{} soc {} alpha {}", o.penalties.gear_g, o.penalties.start_g,
                                        o.penalties.reserve_g, o.soc_grid.to_string(), o.alpha_grid.to_string());
   for (int local : local_sizes) {
-    const Solution ocl = opencl(p, model, local);
-    expect_same_bits(ref, ocl, what + fmt::format(" local {}", local));
+    const Solution ocl = opencl(p, model, local, 64, structured);
+    expect_same_bits(ref, ocl, what + fmt::format(" local {} structure-aware {}", local, structured));
     const ForwardResult f = forward_value_based(p, model, ocl, x0);
     ASSERT_EQ(f.states.size(), fref.states.size());
     EXPECT_EQ(std::memcmp(f.states.data(), fref.states.data(), f.states.size() * sizeof(dp_real)), 0) << what;
@@ -96,7 +98,8 @@ TEST(OpenCl, P2CoarseGridArtemisUrbanAllStrategies) {
     o.soc_grid = {0.4, 0.002, 0.8};
     o.alpha_grid = {0.0, 0.1, 2.0};
     o.penalties = pen;
-    expect_p2_identical(o, {64, 0});
+    expect_p2_identical(o, {64, 0}, true);
+    expect_p2_identical(o, {64}, false);
   }
 }
 
@@ -104,8 +107,11 @@ TEST(OpenCl, P2DefaultGridArtemisUrbanAllStrategies) {
   for (const Penalties& pen : four_strategies()) {
     P2Options o;  // the default grid
     o.penalties = pen;
-    expect_p2_identical(o, {64});
+    expect_p2_identical(o, {64}, true);
   }
+  P2Options o;  // the full-grid kernel once at the default grid
+  o.penalties = four_strategies()[1];
+  expect_p2_identical(o, {64}, false);
 }
 
 TEST(OpenCl, SummariesEqualThroughTheSolvePath) {

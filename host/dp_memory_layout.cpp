@@ -1,0 +1,49 @@
+#include "host/dp_memory_layout.hpp"
+
+namespace hevdp::dp {
+
+MemoryLayout::MemoryLayout(const StateGrid& grid) {
+  const dp_state_grid g = grid.to_shared();
+  const auto& d = grid.dims();
+  int stride = 1;
+  for (int k = g.n_dims - 1; k >= 0; --k)
+    if (d[k].memory) {
+      dims.insert(dims.begin(), k);
+      group_strides.insert(group_strides.begin(), stride);
+      stride *= d[k].size;
+    }
+  n_groups = stride;
+  for (int m = 0; m < n_groups; ++m) {
+    int offset = 0;
+    for (size_t j = 0; j < dims.size(); ++j) offset += (m / group_strides[j]) % g.size[dims[j]] * g.stride[dims[j]];
+    offsets.push_back(offset);
+  }
+  for (int s = 0; s < g.n_states; ++s) {
+    bool base = true;
+    for (int k : dims) base = base && dp_state_index(&g, s, k) == 0;
+    if (!base) continue;
+    base_states.push_back(s);
+    for (int k = 0; k < DP_MAX_DIMS; ++k)
+      base_values.push_back(k < g.n_dims ? dp_state_value(&g, k, dp_state_index(&g, s, k)) : 0);
+  }
+}
+
+int MemoryLayout::group_of(const dp_real* x_next) const {
+  int group = 0;
+  for (size_t j = 0; j < dims.size(); ++j) group += static_cast<int>(x_next[dims[j]]) * group_strides[j];
+  return group;
+}
+
+void MemoryLayout::set_memory_values(int m, const dp_state_grid& g, dp_real* x) const {
+  for (size_t j = 0; j < dims.size(); ++j) x[dims[j]] = (dp_real)((m / group_strides[j]) % g.size[dims[j]]);
+}
+
+std::vector<int> MemoryLayout::packed() const {
+  std::vector<int> out{static_cast<int>(dims.size())};
+  out.insert(out.end(), dims.begin(), dims.end());
+  out.insert(out.end(), group_strides.begin(), group_strides.end());
+  out.insert(out.end(), offsets.begin(), offsets.end());
+  return out;
+}
+
+}  // namespace hevdp::dp
