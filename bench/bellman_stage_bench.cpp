@@ -1,33 +1,62 @@
-// One Bellman stage of the scalar reference on the paper's grid (soc step
-// 0.001 x 5 gears x 2 engine states; alpha step 0.05 x 5 gears), at a
-// stage of the Artemis mission with traction.
+// One Bellman stage per workload (bench/workloads.hpp) and backend: the
+// scalar full-grid reference, the structure-aware CPU stage, and OpenCL
+// (structure-aware) on every device with fp64. The counter pairs/s counts
+// full-grid state x control pairs per second of wall time, so backends
+// compare on the same work.
 #include <benchmark/benchmark.h>
 
+#include <fmt/format.h>
+
+#include "host/opencl_bellman_stage.hpp"
 #include "model/default_vehicle.hpp"
 #include "model/p2_model.hpp"
-#include "model/p2_problem.hpp"
+#include "workloads.hpp"
 
 namespace {
 
-void BM_ReferenceStagePaperGrid(benchmark::State& state) {
-  using namespace hevdp;
-  const Cycle mission = load_cycle_csv(std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_rural_road.csv");
-  const dp::Problem problem = build_p2_problem(default_vehicle(), mission, P2Options{});
-  const P2Model model;
-  auto stage = model.make_reference_stage(problem);
+using namespace hevdp;
+
+void run_stage(benchmark::State& state, const dp::Problem& problem, dp::BellmanStage& stage) {
   const long long n = problem.states.n_states();
   std::vector<dp_real> next(problem.terminal_cost), out(n);
   std::vector<uint32_t> policy(n);
-  const int k = 300;  // mid-cycle, driving
+  const int k = problem.n_stages / 2;  // mid-mission, driving
   for (auto _ : state) {
-    stage->run(k, next.data(), out.data(), policy.data());
+    stage.run(k, next.data(), out.data(), policy.data());
     benchmark::DoNotOptimize(out.data());
   }
-  state.counters["state_controls/s"] = benchmark::Counter(
-      static_cast<double>(n * problem.controls.n_controls()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["pairs/s"] = benchmark::Counter(static_cast<double>(n * problem.controls.n_controls()),
+                                                 benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_ReferenceStagePaperGrid)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  static const P2Model model;
+  static std::vector<std::unique_ptr<dp::Problem>> problems;
+  for (const char* name : {"tiny", "paper", "fine"}) {
+    const bench::Workload w = bench::workload(name, HEVDP_SHARED_DATA);
+    problems.push_back(std::make_unique<dp::Problem>(build_p2_problem(default_vehicle(), w.cycle, w.options)));
+    const dp::Problem* p = problems.back().get();
+    benchmark::RegisterBenchmark(fmt::format("stage/{}/reference", name).c_str(), [p](benchmark::State& s) {
+      auto stage = model.make_reference_stage(*p);
+      run_stage(s, *p, *stage);
+    })->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark(fmt::format("stage/{}/cpu", name).c_str(), [p](benchmark::State& s) {
+      auto stage = model.make_structure_aware_stage(*p);
+      run_stage(s, *p, *stage);
+    })->Unit(benchmark::kMillisecond)->UseRealTime();
+    for (const dp::OpenClDevice& d : dp::list_opencl_devices()) {
+      if (!d.fp64) continue;
+      benchmark::RegisterBenchmark(fmt::format("stage/{}/opencl{}", name, d.index).c_str(), [p, d](benchmark::State& s) {
+        dp::OpenClBellmanStage stage(*p, model, d);
+        s.SetLabel(d.name);
+        run_stage(s, *p, stage);
+      })->Unit(benchmark::kMillisecond)->UseRealTime();
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   g++ cmake make
   libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev libfccp-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev time
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
 )
 missing=()

@@ -3,6 +3,8 @@
 // model and on the p2 problem (coarse and default grids, all four strategies).
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cstring>
 
 #include "integrator_problem.hpp"
@@ -47,6 +49,30 @@ void expect_p2_identical(const dp::UniformRange& soc, const dp::UniformRange& al
 TEST(StructureAware, P2CoarseGridIdenticalToTheFullGrid) { expect_p2_identical({0.4, 0.002, 0.8}, {0.0, 0.1, 2.0}); }
 
 TEST(StructureAware, P2DefaultGridIdenticalToTheFullGrid) { expect_p2_identical({0.4, 0.001, 0.8}, {0.0, 0.05, 2.0}); }
+
+TEST(StructureAware, IdenticalWhateverTheThreadCount) {
+  const Cycle urban = load_cycle_csv(std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv");
+  P2Options o;
+  o.soc_grid = {0.4, 0.002, 0.8};
+  o.alpha_grid = {0.0, 0.1, 2.0};
+  o.penalties = {0.3, 8, 1};
+  const Problem p = build_p2_problem(default_vehicle(), urban, o);
+  const P2Model model;
+  std::vector<Solution> solutions;
+  const int max_threads = omp_get_max_threads();
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    auto stage = model.make_structure_aware_stage(p);
+    solutions.push_back(solve_backward(p, model, *stage, std::size_t(1) << 34));
+  }
+  omp_set_num_threads(max_threads);
+  for (size_t i = 1; i < solutions.size(); ++i) {
+    EXPECT_EQ(std::memcmp(solutions[0].cost_to_go.data(), solutions[i].cost_to_go.data(),
+                          solutions[0].cost_to_go.size() * sizeof(dp_real)),
+              0);
+    EXPECT_EQ(solutions[0].policy.bytes(), solutions[i].policy.bytes());
+  }
+}
 
 TEST(StructureAware, TiesAcrossGroupsKeepTheLowestControlIndex) {
   // Zero costs: every feasible control ties on total and on the part before

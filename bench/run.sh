@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# The whole performance comparison on the machine at hand, in one run:
+# whole solves of the named workloads (bench/workloads.hpp) on every backend,
+# the four-strategy study, and the one-stage micro-benchmark (Google
+# Benchmark). Writes a markdown report (default bench/results.md) with ratios
+# against the scalar reference measured in the same run.
+# Usage: bash bench/run.sh [report.md] [shared-data-dir]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+report=${1:-bench/results.md}
+data=$(realpath "${2:-../shared/data}")
+bash scripts/build.sh > /dev/null
+bin=./build/hevdp
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+c="$data/cycles"
+paper=(--cycle "$c/artemis_urban.csv" --cycle "$c/artemis_rural_road.csv" --cycle "$c/artemis_motorway_130.csv")
+head -n 302 "$c/artemis_urban.csv" > "$work/tiny.csv"  # header + 301 samples = 300 stages
+declare -A cycles=([tiny]="--cycle $work/tiny.csv" [paper]="${paper[*]}" [fine]="${paper[*]}")
+declare -A grids=([tiny]="--soc-grid 0.4:0.002:0.8 --alpha-grid 0:0.1:2"
+                  [paper]="--soc-grid 0.4:0.001:0.8 --alpha-grid 0:0.05:2"
+                  [fine]="--soc-grid 0.4:0.0001:0.8 --alpha-grid 0:0.01:2")
+# seconds, peak RSS MiB of one fuel-optimal solve
+solve() {  # workload backend
+  local out="$work/$1_$2"
+  /usr/bin/time -f "%M" -o "$out.rss" $bin solve ${cycles[$1]} ${grids[$1]} --backend "$2" -q --out "$out" 2> "$out.err" ||
+    { echo "solve $1 $2 failed: $(cat "$out.err")" >&2; return 1; }
+  local seconds
+  seconds=$(grep '"solve_seconds"' "$out/summary.json" | tr -dc '0-9.')
+  echo "$seconds $(( $(tail -n 1 "$out.rss") / 1024 ))"
+}
+{
+  echo "# hevdp performance ($(date -u +%Y-%m-%d))"
+  echo
+  echo "Machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(free -g | awk '/Mem:/{print $2}') GiB."
+  echo "OpenCL devices:"
+  echo
+  $bin devices
+  echo
+  echo "## Whole solves (fuel-optimal; backward and forward pass)"
+  echo
+  echo "| workload | backend | solve s | x reference | peak RSS MiB |"
+  echo "|---|---|---|---|---|"
+  for w in tiny paper fine; do
+    ref=""
+    for b in reference cpu opencl; do
+      if [ "$w" = fine ] && [ "$b" = reference ]; then
+        echo "| $w | reference | not run (about 10 x cpu by the stage benchmark) | | |"
+        continue
+      fi
+      read -r s m < <(solve "$w" "$b")
+      [ "$b" = reference ] && ref=$s
+      ratio=$([ -n "$ref" ] && awk -v r="$ref" -v s="$s" 'BEGIN{printf "%.1f", r/s}' || echo "")
+      echo "| $w | $b | $s | $ratio | $m |"
+    done
+  done
+  echo
+  echo "## The four-strategy study on the paper workload"
+  echo
+  echo "| backend | wall s |"
+  echo "|---|---|"
+  for b in reference cpu opencl; do
+    start=$(date +%s.%N)
+    $bin study "${paper[@]}" ${grids[paper]} --backend "$b" -q --out "$work/study_$b" 2> /dev/null
+    echo "| $b | $(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN{printf "%.2f", b-a}') |"
+  done
+  cmp -s "$work/study_cpu/table_performance.csv" "$work/study_reference/table_performance.csv" &&
+    cmp -s "$work/study_opencl/table_performance.csv" "$work/study_reference/table_performance.csv" &&
+    echo && echo "The three studies' tables are byte-identical."
+  echo
+  echo "## One Bellman stage (Google Benchmark, wall time; pairs = full-grid state x control pairs)"
+  echo
+  echo '```'
+  ./build/bench/bellman_stage_bench --benchmark_min_time=0.5 2>/dev/null | grep -E '^(stage|Benchmark|-)'
+  echo '```'
+} > "$report"
+echo "wrote $report"
