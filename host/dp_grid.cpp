@@ -62,6 +62,7 @@ dp_state_grid StateGrid::to_shared() const {
     g.stride[d] = stride;
     g.lo[d] = dims_[d].lo;
     g.step[d] = dims_[d].step;
+    g.inv_step[d] = dims_[d].kind == DP_CONTINUOUS ? 1.0 / dims_[d].step : 0.0;
     stride *= dims_[d].size;
   }
   return g;

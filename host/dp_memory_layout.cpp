@@ -28,16 +28,6 @@ MemoryLayout::MemoryLayout(const StateGrid& grid) {
   }
 }
 
-int MemoryLayout::group_of(const dp_real* x_next) const {
-  int group = 0;
-  for (size_t j = 0; j < dims.size(); ++j) group += static_cast<int>(x_next[dims[j]]) * group_strides[j];
-  return group;
-}
-
-void MemoryLayout::set_memory_values(int m, const dp_state_grid& g, dp_real* x) const {
-  for (size_t j = 0; j < dims.size(); ++j) x[dims[j]] = (dp_real)((m / group_strides[j]) % g.size[dims[j]]);
-}
-
 std::vector<int> MemoryLayout::packed() const {
   std::vector<int> out{static_cast<int>(dims.size())};
   out.insert(out.end(), dims.begin(), dims.end());

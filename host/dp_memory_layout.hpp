@@ -20,9 +20,15 @@ struct MemoryLayout {
   std::vector<int> base_states;
   std::vector<dp_real> base_values;  // DP_MAX_DIMS values per base state
 
-  int group_of(const dp_real* x_next) const;
+  int group_of(const dp_real* x_next) const {
+    int group = 0;
+    for (size_t j = 0; j < dims.size(); ++j) group += static_cast<int>(x_next[dims[j]]) * group_strides[j];
+    return group;
+  }
   // Memory dimension values of combination m written into x.
-  void set_memory_values(int m, const dp_state_grid& g, dp_real* x) const;
+  void set_memory_values(int m, const dp_state_grid& g, dp_real* x) const {
+    for (size_t j = 0; j < dims.size(); ++j) x[dims[j]] = (dp_real)((m / group_strides[j]) % g.size[dims[j]]);
+  }
   // [n_dims, dims.., group_strides.., offsets..] for the kernel.
   std::vector<int> packed() const;
 };

@@ -80,6 +80,7 @@ typedef struct {
   int stride[DP_MAX_DIMS];
   dp_real lo[DP_MAX_DIMS];
   dp_real step[DP_MAX_DIMS];
+  dp_real inv_step[DP_MAX_DIMS]; /* 1 / step, so that locating a state multiplies */
 } dp_state_grid;
 
 DP_INLINE int dp_state_index(const dp_state_grid* g, int flat, int d) {
@@ -117,7 +118,7 @@ DP_INLINE dp_real dp_interpolate(const dp_state_grid* g, DP_GLOBAL const dp_real
       if ((dp_real)i != x[d]) return INFINITY;
       base += i * g->stride[d];
     } else {
-      dp_real t = (x[d] - g->lo[d]) / g->step[d];
+      dp_real t = (x[d] - g->lo[d]) * g->inv_step[d];
       if (!(t >= (dp_real)(-DP_SNAP_STEPS) && t <= (dp_real)(g->size[d] - 1) + (dp_real)DP_SNAP_STEPS)) return INFINITY;
       int nearest = (int)(t + (dp_real)0.5);
       if (t - (dp_real)nearest <= (dp_real)DP_SNAP_STEPS && (dp_real)nearest - t <= (dp_real)DP_SNAP_STEPS)

@@ -52,6 +52,7 @@ std::vector<dp_real> pack_p2_params(const Vehicle& v, const Penalties& penalties
   p[P2_COUPLER_RATIO] = v.e_machine.coupler_ratio;
   p[P2_EM_SPEED_MAX] = v.e_machine.speed_max_rad_s;
   p[P2_BATT_CAPACITY_AH] = v.battery.capacity_Ah;
+  p[P2_SOC_PER_AMPERE_STEP] = dt_s / (3600.0 * v.battery.capacity_Ah);
   p[P2_BATT_CURRENT_MAX_A] = v.battery.current_max_A;
   p[P2_BATT_CURRENT_MIN_A] = v.battery.current_min_A;
   p[P2_ACCESSORY_POWER_W] = v.battery.accessory_power_W;

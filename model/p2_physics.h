@@ -49,7 +49,8 @@
 #define P2_TAB_EM_EFFICIENCY 23
 #define P2_TAB_BATT_OCV 24
 #define P2_TAB_BATT_R0 25
-#define P2_GEAR_RATIO_0 26
+#define P2_SOC_PER_AMPERE_STEP 26 /* dt / (3600 Q): soc change per ampere over one stage */
+#define P2_GEAR_RATIO_0 27
 #define P2_GEAR_EFFICIENCY_0 (P2_GEAR_RATIO_0 + P2_MAX_GEARS)
 #define P2_HEADER_SIZE (P2_GEAR_EFFICIENCY_0 + P2_MAX_GEARS)
 
@@ -277,8 +278,10 @@ DP_INLINE int p2_battery_current(DP_GLOBAL const dp_real* p, const dp_real* sint
   return 0;
 }
 
+/* soc(k+1) = soc(k) - i dt / (3600 Q), with dt / (3600 Q) computed once
+ * (model/p2_params.cpp) to keep a division out of the hot loop. */
 DP_INLINE dp_real p2_next_soc(DP_GLOBAL const dp_real* p, dp_real soc, dp_real current_A) {
-  return soc - current_A * p[P2_DT_S] / ((dp_real)3600 * p[P2_BATT_CAPACITY_AH]);
+  return soc - current_A * p[P2_SOC_PER_AMPERE_STEP];
 }
 
 /* Driveability penalties of the paper's section 3, in grams of fuel. */
