@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "host/dp_model.hpp"
+#include "fallback/prepared_controls.hpp"
 #include "host/dp_problem.hpp"
 #include "fallback/structure_aware_stage.hpp"
 #include "host/dp_solver.hpp"
@@ -20,8 +21,7 @@ class ReferenceBellmanStage : public BellmanStage {
   explicit ReferenceBellmanStage(const Problem& problem)
       : problem_(problem),
         grid_(problem.states.to_shared()),
-        controls_(problem.controls.flat_values()),
-        inter_(static_cast<std::size_t>(problem.controls.n_controls()) * Functions::kIntermediate),
+        controls_(problem.controls),
         states_(static_cast<std::size_t>(grid_.n_states) * DP_MAX_DIMS),
         sinter_(static_cast<std::size_t>(grid_.n_states) * Functions::kStateIntermediate) {
     // States and their state-only intermediates do not change between stages.
@@ -38,10 +38,8 @@ class ReferenceBellmanStage : public BellmanStage {
   void run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) override {
     const dp_real* params = problem_.params.data();
     const dp_real* exo = problem_.exo_at(stage);
-    const int nu = problem_.controls.n_dims();
-    const int nc = static_cast<int>(problem_.controls.n_controls());
-    constexpr int ni = Functions::kIntermediate;
-    for (int c = 0; c < nc; ++c) Functions::prepare_control(params, exo, &controls_[c * nu], &inter_[c * ni]);
+    controls_.prepare(params, exo);
+    const int nc = controls_.size();
     constexpr int nsi = Functions::kStateIntermediate;
     // States are independent, so threads change nothing in the result bits.
 #pragma omp parallel for schedule(static)
@@ -51,7 +49,7 @@ class ReferenceBellmanStage : public BellmanStage {
       const dp_real* sinter = &sinter_[static_cast<std::size_t>(s) * nsi];
       dp_candidate best = dp_no_candidate();
       for (int c = 0; c < nc; ++c) {
-        const dp_real cost = Functions::transition(params, exo, &inter_[c * ni], sinter, x, &controls_[c * nu], x_next);
+        const dp_real cost = Functions::transition(params, exo, controls_.inter(c), sinter, x, controls_.u(c), x_next);
         const dp_real before = dp_total_cost(cost, &grid_, cost_to_go_next, x_next);
         const dp_real total = dp_add_memory_penalty(before, Functions::memory_penalty(params, x, x_next));
         if (dp_is_better(total, before, c, &best)) dp_take(&best, total, before, c);
@@ -64,8 +62,7 @@ class ReferenceBellmanStage : public BellmanStage {
  private:
   const Problem& problem_;
   dp_state_grid grid_;
-  std::vector<dp_real> controls_;
-  std::vector<dp_real> inter_;
+  PreparedControls<Functions> controls_;
   std::vector<dp_real> states_;  // DP_MAX_DIMS values per state
   std::vector<dp_real> sinter_;
 };

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "host/dp_memory_layout.hpp"
+#include "fallback/prepared_controls.hpp"
 #include "host/dp_problem.hpp"
 #include "host/dp_solver.hpp"
 
@@ -20,8 +21,7 @@ class StructureAwareBellmanStage : public BellmanStage {
   explicit StructureAwareBellmanStage(const Problem& problem)
       : problem_(problem),
         grid_(problem.states.to_shared()),
-        controls_(problem.controls.flat_values()),
-        inter_(static_cast<std::size_t>(problem.controls.n_controls()) * Functions::kIntermediate),
+        controls_(problem.controls),
         layout_(problem.states),
         sinter_(layout_.base_states.size() * Functions::kStateIntermediate) {
     // The transition and the state intermediates do not read memory
@@ -37,11 +37,9 @@ class StructureAwareBellmanStage : public BellmanStage {
   void run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) override {
     const dp_real* params = problem_.params.data();
     const dp_real* exo = problem_.exo_at(stage);
-    const int nu = problem_.controls.n_dims();
-    const int nc = static_cast<int>(problem_.controls.n_controls());
-    constexpr int ni = Functions::kIntermediate;
     constexpr int nsi = Functions::kStateIntermediate;
-    for (int c = 0; c < nc; ++c) Functions::prepare_control(params, exo, &controls_[c * nu], &inter_[c * ni]);
+    controls_.prepare(params, exo);
+    const int nc = controls_.size();
     const int n_base = static_cast<int>(layout_.base_states.size());
 #pragma omp parallel
     {
@@ -53,7 +51,7 @@ class StructureAwareBellmanStage : public BellmanStage {
         for (Group& g : groups) g = Group{};
         dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
         for (int c = 0; c < nc; ++c) {
-          const dp_real cost = Functions::transition(params, exo, &inter_[c * ni], sinter, x, &controls_[c * nu], x_next);
+          const dp_real cost = Functions::transition(params, exo, controls_.inter(c), sinter, x, controls_.u(c), x_next);
           const dp_real before = dp_total_cost(cost, &grid_, cost_to_go_next, x_next);
           if (!(before < INFINITY)) continue;
           Group& g = groups[layout_.group_of(x_next)];
@@ -90,8 +88,7 @@ class StructureAwareBellmanStage : public BellmanStage {
 
   const Problem& problem_;
   dp_state_grid grid_;
-  std::vector<dp_real> controls_;
-  std::vector<dp_real> inter_;
+  PreparedControls<Functions> controls_;
   MemoryLayout layout_;
   std::vector<dp_real> sinter_;  // per base state
 };
