@@ -75,13 +75,16 @@
 #define P2_MODE_BRAKING 4
 #define P2_MODE_STANDSTILL 5
 
-/* Reasons an operating point is infeasible (bit flags). */
+/* Reasons an operating point is infeasible (bit flags). When braking or at
+ * standstill the split is undefined (the engine is off), so only alpha = 0
+ * stands for it; other values would repeat the same point. */
 #define P2_INFEASIBLE_ENGINE_SPEED 1
 #define P2_INFEASIBLE_ENGINE_TORQUE 2
 #define P2_INFEASIBLE_EM_SPEED 4
 #define P2_INFEASIBLE_EM_TORQUE 8
 #define P2_INFEASIBLE_BATTERY_POWER 16
 #define P2_INFEASIBLE_BATTERY_CURRENT 32
+#define P2_INFEASIBLE_SPLIT_WHILE_BRAKING 64
 
 typedef struct {
   dp_real gearbox_speed_rad_s;
@@ -222,6 +225,7 @@ DP_INLINE void p2_operating_point_at(DP_GLOBAL const dp_real* p, dp_real speed_m
   } else {
     /* Braking or standstill: engine off, the e-machine recovers what its
      * generator limit allows, the friction brakes take the rest. */
+    if (alpha != (dp_real)0) op->infeasible |= P2_INFEASIBLE_SPLIT_WHILE_BRAKING;
     dp_real em_request = demand / tc;
     op->em_torque_Nm = em_request < em_min ? em_min : em_request;
     op->friction_brake_torque_Nm = (em_request - op->em_torque_Nm) * tc;

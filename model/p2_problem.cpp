@@ -24,8 +24,9 @@ void check_options(const Vehicle& vehicle, const P2Options& o) {
   const double soc_hi = o.soc_grid.values().back();
   if (o.soc_grid.lo < 0 || soc_hi > 1)
     throw InputError(fmt::format("--soc-grid {}: soc must lie within [0, 1]", o.soc_grid.to_string()));
-  if (o.alpha_grid.lo < 0)
-    throw InputError(fmt::format("--alpha-grid {}: alpha must be >= 0 (alpha = T_eng / T_d)", o.alpha_grid.to_string()));
+  if (o.alpha_grid.lo != 0)
+    throw InputError(fmt::format("--alpha-grid {}: LO must be 0 (pure electric, and the only split while braking)",
+                                 o.alpha_grid.to_string()));
   if (!(o.soc_init >= o.soc_grid.lo && o.soc_init <= soc_hi))
     throw InputError(fmt::format("--soc-init {} lies outside --soc-grid {}", o.soc_init, o.soc_grid.to_string()));
   if (!(o.final_soc_min() <= o.final_soc_max()))

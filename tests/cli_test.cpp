@@ -118,6 +118,7 @@ TEST_F(Cli, BadVehiclesAreRefusedWithTheField) {
 TEST_F(Cli, BadOptionsAndGridsAreRefused) {
   expect_bad("solve --soc-grid 0.5:0.01:0.5 -q", "--soc-grid");
   expect_bad("solve --alpha-grid 0:0:2 -q", "--alpha-grid");
+  expect_bad("solve --alpha-grid 0.1:0.1:2 -q", "--alpha-grid");
   expect_bad("solve --soc-grid 0.4:abc -q", "--soc-grid");
   expect_bad("solve --no-such-option 1 -q", "no-such-option");
   expect_bad("solve --soc-init 0.95 -q", "--soc-init");

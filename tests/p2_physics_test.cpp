@@ -52,7 +52,7 @@ TEST_F(P2Physics, EnergyBalanceInTractionAndBraking) {
     EXPECT_NEAR(shaft_power * 0.95, wheel_power, 1e-6 * wheel_power) << "alpha " << alpha;
   }
   // Braking hard: the generator limit caps regeneration, friction takes the rest.
-  const p2_operating_point op = at(20, 10, 0.7, 0);
+  const p2_operating_point op = at(20, 10, 0.0, 0);
   const double v = 15;
   const double wheel_power = (100 + 0.5 * v * v - 1000 * 10.0) * v;  // negative
   EXPECT_EQ(op.engine_on, 0);
@@ -65,8 +65,14 @@ TEST_F(P2Physics, EnergyBalanceInTractionAndBraking) {
   EXPECT_NEAR(op.em_electric_power_W, -200.0 * op.gearbox_speed_rad_s * 0.9, 1e-6);
 }
 
+TEST_F(P2Physics, OnlyAlphaZeroStandsForBraking) {
+  EXPECT_TRUE(at(20, 10, 0.7, 0).infeasible & P2_INFEASIBLE_SPLIT_WHILE_BRAKING);
+  EXPECT_EQ(at(20, 10, 0.0, 0).infeasible & P2_INFEASIBLE_SPLIT_WHILE_BRAKING, 0);
+  EXPECT_TRUE(at(0, 0, 1.0, 0).infeasible & P2_INFEASIBLE_SPLIT_WHILE_BRAKING);
+}
+
 TEST_F(P2Physics, StandstillHasNoRoadLoad) {
-  const p2_operating_point op = at(0, 0, 1.0, 0);
+  const p2_operating_point op = at(0, 0, 0.0, 0);
   EXPECT_EQ(op.torque_demand_Nm, 0.0);
   EXPECT_EQ(op.mode, P2_MODE_STANDSTILL);
   EXPECT_EQ(op.battery_power_W, 0.0);
