@@ -20,7 +20,12 @@ void run_stage(benchmark::State& state, const dp::Problem& problem, dp::BellmanS
   const long long n = problem.states.n_states();
   std::vector<dp_real> next(problem.terminal_cost), out(n);
   std::vector<uint32_t> policy(n);
-  const int k = problem.n_stages / 2;  // mid-mission, driving
+  // The first stage from mid-mission on that accelerates at speed: every
+  // control is evaluated in full there (braking stages need only alpha = 0).
+  int k = problem.n_stages / 2;
+  while (k + 1 < problem.n_stages &&
+         !(problem.exo_at(k)[P2_EXO_SPEED_MPS] > 5.0 && problem.exo_at(k)[P2_EXO_ACCEL_MPS2] > 0.2))
+    ++k;
   for (auto _ : state) {
     stage.run(k, next.data(), out.data(), policy.data());
     benchmark::DoNotOptimize(out.data());

@@ -14,7 +14,8 @@
  *             depend on the state (DynaProg calls this "splitting the model").
  *   void    <model>_prepare_state(params, x, sinter)
  *             per state: what depends on the state only (e.g. table
- *             lookups), shared by all controls and stages.
+ *             lookups), shared by all controls and stages. It must not read
+ *             the memory dimensions of x either.
  *   dp_real <model>_transition(params, exo, inter, sinter, x, u, x_next)
  *             per (stage, state, control): the stage cost without the memory
  *             penalty, or INFINITY when the pair is infeasible; fills x_next.
@@ -45,11 +46,8 @@
 #define DP_INLINE static inline
 #endif
 
-#ifdef DP_REAL_FLOAT
-typedef float dp_real;
-#else
+/* Double only: the kernels need cl_khr_fp64 (see docs/opencl.md). */
 typedef double dp_real;
-#endif
 
 #define DP_MAX_DIMS 4
 #define DP_MAX_CORNERS 16 /* 2^DP_MAX_DIMS */
