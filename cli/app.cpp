@@ -13,6 +13,7 @@
 #include "model/errors.hpp"
 #include "model/p2_solve.hpp"
 #include "model/p2_study.hpp"
+#include "model/p2_tuning.hpp"
 #include "host/opencl_device.hpp"
 #include "model/vehicle_io.hpp"
 
@@ -179,6 +180,76 @@ int cmd_study(const MissionOptions& o, const StudyFactors& factors) {
   return 0;
 }
 
+// Solves one point of a sweep or tuning run, with its own progress bar.
+P2Summary solve_point(const Vehicle& vehicle, const Cycle& cycle, P2Options options, const MissionOptions& o,
+                      const Penalties& penalties, const std::string& label) {
+  options.penalties = penalties;
+  return run_one(vehicle, cycle, options, o, label).summary;
+}
+
+int cmd_sweep(const MissionOptions& o, const std::vector<double>& gear, const std::vector<double>& start,
+              const std::vector<double>& reserve) {
+  const Vehicle vehicle = load_vehicle(o);
+  const Cycle cycle = load_mission(o);
+  const P2Options base = p2_options(o, vehicle);
+  print_mission(cycle, o.quiet);
+  const std::vector<Penalties> grid = sweep_points(gear, start, reserve);
+  std::vector<P2Summary> points;
+  for (size_t i = 0; i < grid.size(); ++i)
+    points.push_back(solve_point(vehicle, cycle, base, o, grid[i],
+                                 fmt::format("point {}/{} ({}, {}, {} g)", i + 1, grid.size(), grid[i].gear_g,
+                                             grid[i].start_g, grid[i].reserve_g)));
+  nlohmann::ordered_json j;
+  j["cycle"] = cycle.name;
+  j["points"] = nlohmann::ordered_json::array();
+  for (const auto& p : points) j["points"].push_back(summary_json(p));
+  for (const char* metric : {"gear_shifts_per_min", "engine_starts_per_min", "torque_reserve_mean"})
+    j["pareto"][metric] = pareto_front(points, metric);
+  j["pareto_note"] = "indices into points of those not dominated in (fuel_g, metric)";
+  OutputDir out(o.out);
+  out.add("sweep.json", j.dump(2) + "\n");
+  out.add("sweep.csv", sweep_csv(points));
+  out.commit();
+  if (!o.quiet) std::cout << sweep_csv(points);
+  return 0;
+}
+
+int cmd_tune(const MissionOptions& o, const std::vector<std::string>& target_texts) {
+  std::vector<Target> targets;
+  for (const auto& t : target_texts) targets.push_back(parse_target(t));
+  const Vehicle vehicle = load_vehicle(o);
+  const Cycle cycle = load_mission(o);
+  const P2Options base = p2_options(o, vehicle);
+  print_mission(cycle, o.quiet);
+  int solves = 0;
+  const TuneResult r = tune_penalties(targets, [&](const Penalties& p) {
+    ++solves;
+    return solve_point(vehicle, cycle, base, o, p,
+                       fmt::format("tune solve {} ({}, {}, {} g)", solves, p.gear_g, p.start_g, p.reserve_g));
+  });
+  nlohmann::ordered_json j;
+  j["targets"] = target_texts;
+  j["penalties"] = {{"gear", r.penalties.gear_g}, {"start", r.penalties.start_g}, {"reserve", r.penalties.reserve_g}};
+  j["fuel_increase"] = r.fuel_increase;
+  j["solves"] = r.solves;
+  j["summary"] = summary_json(r.summary);
+  j["fuel_optimal"] = summary_json(r.fuel_optimal);
+  j["history"] = nlohmann::ordered_json::array();
+  for (const auto& [p, s] : r.history)
+    j["history"].push_back({{"penalties", {{"gear", p.gear_g}, {"start", p.start_g}, {"reserve", p.reserve_g}}},
+                            {"fuel_g", s.fuel_g},
+                            {"gear_shifts_per_min", s.gear_shifts_per_min},
+                            {"engine_starts_per_min", s.engine_starts_per_min},
+                            {"torque_reserve_mean", s.torque_reserve_mean}});
+  OutputDir out(o.out);
+  out.add("tune.json", j.dump(2) + "\n");
+  out.commit();
+  if (!o.quiet)
+    fmt::print("penalties (gear, start, reserve) = ({}, {}, {}) g: fuel {:+.2f} % against fuel-optimal, {} solves\n",
+               r.penalties.gear_g, r.penalties.start_g, r.penalties.reserve_g, 100 * r.fuel_increase, r.solves);
+  return 0;
+}
+
 int cmd_vehicle_export(const std::string& vehicle_file, const std::string& out_dir) {
   const Vehicle vehicle = vehicle_file.empty() ? default_vehicle() : load_vehicle_json(vehicle_file);
   validate_vehicle(vehicle, vehicle_file.empty() ? "built-in vehicle" : vehicle_file);
@@ -239,6 +310,22 @@ int run(int argc, char** argv) {
   study->add_option("--study-start-penalty", factors.start_g, "phi_start of strategy c")->capture_default_str();
   study->add_option("--study-reserve-penalty", factors.reserve_g, "phi_reserve of strategy d")->capture_default_str();
 
+  MissionOptions sweep_opts;
+  std::vector<double> sweep_gear, sweep_start, sweep_reserve;
+  auto* sweep = app.add_subcommand("sweep", "A grid of penalty factors; writes sweep.json (points, Pareto fronts) and sweep.csv");
+  add_mission_options(sweep, sweep_opts);
+  sweep->add_option("--gear-penalty", sweep_gear, "phi_gear values, comma-separated")->delimiter(',');
+  sweep->add_option("--start-penalty", sweep_start, "phi_start values, comma-separated")->delimiter(',');
+  sweep->add_option("--reserve-penalty", sweep_reserve, "phi_reserve values, comma-separated")->delimiter(',');
+
+  MissionOptions tune_opts;
+  std::vector<std::string> targets;
+  auto* tune = app.add_subcommand("tune", "Smallest penalty factors that meet driveability targets; writes tune.json");
+  add_mission_options(tune, tune_opts);
+  tune->add_option("--target", targets,
+                   "gear_shifts_per_min<1, engine_starts_per_min<0.67 or torque_reserve_mean>=0.65; repeatable")
+      ->required();
+
   std::string vehicle_file, vehicle_out;
   auto* vehicle = app.add_subcommand("vehicle", "Vehicle files");
   vehicle->require_subcommand(1);
@@ -257,6 +344,8 @@ int run(int argc, char** argv) {
     if (*devices) return cmd_devices();
     if (*solve) return cmd_solve(solve_opts, penalties, name);
     if (*study) return cmd_study(study_opts, factors);
+    if (*sweep) return cmd_sweep(sweep_opts, sweep_gear, sweep_start, sweep_reserve);
+    if (*tune) return cmd_tune(tune_opts, targets);
     if (*vexport) return cmd_vehicle_export(vehicle_file, vehicle_out);
     if (*cycle) return cmd_cycle_info(cycle_files);
   } catch (const CLI::ParseError& e) {

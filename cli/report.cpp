@@ -116,6 +116,22 @@ std::string mode_share_table_csv(const std::vector<P2Summary>& runs) {
   return out;
 }
 
+std::string sweep_csv(const std::vector<P2Summary>& points) {
+  std::string out =
+      "gear_penalty_g,start_penalty_g,reserve_penalty_g,fuel_g,fuel_l_per_100km,fuel_increase,soc_final,"
+      "gear_shifts_per_min,engine_starts_per_min,torque_reserve_mean,pure_electric,pure_thermal,power_split,"
+      "battery_charging\n";
+  const double base = points.empty() ? 1.0 : points[0].fuel_g;
+  for (const P2Summary& s : points) {
+    const ModeShares& m = s.mode_shares;
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.penalties.gear_g, s.penalties.start_g,
+                       s.penalties.reserve_g, s.fuel_g, s.fuel_l_per_100km, s.fuel_g / base - 1.0, s.soc_final,
+                       s.gear_shifts_per_min, s.engine_starts_per_min, s.torque_reserve_mean, m.pure_electric,
+                       m.pure_thermal, m.power_split, m.battery_charging);
+  }
+  return out;
+}
+
 std::string paper_tables_markdown() {
   return "Miretti & Misul, Table 2 (Artemis Urban + Rural Road + Motorway 130):\n\n"
          "| strategy | fuel economy | gear shifts /min | engine starts /min | torque reserve % |\n"

@@ -19,6 +19,9 @@ std::string performance_table_markdown(const std::vector<P2Summary>& runs);
 std::string mode_share_table_markdown(const std::vector<P2Summary>& runs);
 std::string performance_table_csv(const std::vector<P2Summary>& runs);
 std::string mode_share_table_csv(const std::vector<P2Summary>& runs);
+// One row per sweep point: penalties and the summary's metrics.
+std::string sweep_csv(const std::vector<P2Summary>& points);
+
 // The paper's published tables, for side-by-side reading.
 std::string paper_tables_markdown();
 

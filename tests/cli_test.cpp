@@ -93,6 +93,27 @@ TEST_F(Cli, StudyWritesFourStrategiesAndTables) {
   EXPECT_TRUE(fs::exists(out / "table_mode_shares.csv"));
 }
 
+TEST_F(Cli, SweepAndTuneWriteTheirFiles) {
+  const fs::path sweep = dir / "sweep";
+  ASSERT_EQ(hevdp("sweep --cycle " + good_cycle() + kFast + "--gear-penalty 0,1 --start-penalty 0,2 --out " +
+                  sweep.string())
+                .exit_code,
+            0);
+  std::ifstream in(sweep / "sweep.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["points"].size(), 4u);
+  EXPECT_TRUE(s["pareto"].contains("engine_starts_per_min"));
+  const fs::path tune = dir / "tune";
+  const auto r = hevdp("tune --cycle " + good_cycle() + kFast + "--target 'engine_starts_per_min<5' --out " +
+                       tune.string());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  std::ifstream tin(tune / "tune.json");
+  const nlohmann::json t = nlohmann::json::parse(tin);
+  for (const char* key : {"penalties", "summary", "fuel_increase", "solves"}) EXPECT_TRUE(t.contains(key)) << key;
+  EXPECT_LT(t["summary"]["engine_starts_per_min"].get<double>(), 5.0);
+  expect_bad("tune --cycle " + good_cycle() + kFast + "--target 'fuel_g<1'", "--target");
+}
+
 TEST_F(Cli, BadCyclesAreRefusedWithFileAndLine) {
   expect_bad("solve --cycle " + write("m.csv", "time_s,speed_kmh\n0,0\n1,abc\n") + kFast, "line 3");
   expect_bad("solve --cycle " + write("t.csv", "time_s,speed_kmh\n0,0\n1\n") + kFast, "t.csv");

@@ -1,0 +1,147 @@
+#include "p2_tuning.hpp"
+
+#include <fmt/format.h>
+
+#include <regex>
+
+#include "errors.hpp"
+
+namespace hevdp {
+
+std::vector<Penalties> sweep_points(const std::vector<double>& gear_g, const std::vector<double>& start_g,
+                                    const std::vector<double>& reserve_g) {
+  const std::vector<double> zero{0.0};
+  std::vector<Penalties> out;
+  for (double g : gear_g.empty() ? zero : gear_g)
+    for (double s : start_g.empty() ? zero : start_g)
+      for (double r : reserve_g.empty() ? zero : reserve_g) out.push_back({g, s, r});
+  return out;
+}
+
+double summary_metric(const P2Summary& s, const std::string& metric) {
+  if (metric == "gear_shifts_per_min") return s.gear_shifts_per_min;
+  if (metric == "engine_starts_per_min") return s.engine_starts_per_min;
+  if (metric == "torque_reserve_mean") return s.torque_reserve_mean;
+  throw InputError(fmt::format("unknown metric '{}' (gear_shifts_per_min, engine_starts_per_min, torque_reserve_mean)",
+                               metric));
+}
+
+std::vector<int> pareto_front(const std::vector<P2Summary>& points, const std::string& metric) {
+  const bool higher_better = metric == "torque_reserve_mean";
+  auto better_or_equal = [&](double a, double b) { return higher_better ? a >= b : a <= b; };
+  std::vector<int> front;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const double fi = points[i].fuel_g, mi = summary_metric(points[i], metric);
+    bool dominated = false;
+    for (size_t j = 0; j < points.size() && !dominated; ++j) {
+      const double fj = points[j].fuel_g, mj = summary_metric(points[j], metric);
+      dominated = j != i && fj <= fi && better_or_equal(mj, mi) && (fj < fi || mj != mi);
+    }
+    if (!dominated) front.push_back(static_cast<int>(i));
+  }
+  return front;
+}
+
+bool Target::met(const P2Summary& s) const {
+  // A strategy that misses the final soc window bought its driveability with charge.
+  if (!s.soc_final_in_window) return false;
+  const double v = summary_metric(s, metric);
+  if (op == "<") return v < value;
+  if (op == "<=") return v <= value;
+  if (op == ">") return v > value;
+  return v >= value;
+}
+
+Target parse_target(const std::string& text) {
+  static const std::regex re(R"(^\s*([a-z_]+)\s*(<=|>=|<|>)\s*([-+0-9.eE]+)\s*$)");
+  std::smatch m;
+  if (!std::regex_match(text, m, re))
+    throw InputError(fmt::format("--target '{}': expected METRIC<VALUE, e.g. gear_shifts_per_min<1", text));
+  Target t{m[1], m[2], 0, text};
+  try {
+    t.value = std::stod(m[3]);
+  } catch (const std::exception&) {
+    throw InputError(fmt::format("--target '{}': '{}' is not a number", text, m[3].str()));
+  }
+  try {
+    summary_metric(P2Summary{}, t.metric);  // validates the name
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("--target '{}': {}", text, e.what()));
+  }
+  const bool reserve = t.metric == "torque_reserve_mean";
+  if (reserve != (t.op[0] == '>'))
+    throw InputError(fmt::format("--target '{}': {} should be {} (its penalty pushes it that way)", text, t.metric,
+                                 reserve ? "bounded below (> or >=)" : "bounded above (< or <=)"));
+  return t;
+}
+
+namespace {
+
+double& factor_for(Penalties& p, const Target& t) {
+  if (t.metric == "gear_shifts_per_min") return p.gear_g;
+  if (t.metric == "engine_starts_per_min") return p.start_g;
+  return p.reserve_g;
+}
+
+}  // namespace
+
+TuneResult tune_penalties(const std::vector<Target>& targets, const SolveFn& solve, double first_guess_g,
+                          double relative_tolerance) {
+  if (targets.empty()) throw InputError("tune: give at least one --target");
+  TuneResult r;
+  auto run = [&](const Penalties& p) {
+    P2Summary s = solve(p);
+    r.history.emplace_back(p, s);
+    ++r.solves;
+    return s;
+  };
+  auto all_met = [&](const P2Summary& s) {
+    for (const Target& t : targets)
+      if (!t.met(s)) return false;
+    return true;
+  };
+  r.fuel_optimal = run(Penalties{});
+  Penalties current{};
+  P2Summary at_current = r.fuel_optimal;
+  constexpr int kMaxRounds = 4;
+  constexpr int kMaxDoublings = 24;
+  for (int round = 0; round < kMaxRounds && !all_met(at_current); ++round) {
+    for (const Target& t : targets) {
+      if (t.met(at_current)) continue;
+      // Bracket: lo fails, hi meets.
+      Penalties lo = current, hi = current;
+      double& lo_f = factor_for(lo, t);
+      double& hi_f = factor_for(hi, t);
+      hi_f = std::max(hi_f * 2.0, first_guess_g);
+      P2Summary at_hi = run(hi);
+      for (int k = 0; k < kMaxDoublings && !t.met(at_hi); ++k) {
+        lo_f = hi_f;
+        hi_f *= 2.0;
+        at_hi = run(hi);
+      }
+      if (!t.met(at_hi))
+        throw std::runtime_error(fmt::format("tune: '{}' not met even at a factor of {} g", t.text, hi_f));
+      while (hi_f - lo_f > relative_tolerance * hi_f) {
+        Penalties mid = hi;
+        double& mid_f = factor_for(mid, t);
+        mid_f = (lo_f + hi_f) / 2.0;
+        const P2Summary at_mid = run(mid);
+        if (t.met(at_mid)) {
+          hi_f = mid_f;
+          at_hi = at_mid;
+        } else {
+          lo_f = mid_f;
+        }
+      }
+      current = hi;
+      at_current = at_hi;
+    }
+  }
+  if (!all_met(at_current)) throw std::runtime_error("tune: the targets could not all be met together");
+  r.penalties = current;
+  r.summary = at_current;
+  r.fuel_increase = at_current.fuel_g / r.fuel_optimal.fuel_g - 1.0;
+  return r;
+}
+
+}  // namespace hevdp

@@ -1,0 +1,93 @@
+// Sweeps and tuning: the Pareto front against a brute-force definition,
+// target parsing, and bracketing + bisection on a synthetic monotone trend
+// whose answer is known in closed form.
+#include <gtest/gtest.h>
+
+#include "model/errors.hpp"
+#include "model/p2_tuning.hpp"
+
+namespace hevdp {
+namespace {
+
+P2Summary point(double fuel, double shifts, double reserve) {
+  P2Summary s;
+  s.fuel_g = fuel;
+  s.gear_shifts_per_min = shifts;
+  s.torque_reserve_mean = reserve;
+  return s;
+}
+
+TEST(Tuning, SweepPointsAreTheCartesianProduct) {
+  const auto pts = sweep_points({1, 2}, {}, {0.5, 1, 2});
+  ASSERT_EQ(pts.size(), 6u);
+  EXPECT_EQ(pts[0].gear_g, 1);
+  EXPECT_EQ(pts[0].start_g, 0);
+  EXPECT_EQ(pts[5].gear_g, 2);
+  EXPECT_EQ(pts[5].reserve_g, 2);
+}
+
+TEST(Tuning, ParetoFrontKeepsTheNonDominated) {
+  const std::vector<P2Summary> pts = {point(100, 20, 0.6), point(102, 5, 0.7), point(103, 6, 0.65),
+                                      point(105, 1, 0.62), point(105, 1, 0.61)};
+  // Lower shifts is better: 2 (103, 6) is dominated by 1 (102, 5); 3 and 4 tie.
+  EXPECT_EQ(pareto_front(pts, "gear_shifts_per_min"), (std::vector<int>{0, 1, 3, 4}));
+  // Higher reserve is better: only 0 (cheapest) and 1 (best reserve) survive.
+  EXPECT_EQ(pareto_front(pts, "torque_reserve_mean"), (std::vector<int>{0, 1}));
+}
+
+TEST(Tuning, TargetsParseAndCheck) {
+  const Target t = parse_target("gear_shifts_per_min<1");
+  EXPECT_EQ(t.metric, "gear_shifts_per_min");
+  EXPECT_TRUE(t.met(point(0, 0.99, 0)));
+  EXPECT_FALSE(t.met(point(0, 1.0, 0)));
+  EXPECT_TRUE(parse_target("torque_reserve_mean >= 0.65").met(point(0, 0, 0.65)));
+  P2Summary outside = point(0, 0.5, 0);
+  outside.soc_final_in_window = false;
+  EXPECT_FALSE(t.met(outside));
+  EXPECT_THROW(parse_target("fuel<3"), InputError);
+  EXPECT_THROW(parse_target("gear_shifts_per_min"), InputError);
+  EXPECT_THROW(parse_target("gear_shifts_per_min>1"), InputError);  // the penalty lowers it
+}
+
+TEST(Tuning, BracketsAndBisectsToTheSmallestFactor) {
+  // shifts/min = 20 / (1 + 4 phi): below 1 exactly when phi > 4.75.
+  int calls = 0;
+  auto solve = [&](const Penalties& p) {
+    ++calls;
+    P2Summary s = point(100 + p.gear_g, 20.0 / (1.0 + 4.0 * p.gear_g), 0.6);
+    s.penalties = p;
+    return s;
+  };
+  const TuneResult r = tune_penalties({parse_target("gear_shifts_per_min<1")}, solve, 0.1, 0.01);
+  EXPECT_GT(r.penalties.gear_g, 4.75);
+  EXPECT_LT(r.penalties.gear_g, 4.75 * 1.011);
+  EXPECT_EQ(r.penalties.start_g, 0);
+  EXPECT_EQ(r.solves, calls);
+  EXPECT_NEAR(r.fuel_increase, r.penalties.gear_g / 100.0, 1e-12);
+  EXPECT_LT(r.summary.gear_shifts_per_min, 1.0);
+}
+
+TEST(Tuning, AlreadyMetNeedsNoPenalty) {
+  auto solve = [](const Penalties&) { return point(100, 0.5, 0.7); };
+  const TuneResult r = tune_penalties({parse_target("gear_shifts_per_min<1")}, solve);
+  EXPECT_EQ(r.penalties.gear_g, 0);
+  EXPECT_EQ(r.solves, 1);
+}
+
+TEST(Tuning, SeveralTargetsTunedTogether) {
+  // Each penalty moves its own metric: starts = 5 / (1 + s), shifts = 10 / (1 + g).
+  auto solve = [](const Penalties& p) {
+    P2Summary s = point(100 + p.gear_g + p.start_g, 10.0 / (1 + p.gear_g), 0.6);
+    s.engine_starts_per_min = 5.0 / (1 + p.start_g);
+    return s;
+  };
+  const TuneResult r =
+      tune_penalties({parse_target("gear_shifts_per_min<1"), parse_target("engine_starts_per_min<0.67")}, solve);
+  EXPECT_LT(r.summary.gear_shifts_per_min, 1.0);
+  EXPECT_LT(r.summary.engine_starts_per_min, 0.67);
+  EXPECT_GT(r.penalties.gear_g, 9.0);
+  EXPECT_GT(r.penalties.start_g, 5.0 / 0.67 - 1.0);
+}
+
+}  // namespace
+}  // namespace hevdp
