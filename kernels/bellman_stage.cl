@@ -41,6 +41,20 @@ __kernel void dp_prepare_states(__global const dp_real* params, __global const d
   for (int i = 0; i < DP_MODEL_N_STATE_INTERMEDIATE; ++i) sinter[s * DP_MODEL_N_STATE_INTERMEDIATE + i] = out[i];
 }
 
+/* A pair's total before the memory penalty (INFINITY if infeasible), and its
+ * next state: the shared loop body of both stage kernels. */
+inline dp_real dp_pair_before_memory(__global const dp_real* params, const dp_real* e,
+                                     __global const dp_real* controls, int n_u, __global const dp_real* inter, int c,
+                                     const dp_real* si, const dp_real* x, const dp_state_grid* g,
+                                     __global const dp_real* cost_to_go_next, dp_real* x_next) {
+  dp_real u[DP_MAX_CONTROL_DIMS];
+  for (int j = 0; j < n_u; ++j) u[j] = controls[c * n_u + j];
+  dp_real in[DP_MAX_INTERMEDIATE];
+  for (int i = 0; i < DP_MODEL_N_INTERMEDIATE; ++i) in[i] = inter[c * DP_MODEL_N_INTERMEDIATE + i];
+  dp_real cost = DP_MODEL_TRANSITION(params, e, in, si, x, u, x_next);
+  return dp_total_cost(cost, g, cost_to_go_next, x_next);
+}
+
 /* One work item per state: min and argmin over all controls in the order of
  * dp_is_better. */
 __kernel void dp_bellman_stage(__global const dp_real* params, __global const dp_state_grid* grid_in,
@@ -62,12 +76,7 @@ __kernel void dp_bellman_stage(__global const dp_real* params, __global const dp
   dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
   dp_candidate best = dp_no_candidate();
   for (int c = 0; c < n_controls; ++c) {
-    dp_real u[DP_MAX_CONTROL_DIMS];
-    for (int j = 0; j < n_u; ++j) u[j] = controls[c * n_u + j];
-    dp_real in[DP_MAX_INTERMEDIATE];
-    for (int i = 0; i < DP_MODEL_N_INTERMEDIATE; ++i) in[i] = inter[c * DP_MODEL_N_INTERMEDIATE + i];
-    dp_real cost = DP_MODEL_TRANSITION(params, e, in, si, x, u, x_next);
-    dp_real before = dp_total_cost(cost, &g, cost_to_go_next, x_next);
+    dp_real before = dp_pair_before_memory(params, e, controls, n_u, inter, c, si, x, &g, cost_to_go_next, x_next);
     dp_real total = dp_add_memory_penalty(before, DP_MODEL_MEMORY_PENALTY(params, x, x_next));
     if (dp_is_better(total, before, c, &best)) dp_take(&best, total, before, c);
   }
@@ -115,12 +124,7 @@ __kernel void dp_bellman_stage_structured(__global const dp_real* params, __glob
   }
   dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
   for (int c = 0; c < n_controls; ++c) {
-    dp_real u[DP_MAX_CONTROL_DIMS];
-    for (int j = 0; j < n_u; ++j) u[j] = controls[c * n_u + j];
-    dp_real in[DP_MAX_INTERMEDIATE];
-    for (int i = 0; i < DP_MODEL_N_INTERMEDIATE; ++i) in[i] = inter[c * DP_MODEL_N_INTERMEDIATE + i];
-    dp_real cost = DP_MODEL_TRANSITION(params, e, in, si, x, u, x_next);
-    dp_real before = dp_total_cost(cost, &g, cost_to_go_next, x_next);
+    dp_real before = dp_pair_before_memory(params, e, controls, n_u, inter, c, si, x, &g, cost_to_go_next, x_next);
     if (!(before < INFINITY)) continue;
     int k = 0;
     for (int j = 0; j < n_mem; ++j) k += (int)x_next[mem_dims[j]] * group_strides[j];
