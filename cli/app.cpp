@@ -111,6 +111,20 @@ void print_mission(const Cycle& cycle, bool quiet) {
              cycle.duration_s(), cycle.distance_m() / 1000.0);
 }
 
+// What every solving command starts from: vehicle, mission and options.
+struct Setup {
+  Vehicle vehicle;
+  Cycle cycle;
+  P2Options options;
+};
+
+Setup load_setup(const MissionOptions& o) {
+  Setup s{load_vehicle(o), load_mission(o), {}};
+  s.options = p2_options(o, s.vehicle);
+  print_mission(s.cycle, o.quiet);
+  return s;
+}
+
 P2Run run_one(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options, const MissionOptions& o,
               const std::string& name) {
   SolveSettings settings = solve_settings(o);
@@ -128,11 +142,11 @@ P2Run run_one(const Vehicle& vehicle, const Cycle& cycle, const P2Options& optio
 }
 
 int cmd_solve(const MissionOptions& o, const Penalties& penalties, const std::string& name) {
-  const Vehicle vehicle = load_vehicle(o);
-  const Cycle cycle = load_mission(o);
-  P2Options options = p2_options(o, vehicle);
+  Setup setup = load_setup(o);
+  const Vehicle& vehicle = setup.vehicle;
+  const Cycle& cycle = setup.cycle;
+  P2Options& options = setup.options;
   options.penalties = penalties;
-  print_mission(cycle, o.quiet);
   const P2Run run = run_one(vehicle, cycle, options, o, name);
   OutputDir out(o.out);
   out.add("summary.json", summary_json(run.summary).dump(2) + "\n");
@@ -143,10 +157,10 @@ int cmd_solve(const MissionOptions& o, const Penalties& penalties, const std::st
 }
 
 int cmd_study(const MissionOptions& o, const StudyFactors& factors) {
-  const Vehicle vehicle = load_vehicle(o);
-  const Cycle cycle = load_mission(o);
-  const P2Options base = p2_options(o, vehicle);
-  print_mission(cycle, o.quiet);
+  const Setup setup = load_setup(o);
+  const Vehicle& vehicle = setup.vehicle;
+  const Cycle& cycle = setup.cycle;
+  const P2Options& base = setup.options;
   std::vector<P2Summary> summaries;
   std::vector<P2Run> runs;
   for (const Strategy& s : paper_strategies(factors)) {
@@ -189,10 +203,10 @@ P2Summary solve_point(const Vehicle& vehicle, const Cycle& cycle, P2Options opti
 
 int cmd_sweep(const MissionOptions& o, const std::vector<double>& gear, const std::vector<double>& start,
               const std::vector<double>& reserve) {
-  const Vehicle vehicle = load_vehicle(o);
-  const Cycle cycle = load_mission(o);
-  const P2Options base = p2_options(o, vehicle);
-  print_mission(cycle, o.quiet);
+  const Setup setup = load_setup(o);
+  const Vehicle& vehicle = setup.vehicle;
+  const Cycle& cycle = setup.cycle;
+  const P2Options& base = setup.options;
   const std::vector<Penalties> grid = sweep_points(gear, start, reserve);
   std::vector<P2Summary> points;
   for (size_t i = 0; i < grid.size(); ++i)
@@ -217,10 +231,10 @@ int cmd_sweep(const MissionOptions& o, const std::vector<double>& gear, const st
 int cmd_tune(const MissionOptions& o, const std::vector<std::string>& target_texts) {
   std::vector<Target> targets;
   for (const auto& t : target_texts) targets.push_back(parse_target(t));
-  const Vehicle vehicle = load_vehicle(o);
-  const Cycle cycle = load_mission(o);
-  const P2Options base = p2_options(o, vehicle);
-  print_mission(cycle, o.quiet);
+  const Setup setup = load_setup(o);
+  const Vehicle& vehicle = setup.vehicle;
+  const Cycle& cycle = setup.cycle;
+  const P2Options& base = setup.options;
   int solves = 0;
   const TuneResult r = tune_penalties(targets, [&](const Penalties& p) {
     ++solves;

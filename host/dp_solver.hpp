@@ -21,7 +21,7 @@ using Progress = std::function<void(int stages_done, int stages_total)>;
 class BellmanStage {
  public:
   virtual ~BellmanStage() = default;
-  virtual std::string backend_name() const = 0;  // "reference", "opencl"
+  virtual std::string backend_name() const = 0;  // "reference", "cpu", "opencl"
   virtual std::string device_name() const = 0;
   virtual void run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) = 0;
   // All stages, last to first, into a solution whose terminal row is set.

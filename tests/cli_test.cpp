@@ -41,12 +41,15 @@ class Cli : public ::testing::Test {
     for (int t = 0; t < 16; ++t) csv += std::to_string(t) + "," + std::to_string(v[t]) + "\n";
     return write("good.csv", csv);
   }
+  static nlohmann::json read_json(const fs::path& path) {
+    std::ifstream in(path);
+    return nlohmann::json::parse(in);
+  }
   static constexpr const char* kFast = " --soc-grid 0.5:0.002:0.7 --alpha-grid 0:0.25:2 -q ";
   nlohmann::json default_vehicle_json() {
     const hevdp::testing::ProgramRun r = hevdp("vehicle export --out " + (dir / "veh").string());
     EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
-    std::ifstream in(dir / "veh" / "vehicle.json");
-    return nlohmann::json::parse(in);
+    return read_json(dir / "veh" / "vehicle.json");
   }
   void expect_bad(const std::string& args, const std::string& must_mention) {
     const fs::path out = dir / "out_bad";
@@ -61,8 +64,7 @@ TEST_F(Cli, SolveWritesSummaryAndTrajectory) {
   const fs::path out = dir / "out";
   const hevdp::testing::ProgramRun r = hevdp("solve --cycle " + good_cycle() + kFast + "--gear-penalty 1 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
-  std::ifstream in(out / "summary.json");
-  const nlohmann::json s = nlohmann::json::parse(in);
+  const nlohmann::json s = read_json(out / "summary.json");
   for (const char* key : {"name", "penalties", "fuel_g", "fuel_l_per_100km", "distance_km", "duration_s", "soc_initial",
                           "soc_final", "gear_shifts_per_min", "engine_starts_per_min", "torque_reserve_mean",
                           "mode_shares", "grid", "solve_seconds", "backend", "device", "precision"})
@@ -84,8 +86,7 @@ TEST_F(Cli, StudyWritesFourStrategiesAndTables) {
   const fs::path out = dir / "study";
   const hevdp::testing::ProgramRun r = hevdp("study --cycle " + good_cycle() + kFast + "--out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
-  std::ifstream in(out / "study.json");
-  const nlohmann::json s = nlohmann::json::parse(in);
+  const nlohmann::json s = read_json(out / "study.json");
   ASSERT_EQ(s["strategies"].size(), 4u);
   const char* names[] = {"fuel_optimal", "gear_shift_penalty", "engine_start_penalty", "torque_reserve_penalty"};
   for (int i = 0; i < 4; ++i) EXPECT_EQ(s["strategies"][i]["name"], names[i]);
@@ -99,16 +100,14 @@ TEST_F(Cli, SweepAndTuneWriteTheirFiles) {
                   sweep.string())
                 .exit_code,
             0);
-  std::ifstream in(sweep / "sweep.json");
-  const nlohmann::json s = nlohmann::json::parse(in);
+  const nlohmann::json s = read_json(sweep / "sweep.json");
   EXPECT_EQ(s["points"].size(), 4u);
   EXPECT_TRUE(s["pareto"].contains("engine_starts_per_min"));
   const fs::path tune = dir / "tune";
   const auto r = hevdp("tune --cycle " + good_cycle() + kFast + "--target 'engine_starts_per_min<5' --out " +
                        tune.string());
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
-  std::ifstream tin(tune / "tune.json");
-  const nlohmann::json t = nlohmann::json::parse(tin);
+  const nlohmann::json t = read_json(tune / "tune.json");
   for (const char* key : {"penalties", "summary", "fuel_increase", "solves"}) EXPECT_TRUE(t.contains(key)) << key;
   EXPECT_LT(t["summary"]["engine_starts_per_min"].get<double>(), 5.0);
   expect_bad("tune --cycle " + good_cycle() + kFast + "--target 'fuel_g<1'", "--target");
@@ -153,8 +152,7 @@ TEST_F(Cli, VehicleExportRoundTrips) {
   const std::string path = write("v.json", v.dump());
   const fs::path out = dir / "again";
   ASSERT_EQ(hevdp("vehicle export --vehicle " + path + " --out " + out.string()).exit_code, 0);
-  std::ifstream in(out / "vehicle.json");
-  EXPECT_EQ(nlohmann::json::parse(in), v);
+  EXPECT_EQ(read_json(out / "vehicle.json"), v);
 }
 
 }  // namespace
