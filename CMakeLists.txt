@@ -47,12 +47,57 @@ add_library(hevdp_model STATIC ${MODEL_SOURCES})
 target_include_directories(hevdp_model PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/model)
 target_link_libraries(hevdp_model PUBLIC hevdp_dp Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
 
+# MPI spreads sweeps, tunings and studies over processes (mpirun -n N hevdp ...);
+# without it hevdp builds and runs as a single process.
+set(HEVDP_MPI AUTO CACHE STRING "Build with MPI: AUTO (when found), ON (required) or OFF")
+set_property(CACHE HEVDP_MPI PROPERTY STRINGS AUTO ON OFF)
+if(HEVDP_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS CXX)
+elseif(HEVDP_MPI STREQUAL "AUTO")
+  find_package(MPI COMPONENTS CXX)
+endif()
+set(HEVDP_WITH_MPI ${MPI_CXX_FOUND})
+
+# Figures and reports: plot/hevdp_plot.py needs a Python 3 with matplotlib.
+# Debian's python3-matplotlib lives with /usr/bin/python3, which need not be the
+# first python3 on PATH, so look for one that imports it.
+set(HEVDP_PYTHON "" CACHE FILEPATH "Python 3 interpreter with matplotlib for hevdp plot")
+if(NOT HEVDP_PYTHON)
+  foreach(candidate /usr/bin/python3 python3)
+    find_program(python_candidate NAMES ${candidate} NO_CACHE)
+    if(python_candidate)
+      execute_process(COMMAND ${python_candidate} -c "import matplotlib, markdown"
+                      RESULT_VARIABLE import_failed OUTPUT_QUIET ERROR_QUIET)
+      if(NOT import_failed)
+        set(HEVDP_PYTHON ${python_candidate} CACHE FILEPATH "" FORCE)
+        break()
+      endif()
+    endif()
+    unset(python_candidate)
+  endforeach()
+endif()
+if(NOT HEVDP_PYTHON)
+  message(WARNING "no Python 3 with matplotlib and markdown found: `hevdp plot` will fail "
+                  "(scripts/install-deps.sh installs python3-matplotlib and python3-markdown)")
+  set(plot_python python3)
+else()
+  set(plot_python ${HEVDP_PYTHON})
+endif()
+
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
-list(FILTER CLI_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+list(FILTER CLI_SOURCES EXCLUDE REGEX ".*/(main|process_group_mpi)\\.cpp$")
 add_library(hevdp_cli STATIC ${CLI_SOURCES})
 target_link_libraries(hevdp_cli PUBLIC hevdp_model CLI11::CLI11)
+target_compile_definitions(hevdp_cli PRIVATE
+  HEVDP_PYTHON="${plot_python}" HEVDP_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/plot/hevdp_plot.py")
+if(HEVDP_WITH_MPI)
+  target_sources(hevdp_cli PRIVATE cli/process_group_mpi.cpp)
+  target_link_libraries(hevdp_cli PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(hevdp_cli PUBLIC HEVDP_WITH_MPI)
+endif()
 add_executable(hevdp cli/main.cpp)
 target_link_libraries(hevdp PRIVATE hevdp_cli)
+message(STATUS "hevdp: MPI ${HEVDP_WITH_MPI}, plot interpreter ${plot_python}")
 
 option(HEVDP_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(HEVDP_BUILD_TESTS)

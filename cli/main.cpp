@@ -1,3 +1,25 @@
+#include <cstdlib>
+
 #include "cli/app.hpp"
 
-int main(int argc, char** argv) { return hevdp::cli::run(argc, argv); }
+namespace {
+
+// Started by mpirun (Open MPI, or a PMI launcher)? A plain run stays a single
+// process and never initializes MPI.
+bool launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+#ifdef HEVDP_WITH_MPI
+  if (launched_by_mpi()) {
+    auto world = hevdp::cli::mpi_world(argc, argv);
+    return hevdp::cli::run(argc, argv, *world);
+  }
+#endif
+  return hevdp::cli::run(argc, argv);
+}

@@ -11,6 +11,7 @@ namespace hevdp::cli {
 class OutputDir {
  public:
   explicit OutputDir(std::string dir);
+  OutputDir(OutputDir&&) = default;
   ~OutputDir();  // removes staged files that were never committed
   void add(const std::string& file_name, const std::string& content);
   void commit();  // creates the folder, writes every file, renames them into place

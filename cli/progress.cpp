@@ -31,4 +31,18 @@ void ProgressBar::update(int done, int total) {
   std::fflush(stderr);
 }
 
+SolveCounter::SolveCounter(std::string label, int total, bool enabled)
+    : label_(std::move(label)), total_(total), enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
+
+void SolveCounter::finished(const std::string& what) {
+  ++done_;
+  if (!enabled_) return;
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  if (total_ > 0)
+    fmt::print(stderr, "{}: {}/{} done ({}), {:.1f} s elapsed, about {:.1f} s left\n", label_, done_, total_, what,
+               elapsed, elapsed / done_ * (total_ - done_));
+  else
+    fmt::print(stderr, "{}: {} done ({}), {:.1f} s elapsed\n", label_, done_, what, elapsed);
+}
+
 }  // namespace hevdp::cli

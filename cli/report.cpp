@@ -9,7 +9,7 @@ namespace hevdp::cli {
 nlohmann::ordered_json summary_json(const P2Summary& s) {
   nlohmann::ordered_json j;
   j["name"] = s.name;
-  j["penalties"] = {{"gear", s.penalties.gear_g}, {"start", s.penalties.start_g}, {"reserve", s.penalties.reserve_g}};
+  j["penalties"] = penalties_json(s.penalties);
   j["cycle"] = s.cycle_name;
   j["feasible"] = s.feasible;
   j["fuel_g"] = s.fuel_g;
@@ -41,6 +41,70 @@ nlohmann::ordered_json summary_json(const P2Summary& s) {
   j["backend"] = s.backend;
   j["device"] = s.device;
   j["precision"] = s.precision;
+  return j;
+}
+
+P2Summary summary_from_json(const nlohmann::ordered_json& j) {
+  P2Summary s;
+  s.name = j.at("name").get<std::string>();
+  s.penalties = penalties_from_json(j.at("penalties"));
+  s.cycle_name = j.at("cycle").get<std::string>();
+  s.feasible = j.at("feasible").get<bool>();
+  s.fuel_g = j.at("fuel_g").get<double>();
+  s.fuel_l_per_100km = j.at("fuel_l_per_100km").get<double>();
+  s.distance_km = j.at("distance_km").get<double>();
+  s.duration_s = j.at("duration_s").get<double>();
+  s.soc_initial = j.at("soc_initial").get<double>();
+  s.soc_final = j.at("soc_final").get<double>();
+  s.soc_final_in_window = j.at("soc_final_in_window").get<bool>();
+  s.gear_shifts = j.at("gear_shifts").get<int>();
+  s.gear_shifts_per_min = j.at("gear_shifts_per_min").get<double>();
+  s.engine_starts = j.at("engine_starts").get<int>();
+  s.engine_starts_per_min = j.at("engine_starts_per_min").get<double>();
+  s.torque_reserve_mean = j.at("torque_reserve_mean").get<double>();
+  const auto& m = j.at("mode_shares");
+  s.mode_shares.pure_electric = m.at("pure_electric").get<double>();
+  s.mode_shares.pure_thermal = m.at("pure_thermal").get<double>();
+  s.mode_shares.power_split = m.at("power_split").get<double>();
+  s.mode_shares.battery_charging = m.at("battery_charging").get<double>();
+  s.mode_shares.braking = j.at("braking_share").get<double>();
+  s.mode_shares.standstill = j.at("standstill_share").get<double>();
+  s.total_cost_g = j.at("total_cost_g").get<double>();
+  s.soc_grid = dp::parse_range(j.at("grid").at("soc").get<std::string>(), "grid.soc");
+  s.alpha_grid = dp::parse_range(j.at("grid").at("alpha").get<std::string>(), "grid.alpha");
+  s.solve_seconds = j.at("solve_seconds").get<double>();
+  s.backend = j.at("backend").get<std::string>();
+  s.device = j.at("device").get<std::string>();
+  s.precision = j.at("precision").get<std::string>();
+  return s;
+}
+
+nlohmann::ordered_json penalties_json(const Penalties& p) {
+  return {{"gear", p.gear_g}, {"start", p.start_g}, {"reserve", p.reserve_g}};
+}
+
+Penalties penalties_from_json(const nlohmann::ordered_json& j) {
+  return {j.at("gear").get<double>(), j.at("start").get<double>(), j.at("reserve").get<double>()};
+}
+
+nlohmann::ordered_json tuning_json(const TuneResult& r) {
+  nlohmann::ordered_json j;
+  j["resolved_targets"] = nlohmann::ordered_json::array();
+  for (const Target& t : r.targets)
+    j["resolved_targets"].push_back({{"text", t.text}, {"metric", t.metric}, {"op", t.op}, {"value", t.value}});
+  j["penalties"] = penalties_json(r.penalties);
+  j["fuel_increase"] = r.fuel_increase;
+  j["solves"] = r.solves;
+  j["summary"] = summary_json(r.summary);
+  j["fuel_optimal"] = summary_json(r.fuel_optimal);
+  j["history"] = nlohmann::ordered_json::array();
+  for (const auto& [p, s] : r.history)
+    j["history"].push_back({{"penalties", penalties_json(p)},
+                            {"fuel_g", s.fuel_g},
+                            {"gear_shifts_per_min", s.gear_shifts_per_min},
+                            {"engine_starts_per_min", s.engine_starts_per_min},
+                            {"torque_reserve_mean", s.torque_reserve_mean},
+                            {"soc_final_in_window", s.soc_final_in_window}});
   return j;
 }
 
@@ -132,21 +196,66 @@ std::string sweep_csv(const std::vector<P2Summary>& points) {
   return out;
 }
 
+const std::vector<PaperStrategy>& paper_table_values() {
+  static const std::vector<PaperStrategy> rows = {
+      {"fuel_optimal", "a) fuel-optimal", 4.58, 0.0, 18, 3.1, 0.583, 0.428, 0.0791, 0.262, 0.231},
+      {"gear_shift_penalty", "b) gear shift penalty", 0, 0.016, 0.93, 2.7, 0.607, 0.433, 0.0664, 0.259, 0.241},
+      {"engine_start_penalty", "c) engine start penalty", 0, 0.032, 14, 0.67, 0.556, 0.618, 0.114, 0.0842, 0.184},
+      {"torque_reserve_penalty", "d) torque reserve penalty", 0, 0.025, 16.4, 3.3, 0.658, 0.404, 0.176, 0.245, 0.175},
+  };
+  return rows;
+}
+
+nlohmann::ordered_json paper_tables_json() {
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  for (const PaperStrategy& p : paper_table_values()) {
+    nlohmann::ordered_json row;
+    row["name"] = p.name;
+    row["label"] = p.label;
+    if (p.fuel_l_per_100km > 0) row["fuel_l_per_100km"] = p.fuel_l_per_100km;
+    row["fuel_increase"] = p.fuel_increase;
+    row["gear_shifts_per_min"] = p.gear_shifts_per_min;
+    row["engine_starts_per_min"] = p.engine_starts_per_min;
+    row["torque_reserve_mean"] = p.torque_reserve_mean;
+    row["mode_shares"] = {{"pure_electric", p.pure_electric},
+                          {"pure_thermal", p.pure_thermal},
+                          {"power_split", p.power_split},
+                          {"battery_charging", p.battery_charging}};
+    j.push_back(row);
+  }
+  return j;
+}
+
 std::string paper_tables_markdown() {
-  return "Miretti & Misul, Table 2 (Artemis Urban + Rural Road + Motorway 130):\n\n"
-         "| strategy | fuel economy | gear shifts /min | engine starts /min | torque reserve % |\n"
-         "|---|---|---|---|---|\n"
-         "| a) fuel-optimal | 4.58 l/100km | 18 | 3.1 | 58.3 |\n"
-         "| b) gear shift penalty | +1.6 % | 0.93 | 2.7 | 60.7 |\n"
-         "| c) engine start penalty | +3.2 % | 14 | 0.67 | 55.6 |\n"
-         "| d) torque reserve penalty | +2.5 % | 16.4 | 3.3 | 65.8 |\n\n"
-         "Table 3 (time shares):\n\n"
-         "| strategy | pure electric % | pure thermal % | power split % | battery charging % |\n"
-         "|---|---|---|---|---|\n"
-         "| a) fuel-optimal | 42.8 | 7.91 | 26.2 | 23.1 |\n"
-         "| b) gear shift penalty | 43.3 | 6.64 | 25.9 | 24.1 |\n"
-         "| c) engine start penalty | 61.8 | 11.4 | 8.42 | 18.4 |\n"
-         "| d) torque reserve penalty | 40.4 | 17.6 | 24.5 | 17.5 |\n";
+  std::string out =
+      "Miretti & Misul, Table 2 (Artemis Urban + Rural Road + Motorway 130):\n\n"
+      "| strategy | fuel economy | gear shifts /min | engine starts /min | torque reserve % |\n"
+      "|---|---|---|---|---|\n";
+  for (const PaperStrategy& p : paper_table_values())
+    out += fmt::format("| {} | {} | {:g} | {:g} | {:.1f} |\n", p.label,
+                       p.fuel_l_per_100km > 0 ? fmt::format("{:.2f} l/100km", p.fuel_l_per_100km)
+                                              : fmt::format("{:+.1f} %", 100 * p.fuel_increase),
+                       p.gear_shifts_per_min, p.engine_starts_per_min, 100 * p.torque_reserve_mean);
+  out +=
+      "\nTable 3 (time shares):\n\n"
+      "| strategy | pure electric % | pure thermal % | power split % | battery charging % |\n"
+      "|---|---|---|---|---|\n";
+  for (const PaperStrategy& p : paper_table_values())
+    out += fmt::format("| {} | {:.3g} | {:.3g} | {:.3g} | {:.3g} |\n", p.label, 100 * p.pure_electric,
+                       100 * p.pure_thermal, 100 * p.power_split, 100 * p.battery_charging);
+  return out;
+}
+
+nlohmann::ordered_json mission_json(const Cycle& cycle) {
+  nlohmann::ordered_json j;
+  j["name"] = cycle.name;
+  j["distance_km"] = cycle.distance_m() / 1000.0;
+  j["duration_s"] = cycle.duration_s();
+  j["dt_s"] = cycle.dt_s;
+  j["phases"] = nlohmann::ordered_json::array();
+  for (const CyclePhase& p : cycle.phases)
+    j["phases"].push_back({{"name", p.name}, {"start_s", p.first_sample * cycle.dt_s}, {"end_s", p.last_sample * cycle.dt_s}});
+  return j;
 }
 
 }  // namespace hevdp::cli

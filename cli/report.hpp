@@ -7,11 +7,20 @@
 #include <vector>
 
 #include "model/p2_results.hpp"
+#include "model/p2_tuning.hpp"
 
 namespace hevdp::cli {
 
 nlohmann::ordered_json summary_json(const P2Summary& summary);
+// The inverse of summary_json, bit for bit (how MPI ranks hand summaries to the root).
+P2Summary summary_from_json(const nlohmann::ordered_json& json);
 std::string trajectory_csv(const P2Run& run);
+
+nlohmann::ordered_json penalties_json(const Penalties& penalties);  // {gear, start, reserve} in g
+Penalties penalties_from_json(const nlohmann::ordered_json& json);
+// tune.json's content: penalties, fuel_increase, solves, summary, fuel_optimal,
+// the resolved targets and every solve's metrics in order.
+nlohmann::ordered_json tuning_json(const TuneResult& result);
 
 // Table 2 (fuel economy and driveability) and Table 3 (mode time shares);
 // the first run is the reference the fuel increases are relative to.
@@ -22,7 +31,19 @@ std::string mode_share_table_csv(const std::vector<P2Summary>& runs);
 // One row per sweep point: penalties and the summary's metrics.
 std::string sweep_csv(const std::vector<P2Summary>& points);
 
-// The paper's published tables, for side-by-side reading.
+// The paper's published Tables 2 and 3 (fractions, not percent), for
+// side-by-side reading; only strategy a) has an absolute fuel economy.
+struct PaperStrategy {
+  std::string name, label;
+  double fuel_l_per_100km, fuel_increase;
+  double gear_shifts_per_min, engine_starts_per_min, torque_reserve_mean;
+  double pure_electric, pure_thermal, power_split, battery_charging;
+};
+const std::vector<PaperStrategy>& paper_table_values();
+nlohmann::ordered_json paper_tables_json();
 std::string paper_tables_markdown();
+
+// Name, distance, duration and the phases (start and end time) of a mission.
+nlohmann::ordered_json mission_json(const Cycle& cycle);
 
 }  // namespace hevdp::cli

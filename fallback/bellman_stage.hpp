@@ -24,12 +24,18 @@ class ReferenceBellmanStage : public BellmanStage {
         controls_(problem.controls),
         states_(static_cast<std::size_t>(grid_.n_states) * DP_MAX_DIMS),
         sinter_(static_cast<std::size_t>(grid_.n_states) * Functions::kStateIntermediate) {
-    // States and their state-only intermediates do not change between stages.
     for (int s = 0; s < grid_.n_states; ++s) {
       dp_real* x = &states_[static_cast<std::size_t>(s) * DP_MAX_DIMS];
       for (int d = 0; d < grid_.n_dims; ++d) x[d] = dp_state_value(&grid_, d, dp_state_index(&grid_, s, d));
-      Functions::prepare_state(problem.params.data(), x, &sinter_[static_cast<std::size_t>(s) * Functions::kStateIntermediate]);
     }
+    params_changed();
+  }
+
+  // States and their state-only intermediates do not change between stages.
+  void params_changed() override {
+    for (int s = 0; s < grid_.n_states; ++s)
+      Functions::prepare_state(problem_.params.data(), &states_[static_cast<std::size_t>(s) * DP_MAX_DIMS],
+                               &sinter_[static_cast<std::size_t>(s) * Functions::kStateIntermediate]);
   }
 
   std::string backend_name() const override { return "reference"; }

@@ -24,10 +24,14 @@ class StructureAwareBellmanStage : public BellmanStage {
         controls_(problem.controls),
         layout_(problem.states),
         sinter_(layout_.base_states.size() * Functions::kStateIntermediate) {
-    // The transition and the state intermediates do not read memory
-    // dimensions, so one base state stands for all its memory combinations.
+    params_changed();
+  }
+
+  // The transition and the state intermediates do not read memory
+  // dimensions, so one base state stands for all its memory combinations.
+  void params_changed() override {
     for (size_t b = 0; b < layout_.base_states.size(); ++b)
-      Functions::prepare_state(problem.params.data(), &layout_.base_values[b * DP_MAX_DIMS],
+      Functions::prepare_state(problem_.params.data(), &layout_.base_values[b * DP_MAX_DIMS],
                                &sinter_[b * Functions::kStateIntermediate]);
   }
 

@@ -24,6 +24,9 @@ class BellmanStage {
   virtual std::string backend_name() const = 0;  // "reference", "cpu", "opencl"
   virtual std::string device_name() const = 0;
   virtual void run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) = 0;
+  // The problem's params were changed in place (a sweep's next point): re-derive
+  // everything prepared from them, so that a stage serves many solves.
+  virtual void params_changed() = 0;
   // All stages, last to first, into a solution whose terminal row is set.
   // The default runs one stage at a time; a device backend batches transfers.
   virtual void run_backward(Solution& solution, const Progress& progress);

@@ -71,7 +71,7 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
     }
     prepare_controls_ = cl::Kernel(program_, "dp_prepare_controls");
     bellman_ = cl::Kernel(program_, options.structure_aware ? "dp_bellman_stage_structured" : "dp_bellman_stage");
-    cl::Kernel prepare_states(program_, "dp_prepare_states");
+    prepare_states_ = cl::Kernel(program_, "dp_prepare_states");
 
     const dp_state_grid grid = problem.states.to_shared();
     params_ = upload(context_, problem.params);
@@ -85,11 +85,11 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
     cost_to_go_ring_ = cl::Buffer(context_, CL_MEM_READ_WRITE, ring);
     policy_ring_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(cl_uint) * batch_ * n_states_);
 
-    prepare_states.setArg(0, params_);
-    prepare_states.setArg(1, grid_);
-    prepare_states.setArg(2, states_);
-    prepare_states.setArg(3, sinter_);
-    queue_.enqueueNDRangeKernel(prepare_states, cl::NullRange, global_range(n_states_), cl::NullRange);
+    prepare_states_.setArg(0, params_);
+    prepare_states_.setArg(1, grid_);
+    prepare_states_.setArg(2, states_);
+    prepare_states_.setArg(3, sinter_);
+    queue_.enqueueNDRangeKernel(prepare_states_, cl::NullRange, global_range(n_states_), cl::NullRange);
 
     prepare_controls_.setArg(0, params_);
     prepare_controls_.setArg(1, exo_);
@@ -144,6 +144,16 @@ void OpenClBellmanStage::enqueue_stage(int stage, int next_row, int out_row, int
   bellman_.setArg(offsets_arg_ + 1, static_cast<cl_int>(out_row * n_states_));
   bellman_.setArg(offsets_arg_ + 3, static_cast<cl_int>(policy_row * n_states_));
   queue_.enqueueNDRangeKernel(bellman_, cl::NullRange, global_range(work_items_), local);
+}
+
+void OpenClBellmanStage::params_changed() {
+  try {
+    queue_.enqueueWriteBuffer(params_, CL_TRUE, 0, sizeof(dp_real) * problem_.params.size(), problem_.params.data());
+    queue_.enqueueNDRangeKernel(prepare_states_, cl::NullRange, global_range(n_states_), cl::NullRange);
+    queue_.finish();
+  } catch (const cl::Error& e) {
+    throw std::runtime_error(describe_cl_error(e));
+  }
 }
 
 void OpenClBellmanStage::run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) {

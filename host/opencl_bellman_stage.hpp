@@ -35,6 +35,7 @@ class OpenClBellmanStage : public BellmanStage {
   std::string device_name() const override { return device_.name; }
   void run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) override;
   void run_backward(Solution& solution, const Progress& progress) override;
+  void params_changed() override;  // uploads the params and prepares the states again
 
   // Device memory the solve needs with a given batch size.
   static std::size_t device_bytes(const Problem& problem, const Model& model, int batch_stages);
@@ -53,6 +54,7 @@ class OpenClBellmanStage : public BellmanStage {
   cl::CommandQueue queue_;
   cl::Program program_;
   cl::Kernel prepare_controls_;
+  cl::Kernel prepare_states_;
   cl::Kernel bellman_;
   long long work_items_ = 0;  // states, or base states when structure-aware
   int stage_arg_ = 0, offsets_arg_ = 0;  // positions of the per-stage kernel arguments

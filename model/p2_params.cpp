@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "errors.hpp"
 #include "p2_physics.h"
 
@@ -28,14 +30,20 @@ void append_map(std::vector<dp_real>& p, int slot, const Map& m) {
 
 }  // namespace
 
+void set_p2_penalties(std::vector<dp_real>& p, const Penalties& penalties) {
+  for (double g : {penalties.gear_g, penalties.start_g, penalties.reserve_g})
+    if (!(g >= 0) || !std::isfinite(g)) throw InputError(fmt::format("penalty factors must be finite and >= 0, got {}", g));
+  p.at(P2_PHI_GEAR_G) = penalties.gear_g;
+  p.at(P2_PHI_START_G) = penalties.start_g;
+  p.at(P2_PHI_RESERVE_G) = penalties.reserve_g;
+}
+
 std::vector<dp_real> pack_p2_params(const Vehicle& v, const Penalties& penalties, double dt_s) {
   if (v.n_gears() < 1 || v.n_gears() > P2_MAX_GEARS)
     throw InputError(fmt::format("vehicle '{}': {} gears, the model supports 1 to {}", v.name, v.n_gears(), P2_MAX_GEARS));
   std::vector<dp_real> p(P2_HEADER_SIZE, 0.0);
   p[P2_DT_S] = dt_s;
-  p[P2_PHI_GEAR_G] = penalties.gear_g;
-  p[P2_PHI_START_G] = penalties.start_g;
-  p[P2_PHI_RESERVE_G] = penalties.reserve_g;
+  set_p2_penalties(p, penalties);
   p[P2_MASS_KG] = v.body.mass_kg;
   p[P2_ROAD_F0_N] = v.body.road_load_f0_N;
   p[P2_ROAD_F1_N_PER_MPS] = v.body.road_load_f1_N_per_mps;

@@ -16,5 +16,8 @@ struct Penalties {
 };
 
 std::vector<dp_real> pack_p2_params(const Vehicle& vehicle, const Penalties& penalties, double dt_s);
+// Writes the penalty slots only (a sweep's next point); InputError unless each
+// factor is finite and >= 0.
+void set_p2_penalties(std::vector<dp_real>& params, const Penalties& penalties);
 
 }  // namespace hevdp

@@ -33,8 +33,6 @@ void check_options(const Vehicle& vehicle, const P2Options& o) {
     throw InputError(fmt::format("final soc window [{}, {}] is empty", o.final_soc_min(), o.final_soc_max()));
   if (o.initial_gear < 0 || o.initial_gear >= vehicle.n_gears())
     throw InputError(fmt::format("initial gear {} outside 1..{}", o.initial_gear + 1, vehicle.n_gears()));
-  for (double g : {o.penalties.gear_g, o.penalties.start_g, o.penalties.reserve_g})
-    if (!(g >= 0) || !std::isfinite(g)) throw InputError(fmt::format("penalty factors must be finite and >= 0, got {}", g));
 }
 
 }  // namespace

@@ -2,26 +2,47 @@
 
 #include <chrono>
 
-#include "p2_model.hpp"
-
 namespace hevdp {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+P2Solver::P2Solver(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options, SolveSettings settings)
+    : vehicle_(vehicle), cycle_(cycle), options_(options), settings_(std::move(settings)) {
+  const auto start = std::chrono::steady_clock::now();
+  problem_ = build_p2_problem(vehicle_, cycle_, options_);
+  stage_ = dp::make_bellman_stage(problem_, model_, settings_.backend, settings_.notice);
+  setup_seconds_ = seconds_since(start);
+}
+
+P2Run P2Solver::solve(const Penalties& penalties, const std::string& name, const dp::Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  set_p2_penalties(problem_.params, penalties);
+  options_.penalties = penalties;
+  stage_->params_changed();
+  const std::size_t limit = settings_.memory_limit_bytes ? settings_.memory_limit_bytes : dp::available_memory_bytes();
+  const dp::Solution solution =
+      dp::solve_backward(problem_, model_, *stage_, limit, progress ? progress : settings_.progress);
+  const std::vector<dp_real> x0 = p2_initial_state(options_);
+  const dp::ForwardResult forward = settings_.stored_policy ? dp::forward_stored_policy(problem_, model_, solution, x0)
+                                                            : dp::forward_value_based(problem_, model_, solution, x0);
+  P2Run run = describe_p2_run(vehicle_, cycle_, options_, problem_, forward);
+  run.summary.name = name;
+  run.summary.backend = stage_->backend_name();
+  run.summary.device = stage_->device_name();
+  run.summary.solve_seconds = seconds_since(start);
+  return run;
+}
 
 P2Run solve_p2(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options, const SolveSettings& settings,
                const std::string& name) {
-  const auto start = std::chrono::steady_clock::now();
-  const dp::Problem problem = build_p2_problem(vehicle, cycle, options);
-  const P2Model model;
-  auto stage = dp::make_bellman_stage(problem, model, settings.backend, settings.notice);
-  const std::size_t limit = settings.memory_limit_bytes ? settings.memory_limit_bytes : dp::available_memory_bytes();
-  const dp::Solution solution = dp::solve_backward(problem, model, *stage, limit, settings.progress);
-  const std::vector<dp_real> x0 = p2_initial_state(options);
-  const dp::ForwardResult forward = settings.stored_policy ? dp::forward_stored_policy(problem, model, solution, x0)
-                                                           : dp::forward_value_based(problem, model, solution, x0);
-  P2Run run = describe_p2_run(vehicle, cycle, options, problem, forward);
-  run.summary.name = name;
-  run.summary.backend = stage->backend_name();
-  run.summary.device = stage->device_name();
-  run.summary.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  P2Solver solver(vehicle, cycle, options, settings);
+  P2Run run = solver.solve(options.penalties, name);
+  run.summary.solve_seconds += solver.setup_seconds();
   return run;
 }
 

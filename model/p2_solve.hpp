@@ -1,10 +1,12 @@
-// One solve of the p2 problem end to end: problem, backward pass, forward
+// Solves of the p2 problem end to end: problem, backward pass, forward
 // simulation, step-by-step description and summary.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "host/backend.hpp"
+#include "p2_model.hpp"
 #include "p2_results.hpp"
 
 namespace hevdp {
@@ -17,6 +19,35 @@ struct SolveSettings {
   std::function<void(const std::string& message, bool warning)> notice;  // which backend runs, fallbacks
 };
 
+// One vehicle, mission and grid solved for any number of penalty settings
+// (a sweep, a tuning run, a study). What does not depend on the penalties is
+// built once: the cycle's stage inputs, the parameter tables, the backend's
+// stage with its prepared states (and, on OpenCL, the context, the built
+// program and the device buffers). Each solve() gives the same bits as a fresh
+// solver would (tests/p2_solve_test.cpp).
+class P2Solver {
+ public:
+  P2Solver(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options, SolveSettings settings);
+  P2Solver(const P2Solver&) = delete;  // the stage refers to problem_
+  P2Solver& operator=(const P2Solver&) = delete;
+
+  // `progress`, when set, replaces the settings' progress for this solve.
+  P2Run solve(const Penalties& penalties, const std::string& name, const dp::Progress& progress = {});
+  double setup_seconds() const { return setup_seconds_; }
+  const P2Options& options() const { return options_; }
+
+ private:
+  const Vehicle& vehicle_;
+  const Cycle& cycle_;
+  P2Options options_;
+  SolveSettings settings_;
+  dp::Problem problem_;
+  P2Model model_;
+  std::unique_ptr<dp::BellmanStage> stage_;
+  double setup_seconds_ = 0;
+};
+
+// One solve at options.penalties; its solve_seconds include the setup.
 P2Run solve_p2(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options, const SolveSettings& settings,
                const std::string& name);
 

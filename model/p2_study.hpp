@@ -8,21 +8,33 @@
 
 namespace hevdp {
 
+// The driveability target each penalised strategy is tuned to (p2_tuning.hpp
+// syntax). b and c are the paper's. The paper's d target, an average reserve
+// of 65 %, is already met by our fuel-optimal strategy (69 %), so d asks for
+// the lift the paper's d achieved over its fuel-optimal run: 58.3 % -> 65.8 %,
+// 7.5 points.
+struct StudyTargets {
+  std::string gear = "gear_shifts_per_min<1";
+  std::string start = "engine_starts_per_min<0.67";
+  std::string reserve = "torque_reserve_mean>=fuel_optimal+0.075";
+};
+
+// The factors (g) that `hevdp study --tune` (equivalently `hevdp tune` with
+// each target) finds on the Artemis mission with the default vehicle and
+// grids; tests/artemis_tune_test.cpp re-derives them.
+struct StudyFactors {
+  double gear_g = 0.2375;
+  double start_g = 5.1;
+  double reserve_g = 1.0;
+};
+
 struct Strategy {
   std::string name;   // fuel_optimal, gear_shift_penalty, engine_start_penalty, torque_reserve_penalty
   std::string label;  // as in the paper's tables
   Penalties penalties;
-  std::string target;  // the paper's driveability target, or empty
+  std::string target;  // the driveability target its factor is tuned to, or empty
 };
 
-// Factors (g) that meet the paper's targets on the Artemis mission with the
-// default vehicle and grids; found by the sweeps recorded in docs/study.md.
-struct StudyFactors {
-  double gear_g = 0.3;
-  double start_g = 8.0;
-  double reserve_g = 1.0;
-};
-
-std::vector<Strategy> paper_strategies(const StudyFactors& factors);
+std::vector<Strategy> paper_strategies(const StudyFactors& factors, const StudyTargets& targets = {});
 
 }  // namespace hevdp

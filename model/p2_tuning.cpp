@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <regex>
 
 #include "errors.hpp"
@@ -42,6 +43,15 @@ std::vector<int> pareto_front(const std::vector<P2Summary>& points, const std::s
   return front;
 }
 
+Target Target::resolved(const P2Summary& fuel_optimal) const {
+  Target t = *this;
+  if (relative) {
+    t.value = summary_metric(fuel_optimal, metric) + value;
+    t.relative = false;
+  }
+  return t;
+}
+
 bool Target::met(const P2Summary& s) const {
   // A strategy that misses the final soc window bought its driveability with charge.
   if (!s.soc_final_in_window) return false;
@@ -53,15 +63,22 @@ bool Target::met(const P2Summary& s) const {
 }
 
 Target parse_target(const std::string& text) {
-  static const std::regex re(R"(^\s*([a-z_]+)\s*(<=|>=|<|>)\s*([-+0-9.eE]+)\s*$)");
+  static const std::regex re(R"(^\s*([a-z_]+)\s*(<=|>=|<|>)\s*(fuel_optimal\s*)?([-+0-9.eE]+)\s*$)");
   std::smatch m;
   if (!std::regex_match(text, m, re))
-    throw InputError(fmt::format("--target '{}': expected METRIC<VALUE, e.g. gear_shifts_per_min<1", text));
-  Target t{m[1], m[2], 0, text};
+    throw InputError(fmt::format("--target '{}': expected METRIC<VALUE or METRIC>=fuel_optimal+OFFSET, "
+                                 "e.g. gear_shifts_per_min<1",
+                                 text));
+  Target t{m[1], m[2], 0, m[3].matched, text};
+  const std::string number = m[4];
+  if (t.relative && number[0] != '+' && number[0] != '-')
+    throw InputError(fmt::format("--target '{}': write the offset with its sign, e.g. fuel_optimal+0.075", text));
   try {
-    t.value = std::stod(m[3]);
+    std::size_t used = 0;
+    t.value = std::stod(number, &used);
+    if (used != number.size()) throw std::invalid_argument(number);
   } catch (const std::exception&) {
-    throw InputError(fmt::format("--target '{}': '{}' is not a number", text, m[3].str()));
+    throw InputError(fmt::format("--target '{}': '{}' is not a number", text, number));
   }
   try {
     summary_metric(P2Summary{}, t.metric);  // validates the name
@@ -85,10 +102,11 @@ double& factor_for(Penalties& p, const Target& t) {
 
 }  // namespace
 
-TuneResult tune_penalties(const std::vector<Target>& targets, const SolveFn& solve, double first_guess_g,
+TuneResult tune_penalties(const std::vector<Target>& given_targets, const SolveFn& solve, double first_guess_g,
                           double relative_tolerance) {
-  if (targets.empty()) throw InputError("tune: give at least one --target");
+  if (given_targets.empty()) throw InputError("tune: give at least one --target");
   TuneResult r;
+  std::vector<Target>& targets = r.targets;  // resolved once the fuel-optimal run is known
   auto run = [&](const Penalties& p) {
     P2Summary s = solve(p);
     r.history.emplace_back(p, s);
@@ -101,10 +119,12 @@ TuneResult tune_penalties(const std::vector<Target>& targets, const SolveFn& sol
     return true;
   };
   r.fuel_optimal = run(Penalties{});
+  for (const Target& t : given_targets) targets.push_back(t.resolved(r.fuel_optimal));
   Penalties current{};
   P2Summary at_current = r.fuel_optimal;
   constexpr int kMaxRounds = 4;
   constexpr int kMaxDoublings = 24;
+  constexpr int kLevelRuns = 2;
   for (int round = 0; round < kMaxRounds && !all_met(at_current); ++round) {
     for (const Target& t : targets) {
       if (t.met(at_current)) continue;
@@ -114,13 +134,19 @@ TuneResult tune_penalties(const std::vector<Target>& targets, const SolveFn& sol
       double& hi_f = factor_for(hi, t);
       hi_f = std::max(hi_f * 2.0, first_guess_g);
       P2Summary at_hi = run(hi);
-      for (int k = 0; k < kMaxDoublings && !t.met(at_hi); ++k) {
+      int level_runs = 0;  // doublings in a row that left the metric where it was
+      for (int k = 0; k < kMaxDoublings && !t.met(at_hi) && level_runs < kLevelRuns; ++k) {
+        const double before = summary_metric(at_hi, t.metric);
         lo_f = hi_f;
         hi_f *= 2.0;
         at_hi = run(hi);
+        level_runs = std::abs(summary_metric(at_hi, t.metric) - before) <= 1e-9 ? level_runs + 1 : 0;
       }
       if (!t.met(at_hi))
-        throw std::runtime_error(fmt::format("tune: '{}' not met even at a factor of {} g", t.text, hi_f));
+        throw std::runtime_error(fmt::format("tune: '{}' not met even at a factor of {} g ({} levels off at {:.6g}; "
+                                             "the final soc window {})",
+                                             t.text, hi_f, t.metric, summary_metric(at_hi, t.metric),
+                                             at_hi.soc_final_in_window ? "is met" : "is missed"));
       while (hi_f - lo_f > relative_tolerance * hi_f) {
         Penalties mid = hi;
         double& mid_f = factor_for(mid, t);

@@ -21,13 +21,18 @@ std::vector<int> pareto_front(const std::vector<P2Summary>& points, const std::s
 
 double summary_metric(const P2Summary& s, const std::string& metric);
 
-// A driveability target such as "gear_shifts_per_min<1" or "torque_reserve_mean>=0.65".
+// A driveability target such as "gear_shifts_per_min<1" or
+// "torque_reserve_mean>=0.65", or one relative to the fuel-optimal run:
+// "torque_reserve_mean>=fuel_optimal+0.075" (7.5 points more reserve).
 struct Target {
   std::string metric;  // gear_shifts_per_min | engine_starts_per_min | torque_reserve_mean
   std::string op;      // < <= > >=
-  double value = 0;
+  double value = 0;    // the bound, or the offset when relative
+  bool relative = false;
   std::string text;
-  bool met(const P2Summary& s) const;  // also requires the final soc window
+  // The absolute target, given the fuel-optimal run (unchanged if absolute).
+  Target resolved(const P2Summary& fuel_optimal) const;
+  bool met(const P2Summary& s) const;  // absolute targets; also requires the final soc window
 };
 Target parse_target(const std::string& text);  // throws InputError
 
@@ -37,6 +42,7 @@ struct TuneResult {
   P2Summary fuel_optimal;  // all penalties zero
   double fuel_increase = 0;  // fraction
   int solves = 0;
+  std::vector<Target> targets;  // resolved against the fuel-optimal run
   std::vector<std::pair<Penalties, P2Summary>> history;  // every solve, in order
 };
 
