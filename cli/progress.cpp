@@ -2,12 +2,18 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 
 namespace hevdp::cli {
 
+// A redrawn bar only makes sense on a terminal; logs get SolveCounter's lines.
 ProgressBar::ProgressBar(std::string label, bool enabled)
-    : label_(std::move(label)), enabled_(enabled), start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+    : label_(std::move(label)),
+      enabled_(enabled && isatty(fileno(stderr))),
+      start_(std::chrono::steady_clock::now()),
+      last_draw_(start_) {}
 
 ProgressBar::~ProgressBar() {
   if (shown_) std::fputs("\n", stderr);

@@ -139,7 +139,7 @@ std::string performance_table_markdown(const std::vector<P2Summary>& runs) {
       "torque reserve % | final soc |\n|---|---|---|---|---|---|---|\n";
   for (size_t i = 0; i < runs.size(); ++i) {
     const P2Summary& s = runs[i];
-    out += fmt::format("| {} | {}, {}, {} | {} | {:.2f} | {:.2f} | {:.1f} | {:.3f} |\n", s.name, s.penalties.gear_g,
+    out += fmt::format("| {} | {:.4g}, {:.4g}, {:.4g} | {} | {:.2f} | {:.2f} | {:.1f} | {:.3f} |\n", s.name, s.penalties.gear_g,
                        s.penalties.start_g, s.penalties.reserve_g, fuel_cell(s, runs[0], i == 0),
                        s.gear_shifts_per_min, s.engine_starts_per_min, 100 * s.torque_reserve_mean, s.soc_final);
   }

@@ -6,6 +6,8 @@ packages=(
   libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev libfccp-dev
   libgtest-dev libbenchmark-dev time
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
+  libopenmpi-dev openmpi-bin
+  python3 python3-matplotlib python3-markdown
 )
 missing=()
 for p in "${packages[@]}"; do

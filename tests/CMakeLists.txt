@@ -21,3 +21,8 @@ foreach(src ${TEST_SOURCES})
   add_dependencies(${name} hevdp)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
+
+# The figure and report generator's own tests (plot/tests, Python unittest).
+add_test(NAME plot_unittests
+         COMMAND ${plot_python} -m unittest discover -s ${CMAKE_SOURCE_DIR}/plot/tests -t ${CMAKE_SOURCE_DIR}/plot)
+set_tests_properties(plot_unittests PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")

@@ -1,53 +1,62 @@
-// The paper's study on the paper's mission at the default grid: the
-// fuel-optimal run is charge-sustaining with a plausible consumption, and each
-// penalty strategy of `hevdp study` meets its target at a fuel cost.
+// The paper's study on the paper's mission at the default grid, as a user runs
+// it (`hevdp study --tune-penalties`): tuning b-d to their targets reproduces
+// the study's default factors to the bit, the fuel-optimal run is
+// charge-sustaining with a plausible consumption, and each penalised strategy
+// meets its target at a fuel cost.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
-#include "model/default_vehicle.hpp"
-#include "model/p2_solve.hpp"
-#include "test_support.hpp"
 #include "model/p2_study.hpp"
+#include "test_support.hpp"
 
 namespace hevdp {
 namespace {
 
-using testing::cpu_backend;
+namespace fs = std::filesystem;
 
-Cycle artemis_mission() {
-  const std::string dir = std::string(HEVDP_SHARED_DATA) + "/cycles/";
-  // No skip: a missing data folder is a failure (load_cycle_csv throws).
-  return concatenate({load_cycle_csv(dir + "artemis_urban.csv"), load_cycle_csv(dir + "artemis_rural_road.csv"),
-                      load_cycle_csv(dir + "artemis_motorway_130.csv")},
-                     "artemis");
-}
+TEST(ArtemisStudy, TuningReproducesTheStudyFactorsAndMeetsTheTargets) {
+  const std::string data = std::string(HEVDP_SHARED_DATA) + "/cycles/";
+  const fs::path dir = fs::temp_directory_path() / ("hevdp_artemis_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  // No skip: a missing data folder fails the run (exit code 2).
+  const testing::ProgramRun run = testing::run_hevdp(
+      "", "study --tune-penalties --backend cpu -q --cycle " + data + "artemis_urban.csv --cycle " + data +
+              "artemis_rural_road.csv --cycle " + data + "artemis_motorway_130.csv --out " + (dir / "study").string(),
+      dir);
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  std::ifstream in(dir / "study" / "study.json");
+  const nlohmann::json study = nlohmann::json::parse(in);
+  fs::remove_all(dir);
+  ASSERT_EQ(study["mission"]["duration_s"].get<double>(), 3143);
 
-TEST(ArtemisStudy, StrategiesMeetThePaperTargets) {
-  const Cycle mission = artemis_mission();
-  ASSERT_EQ(mission.n_intervals(), 3143);
-  const Vehicle vehicle = default_vehicle();
-  std::vector<P2Summary> s;
-  for (const Strategy& strategy : paper_strategies(StudyFactors{})) {
-    P2Options o;  // the default grid
-    o.penalties = strategy.penalties;
-    s.push_back(solve_p2(vehicle, mission, o, cpu_backend(), strategy.name).summary);
-    ASSERT_TRUE(s.back().feasible) << strategy.name;
-    EXPECT_GE(s.back().soc_final, o.soc_init) << strategy.name;
+  const StudyFactors defaults;
+  const nlohmann::json& tuning = study["tuning"];
+  EXPECT_EQ(tuning["gear_shift_penalty"]["penalties"]["gear"].get<double>(), defaults.gear_g);
+  EXPECT_EQ(tuning["engine_start_penalty"]["penalties"]["start"].get<double>(), defaults.start_g);
+  EXPECT_EQ(tuning["torque_reserve_penalty"]["penalties"]["reserve"].get<double>(), defaults.reserve_g);
+
+  const nlohmann::json& s = study["strategies"];
+  auto value = [&](int i, const char* key) { return s[i][key].get<double>(); };
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_TRUE(s[i]["soc_final_in_window"].get<bool>()) << i;
+    EXPECT_GE(value(i, "soc_final"), 0.6) << i;
   }
   // a) A 1300 kg car with a 0.9 l engine uses about 6-7 l/100km on this
   // mission without hybridisation; a full hybrid under DP saves 15-35 %
   // (the paper: 4.58). Outside 3.8-6.0 l/100km the model is wrong.
-  EXPECT_GT(s[0].fuel_l_per_100km, 3.8);
-  EXPECT_LT(s[0].fuel_l_per_100km, 6.0);
-  EXPECT_GT(s[0].gear_shifts_per_min, 1.0);    // unconstrained DP shifts often
-  EXPECT_GT(s[0].engine_starts_per_min, 0.67);  // and starts the engine often
-  // b), c), d): the paper's targets, each at a fuel cost.
-  EXPECT_LT(s[1].gear_shifts_per_min, 1.0);
-  EXPECT_LT(s[2].engine_starts_per_min, 0.67);
-  EXPECT_GE(s[3].torque_reserve_mean, 0.65);
-  EXPECT_GT(s[3].torque_reserve_mean, s[0].torque_reserve_mean);
-  for (int i = 1; i < 4; ++i) EXPECT_GT(s[i].fuel_g, s[0].fuel_g) << s[i].name;
+  EXPECT_GT(value(0, "fuel_l_per_100km"), 3.8);
+  EXPECT_LT(value(0, "fuel_l_per_100km"), 6.0);
+  EXPECT_GT(value(0, "gear_shifts_per_min"), 1.0);    // unconstrained DP shifts often
+  EXPECT_GT(value(0, "engine_starts_per_min"), 0.67);  // and starts the engine often
+  // b), c), d): their targets, each at a fuel cost.
+  EXPECT_LT(value(1, "gear_shifts_per_min"), 1.0);
+  EXPECT_LT(value(2, "engine_starts_per_min"), 0.67);
+  EXPECT_GE(value(3, "torque_reserve_mean"), value(0, "torque_reserve_mean") + 0.075);
+  for (int i = 1; i < 4; ++i) EXPECT_GT(value(i, "fuel_g"), value(0, "fuel_g")) << i;
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -112,6 +114,115 @@ TEST_F(Cli, SweepAndTuneWriteTheirFiles) {
   EXPECT_LT(t["summary"]["engine_starts_per_min"].get<double>(), 5.0);
   expect_bad("tune --cycle " + good_cycle() + kFast + "--target 'fuel_g<1'", "--target");
 }
+
+// The file's text without its timing lines: everything else must match to the byte.
+std::string without_timings(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line, out;
+  while (std::getline(in, line))
+    if (line.find("solve_seconds") == std::string::npos) out += line + "\n";
+  return out;
+}
+
+std::string file_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST_F(Cli, StudyTunesStrategiesBToDToTheirTargets) {
+  const fs::path out = dir / "study";
+  const auto r = hevdp("study --tune-penalties --cycle " + good_cycle() + kFast +
+                       "--target-b 'gear_shifts_per_min<5' --target-c 'engine_starts_per_min<5' "
+                       "--target-d 'torque_reserve_mean>=fuel_optimal+0.01' --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const nlohmann::json s = read_json(out / "study.json");
+  ASSERT_EQ(s["strategies"].size(), 4u);
+  const char* metric[] = {"gear_shifts_per_min", "engine_starts_per_min", "torque_reserve_mean"};
+  const char* factor[] = {"gear", "start", "reserve"};
+  const double reserve_a = s["strategies"][0]["torque_reserve_mean"].get<double>();
+  for (int i = 0; i < 3; ++i) {
+    const nlohmann::json& strategy = s["strategies"][i + 1];
+    const nlohmann::json& tuning = s["tuning"][strategy["name"].get<std::string>()];
+    // The strategy runs at the factor its tuning found, and meets the target there.
+    EXPECT_EQ(strategy["penalties"], tuning["penalties"]);
+    EXPECT_EQ(strategy[metric[i]], tuning["summary"][metric[i]]);
+    EXPECT_GT(strategy["penalties"][factor[i]].get<double>(), 0.0) << "the fuel-optimal run met " << metric[i];
+  }
+  EXPECT_LT(s["strategies"][1]["gear_shifts_per_min"].get<double>(), 5);
+  EXPECT_GE(s["strategies"][3]["torque_reserve_mean"].get<double>(), reserve_a + 0.01);
+  EXPECT_EQ(s["tuning"]["torque_reserve_penalty"]["resolved_targets"][0]["value"].get<double>(), reserve_a + 0.01);
+  expect_bad("study --tune-penalties --cycle " + good_cycle() + kFast + "--target-b 'fuel_g<1'", "--target");
+}
+
+bool is_png(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  char sig[8] = {};
+  in.read(sig, 8);
+  return in && std::string(sig, 8) == "\x89PNG\r\n\x1a\n";
+}
+
+TEST_F(Cli, PlotAndReportFromRealResults) {
+  const std::string mission = "--cycle " + good_cycle() + kFast;
+  ASSERT_EQ(hevdp("study " + mission + "--out " + (dir / "study").string()).exit_code, 0);
+  ASSERT_EQ(hevdp("sweep " + mission + "--gear-penalty 0,0.5,2 --out " + (dir / "sweep").string()).exit_code, 0);
+  const auto r = hevdp("plot --from " + (dir / "study").string() + " --from " + (dir / "sweep").string() + " --out " +
+                       (dir / "figs").string());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  for (const char* f : {"fig_cycle", "fig_engine_map", "fig_soc", "fig_gears", "fig_tradeoff"}) {
+    EXPECT_TRUE(is_png(dir / "figs" / (std::string(f) + ".png"))) << f;
+    EXPECT_NE(file_text(dir / "figs" / (std::string(f) + ".svg")).find("<svg"), std::string::npos) << f;
+  }
+  // The report puts our fuel-optimal consumption beside the paper's.
+  const auto rep = hevdp("study " + mission + "--out " + (dir / "study2").string() + " --report " +
+                         (dir / "report").string() + " --report-sweep " + (dir / "sweep").string());
+  ASSERT_EQ(rep.exit_code, 0) << rep.stderr_text;
+  const nlohmann::json study = read_json(dir / "study2" / "study.json");
+  const std::string md = file_text(dir / "report" / "report.md");
+  EXPECT_NE(md.find(fmt::format("{:.2f} l/100km", study["strategies"][0]["fuel_l_per_100km"].get<double>())),
+            std::string::npos);
+  EXPECT_NE(md.find("4.58 l/100km"), std::string::npos);
+  EXPECT_NE(file_text(dir / "report" / "report.html").find("<table"), std::string::npos);
+  EXPECT_TRUE(is_png(dir / "report" / "fig_tradeoff.png"));
+  // Bad input: a folder without results.
+  fs::create_directories(dir / "empty");
+  const auto bad = hevdp("plot --from " + (dir / "empty").string() + " --out " + (dir / "figs_bad").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.stderr_text.find("empty"), std::string::npos) << bad.stderr_text;
+  EXPECT_FALSE(fs::exists(dir / "figs_bad" / "fig_cycle.png"));
+}
+
+#ifdef HEVDP_WITH_MPI
+TEST_F(Cli, MpiRanksGiveTheSingleProcessResults) {
+  const std::string mpirun = "OMPI_MCA_rmaps_base_oversubscribe=1 mpirun --allow-run-as-root -n 2";
+  const std::string mission = "--cycle " + good_cycle() + kFast;
+  const std::string sweep = "sweep " + mission + "--gear-penalty 0,0.5,1,2,4 --start-penalty 0,3 --out ";
+  ASSERT_EQ(hevdp(sweep + (dir / "one").string()).exit_code, 0);
+  const auto r = hevdp::testing::run_hevdp(mpirun, sweep + (dir / "two").string(), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  EXPECT_EQ(file_text(dir / "two" / "sweep.csv"), file_text(dir / "one" / "sweep.csv"));
+  EXPECT_EQ(without_timings(dir / "two" / "sweep.json"), without_timings(dir / "one" / "sweep.json"));
+  EXPECT_EQ(read_json(dir / "two" / "sweep.json")["points"].size(), 10u);
+
+  const std::string study = "study --tune-penalties " + mission +
+                            "--target-b 'gear_shifts_per_min<5' --target-c 'engine_starts_per_min<5' "
+                            "--target-d 'torque_reserve_mean>=fuel_optimal+0.01' --out ";
+  ASSERT_EQ(hevdp(study + (dir / "study_one").string()).exit_code, 0);
+  const auto s = hevdp::testing::run_hevdp(mpirun, study + (dir / "study_two").string(), dir);
+  ASSERT_EQ(s.exit_code, 0) << s.stderr_text;
+  for (const char* f : {"table_performance.csv", "table_mode_shares.csv", "trajectory_gear_shift_penalty.csv"})
+    EXPECT_EQ(file_text(dir / "study_two" / f), file_text(dir / "study_one" / f)) << f;
+  EXPECT_EQ(without_timings(dir / "study_two" / "study.json"), without_timings(dir / "study_one" / "study.json"));
+
+  // A failure on the ranks ends the run with the error, not a hang.
+  const auto bad = hevdp::testing::run_hevdp(mpirun, "sweep " + mission + "--gear-penalty -1 --out " +
+                                                         (dir / "bad").string(), dir);
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.stderr_text.find("penalty factors must be finite"), std::string::npos) << bad.stderr_text;
+  EXPECT_FALSE(fs::exists(dir / "bad" / "sweep.json"));
+}
+#endif
 
 TEST_F(Cli, BadCyclesAreRefusedWithFileAndLine) {
   expect_bad("solve --cycle " + write("m.csv", "time_s,speed_kmh\n0,0\n1,abc\n") + kFast, "line 3");

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/report.hpp"
 #include "host/opencl_bellman_stage.hpp"
 #include "integrator_problem.hpp"
 #include "model/default_vehicle.hpp"
@@ -136,6 +137,26 @@ TEST(OpenCl, SummariesEqualThroughTheSolvePath) {
   ASSERT_EQ(a.steps.size(), b.steps.size());
   for (size_t k = 0; k < a.steps.size(); ++k)
     ASSERT_EQ(std::memcmp(&a.steps[k].soc, &b.steps[k].soc, sizeof(double)), 0) << "step " << k;
+}
+
+TEST(OpenCl, OneSolverForManyPenaltiesGivesTheCpuBits) {
+  // A sweep keeps the device program and buffers; params_changed re-uploads the factors.
+  const Vehicle v = default_vehicle();
+  const Cycle c = artemis_urban();
+  P2Options o;
+  o.soc_grid = {0.4, 0.002, 0.8};
+  o.alpha_grid = {0.0, 0.1, 2.0};
+  SolveSettings ocl;
+  ocl.backend.kind = "opencl";
+  P2Solver solver(v, c, o, ocl);
+  for (const Penalties& pen : four_strategies()) {
+    P2Options fresh = o;
+    fresh.penalties = pen;
+    const P2Run on_device = solver.solve(pen, "x");
+    const P2Run on_cpu = solve_p2(v, c, fresh, testing::cpu_backend(), "x");
+    EXPECT_EQ(on_device.summary.backend, "opencl");
+    EXPECT_EQ(cli::trajectory_csv(on_device), cli::trajectory_csv(on_cpu));  // shortest round-trip text: same bits
+  }
 }
 
 // ---- fallback paths, through the program as a user runs it ----

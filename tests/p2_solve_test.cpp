@@ -5,6 +5,7 @@
 
 #include <cstring>
 
+#include "cli/report.hpp"
 #include "model/default_vehicle.hpp"
 #include "model/p2_model.hpp"
 #include "model/p2_physics.h"
@@ -84,6 +85,37 @@ TEST(P2Solve, DeterministicToTheBit) {
     EXPECT_EQ(a.steps[k].alpha, b.steps[k].alpha);
   }
   EXPECT_EQ(std::memcmp(&a.summary.fuel_g, &b.summary.fuel_g, sizeof(double)), 0);
+}
+
+// A sweep solves many points on one P2Solver: each must give the bits a fresh
+// solver gives, whatever was solved before (params_changed re-prepares the stage).
+void expect_reuse_matches_fresh(const std::string& backend) {
+  const Vehicle v = default_vehicle();
+  const Cycle c = nedc();
+  SolveSettings settings = cpu_backend();
+  settings.backend.kind = backend;
+  P2Solver solver(v, c, coarse(), settings);
+  solver.solve({2, 5, 1}, "before");
+  const Penalties second{0.5, 0, 3};
+  const P2Run reused = solver.solve(second, "x");
+  const P2Run fresh = solve_p2(v, c, coarse(second), settings, "x");
+  // The CSV prints every double in its shortest round-trip form: equal text, equal bits.
+  EXPECT_EQ(cli::trajectory_csv(reused), cli::trajectory_csv(fresh)) << backend;
+  EXPECT_EQ(std::memcmp(&reused.summary.total_cost_g, &fresh.summary.total_cost_g, sizeof(double)), 0) << backend;
+  EXPECT_EQ(reused.summary.penalties.reserve_g, 3);
+}
+
+TEST(P2Solve, OneSolverForManyPenaltiesGivesFreshBitsOnCpu) { expect_reuse_matches_fresh("cpu"); }
+TEST(P2Solve, OneSolverForManyPenaltiesGivesFreshBitsOnTheReference) { expect_reuse_matches_fresh("reference"); }
+
+TEST(P2Solve, SummaryJsonRoundTripsToTheBit) {
+  const P2Run run = solve_p2(default_vehicle(), nedc(), coarse({0.5, 1, 0.3}), cpu_backend(), "round trip");
+  const nlohmann::ordered_json j = cli::summary_json(run.summary);
+  const P2Summary back = cli::summary_from_json(j);
+  EXPECT_EQ(cli::summary_json(back).dump(), j.dump());
+  EXPECT_EQ(std::memcmp(&back.fuel_g, &run.summary.fuel_g, sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(&back.torque_reserve_mean, &run.summary.torque_reserve_mean, sizeof(double)), 0);
+  EXPECT_EQ(back.engine_starts, run.summary.engine_starts);
 }
 
 TEST(P2Solve, EachPenaltyReducesItsMetricAndCostsFuel) {

@@ -89,5 +89,38 @@ TEST(Tuning, SeveralTargetsTunedTogether) {
   EXPECT_GT(r.penalties.start_g, 5.0 / 0.67 - 1.0);
 }
 
+TEST(Tuning, RelativeTargetsResolveAgainstTheFuelOptimalRun) {
+  // reserve = 0.6 + 0.3 phi / (1 + phi): +0.075 over the fuel-optimal 0.6 exactly at phi = 1/3.
+  auto solve = [](const Penalties& p) { return point(100 + p.reserve_g, 5, 0.6 + 0.3 * p.reserve_g / (1 + p.reserve_g)); };
+  const Target t = parse_target("torque_reserve_mean>=fuel_optimal+0.075");
+  EXPECT_TRUE(t.relative);
+  EXPECT_EQ(t.value, 0.075);
+  const TuneResult r = tune_penalties({t}, solve, 0.1, 0.01);
+  ASSERT_EQ(r.targets.size(), 1u);
+  EXPECT_EQ(r.targets[0].value, 0.6 + 0.075);
+  EXPECT_FALSE(r.targets[0].relative);
+  EXPECT_GE(r.penalties.reserve_g, 1.0 / 3.0 * (1 - 1e-12));
+  EXPECT_LT(r.penalties.reserve_g, 1.0 / 3.0 * 1.011);
+  EXPECT_THROW(parse_target("torque_reserve_mean>=fuel_optimal0.075"), InputError);  // the offset needs its sign
+  EXPECT_THROW(parse_target("torque_reserve_mean>=fuel_optimal+x"), InputError);
+}
+
+TEST(Tuning, AnUnreachableTargetStopsWhenTheMetricLevelsOff) {
+  // Shifts fall to 2 and stay there: < 1 is out of reach.
+  int calls = 0;
+  auto solve = [&](const Penalties& p) {
+    ++calls;
+    return point(100 + p.gear_g, std::max(2.0, 20.0 - 200 * p.gear_g), 0.6);
+  };
+  try {
+    tune_penalties({parse_target("gear_shifts_per_min<1")}, solve, 0.1);
+    FAIL() << "an unreachable target was reported as met";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("levels off at 2"), std::string::npos) << e.what();
+  }
+  // Fuel-optimal, 0.1 (reaches 2), two doublings that change nothing.
+  EXPECT_EQ(calls, 4);
+}
+
 }  // namespace
 }  // namespace hevdp

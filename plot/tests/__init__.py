@@ -1,0 +1,1 @@
+"""Tests of the hevdp figure/report generator (stdlib unittest)."""
