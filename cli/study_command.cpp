@@ -2,12 +2,12 @@
 #include <fmt/format.h>
 
 #include <iostream>
-#include <map>
 
 #include "cli/commands.hpp"
 #include "cli/plot_runner.hpp"
 #include "cli/progress.hpp"
 #include "cli/report.hpp"
+#include "cli/summary_cache.hpp"
 #include "model/p2_tuning.hpp"
 
 namespace hevdp::cli {
@@ -15,74 +15,53 @@ namespace {
 
 // Tunes strategies b-d to their targets, one tuning per rank, and returns each
 // tuning's record; the strategies get the factors found.
-nlohmann::ordered_json tune_strategies(std::vector<Strategy> &strategies,
-                                       P2Solver &solver,
-                                       const MissionOptions &o,
-                                       ProcessGroup &group) {
+nlohmann::ordered_json tune_strategies(std::vector<Strategy>& strategies, P2Solver& solver, const MissionOptions& o,
+                                       ProcessGroup& group) {
   std::vector<Target> targets;
-  for (size_t i = 1; i < strategies.size(); ++i)
-    targets.push_back(parse_target(strategies[i].target));
+  for (size_t i = 1; i < strategies.size(); ++i) targets.push_back(parse_target(strategies[i].target));
   // All three tunings start from the fuel-optimal run: solve it once per rank.
-  std::map<std::array<double, 3>, P2Summary> solved;
+  // The ranks tune different strategies, so the cache is this rank's alone.
   SolveCounter counter("study tuning", 0, !o.quiet && group.is_root());
-  const std::vector<std::string> records =
-      run_distributed(group, static_cast<int>(targets.size()), [&](int i) {
-        const TuneResult r =
-            tune_penalties({targets[i]}, [&](const Penalties &p) {
-              const std::array<double, 3> key{p.gear_g, p.start_g, p.reserve_g};
-              auto it = solved.find(key);
-              if (it == solved.end()) {
-                const std::string label = fmt::format(
-                    "tune ({}, {}, {} g)", p.gear_g, p.start_g, p.reserve_g);
-                it = solved
-                         .emplace(key,
-                                  run_one(solver, p, o, group, label).summary)
-                         .first;
-                counter.finished(label);
-              }
-              return it->second;
-            });
-        return tuning_json(r).dump();
-      });
+  SummaryCache cache(
+      [&](const Penalties& p) {
+        const std::string label = fmt::format("tune ({}, {}, {} g)", p.gear_g, p.start_g, p.reserve_g);
+        const P2Summary s = run_one(solver, p, o, group, label).summary;
+        counter.finished(label);
+        return s;
+      },
+      nullptr);
+  const std::vector<std::string> records = run_distributed(group, static_cast<int>(targets.size()), [&](int i) {
+    return tuning_json(tune_penalties({targets[i]}, [&](const Penalties& p) { return cache.get(p); })).dump();
+  });
   nlohmann::ordered_json tuning;
   for (size_t i = 0; i < records.size(); ++i) {
-    Strategy &s = strategies[i + 1];
-    const nlohmann::ordered_json record =
-        nlohmann::ordered_json::parse(records[i]);
+    Strategy& s = strategies[i + 1];
+    const nlohmann::ordered_json record = nlohmann::ordered_json::parse(records[i]);
     s.penalties = penalties_from_json(record.at("penalties"));
     tuning[s.name] = record;
   }
   return tuning;
 }
 
-} // namespace
+}  // namespace
 
-int cmd_study(const MissionOptions &o, const StudyRequest &request,
-              ProcessGroup &group) {
+int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup& group) {
   const Setup setup = load_setup(o, group);
-  const Cycle &cycle = setup.cycle;
-  P2Solver solver(setup.vehicle, cycle, setup.options,
-                  solve_settings(o, group));
-  std::vector<Strategy> strategies =
-      paper_strategies(request.factors, request.targets);
+  const Cycle& cycle = setup.cycle;
+  P2Solver solver(setup.vehicle, cycle, setup.options, solve_settings(o, group));
+  std::vector<Strategy> strategies = paper_strategies(request.factors, request.targets);
   nlohmann::ordered_json tuning;
-  if (request.tune)
-    tuning = tune_strategies(strategies, solver, o, group);
+  if (request.tune) tuning = tune_strategies(strategies, solver, o, group);
 
   // The four strategies, spread over the ranks.
-  const std::vector<std::string> solved =
-      run_distributed(group, static_cast<int>(strategies.size()), [&](int i) {
-        const P2Run run = run_one(solver, strategies[i].penalties, o, group,
-                                  strategies[i].name);
-        return nlohmann::ordered_json{{"summary", summary_json(run.summary)},
-                                      {"trajectory", trajectory_csv(run)}}
-            .dump();
-      });
-  if (!group.is_root())
-    return 0;
+  const std::vector<std::string> solved = run_distributed(group, static_cast<int>(strategies.size()), [&](int i) {
+    const P2Run run = run_one(solver, strategies[i].penalties, o, group, strategies[i].name);
+    return nlohmann::ordered_json{{"summary", summary_json(run.summary)}, {"trajectory", trajectory_csv(run)}}.dump();
+  });
+  if (!group.is_root()) return 0;
   std::vector<P2Summary> summaries;
   std::vector<std::string> trajectories;
-  for (const std::string &s : solved) {
+  for (const std::string& s : solved) {
     const nlohmann::ordered_json j = nlohmann::ordered_json::parse(s);
     summaries.push_back(summary_from_json(j.at("summary")));
     trajectories.push_back(j.at("trajectory").get<std::string>());
@@ -101,11 +80,8 @@ int cmd_study(const MissionOptions &o, const StudyRequest &request,
     s["target"] = strategies[i].target;
     study["strategies"].push_back(s);
   }
-  study["factors_from"] = request.tune
-                              ? "tuned in this run (see tuning)"
-                              : "given (--study-*-penalty or the defaults)";
-  if (request.tune)
-    study["tuning"] = tuning;
+  study["factors_from"] = request.tune ? "tuned in this run (see tuning)" : "given (--study-*-penalty or the defaults)";
+  if (request.tune) study["tuning"] = tuning;
   study["paper"] = paper_tables_json();
   const std::string table2 = performance_table_markdown(summaries);
   const std::string table3 = mode_share_table_markdown(summaries);
@@ -115,22 +91,17 @@ int cmd_study(const MissionOptions &o, const StudyRequest &request,
   out.add("table_performance.csv", performance_table_csv(summaries));
   out.add("table_mode_shares.md", table3);
   out.add("table_mode_shares.csv", mode_share_table_csv(summaries));
-  for (size_t i = 0; i < summaries.size(); ++i)
-    out.add("trajectory_" + summaries[i].name + ".csv", trajectories[i]);
+  for (size_t i = 0; i < summaries.size(); ++i) out.add("trajectory_" + summaries[i].name + ".csv", trajectories[i]);
   out.commit();
   if (!o.quiet)
     std::cout << "Fuel economy and driveability (Table 2 analogue)\n\n"
-              << table2
-              << "\nTime share of each operating mode (Table 3 analogue)\n\n"
+              << table2 << "\nTime share of each operating mode (Table 3 analogue)\n\n"
               << table3 << "\n"
               << paper_tables_markdown();
-  if (request.report_dir.empty())
-    return 0;
-  std::vector<std::string> args{"report", "--from", o.out, "--out",
-                                request.report_dir};
-  for (const auto &d : request.sweep_dirs)
-    args.insert(args.end(), {"--sweep", d});
+  if (request.report_dir.empty()) return 0;
+  std::vector<std::string> args{"report", "--from", o.out, "--out", request.report_dir};
+  for (const auto& d : request.sweep_dirs) args.insert(args.end(), {"--sweep", d});
   return run_plot_script(args);
 }
 
-} // namespace hevdp::cli
+}  // namespace hevdp::cli

@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
 #include "cli/report.hpp"
+#include "cli/summary_cache.hpp"
 #include "model/p2_tuning.hpp"
 
 namespace hevdp::cli {
@@ -50,20 +51,23 @@ int cmd_sweep(const MissionOptions& o, const std::vector<double>& gear, const st
 int cmd_tune(const MissionOptions& o, const std::vector<std::string>& target_texts, ProcessGroup& group) {
   std::vector<Target> targets;
   for (const auto& t : target_texts) targets.push_back(parse_target(t));
-  // Bisection is sequential: one rank tunes (study --tune spreads its three tunings).
-  if (!group.is_root()) return 0;
-  if (group.size() > 1 && !o.quiet)
-    fmt::print(stderr, "hevdp: tune runs on rank 0 only; `study --tune` and `sweep` use every rank\n");
   const Setup setup = load_setup(o, group);
   P2Solver solver(setup.vehicle, setup.cycle, setup.options, solve_settings(o, group));
-  SolveCounter counter("tune", 0, !o.quiet);
-  int solves = 0;
-  const TuneResult r = tune_penalties(targets, [&](const Penalties& p) {
-    const std::string label = fmt::format("tune solve {} ({}, {}, {} g)", ++solves, p.gear_g, p.start_g, p.reserve_g);
-    const P2Summary s = run_one(solver, p, o, group, label).summary;
-    counter.finished(label);
-    return s;
-  });
+  SolveCounter counter("tune", 0, !o.quiet && group.is_root());
+  // Every rank runs the (sequential) search in step; with N ranks each solve
+  // round also solves the N - 1 points the search may ask for next.
+  SummaryCache cache(
+      [&](const Penalties& p) {
+        const std::string label = fmt::format("tune ({}, {}, {} g)", p.gear_g, p.start_g, p.reserve_g);
+        const P2Summary s = run_one(solver, p, o, group, label).summary;
+        counter.finished(label);
+        return s;
+      },
+      &group);
+  const Lookahead lookahead{group.size(), [&](const std::vector<Penalties>& points) { cache.prefetch(points); }};
+  const TuneResult r = tune_penalties(
+      targets, [&](const Penalties& p) { return cache.get(p); }, 0.1, 0.02, lookahead);
+  if (!group.is_root()) return 0;
   nlohmann::ordered_json j = tuning_json(r);
   j["targets"] = target_texts;
   OutputDir out = result_folder(o, setup);

@@ -100,10 +100,44 @@ double& factor_for(Penalties& p, const Target& t) {
   return p.reserve_g;
 }
 
+// The factors that doubling visits from `at` on: at, 2 at, 4 at, ...
+std::vector<Penalties> doubling_candidates(const Penalties& at, const Target& t, int n) {
+  std::vector<Penalties> out;
+  Penalties p = at;
+  for (int i = 0; i < n; ++i) {
+    out.push_back(p);
+    factor_for(p, t) *= 2.0;
+  }
+  return out;
+}
+
+// The midpoints that bisecting [lo, hi] may visit, breadth first: the next
+// midpoint, then those of both halves (the meeting branch first), and so on,
+// with the search's own arithmetic and stopping rule.
+std::vector<Penalties> bisection_candidates(const Penalties& at, const Target& t, double lo, double hi,
+                                            double relative_tolerance, int n) {
+  std::vector<Penalties> out;
+  std::vector<std::pair<double, double>> level{{lo, hi}};
+  while (!level.empty() && static_cast<int>(out.size()) < n) {
+    std::vector<std::pair<double, double>> next;
+    for (const auto& [l, h] : level) {
+      if (!(h - l > relative_tolerance * h) || static_cast<int>(out.size()) >= n) continue;
+      const double mid = (l + h) / 2.0;
+      Penalties p = at;
+      factor_for(p, t) = mid;
+      out.push_back(p);
+      next.emplace_back(l, mid);  // met: hi = mid
+      next.emplace_back(mid, h);  // missed: lo = mid
+    }
+    level = std::move(next);
+  }
+  return out;
+}
+
 }  // namespace
 
 TuneResult tune_penalties(const std::vector<Target>& given_targets, const SolveFn& solve, double first_guess_g,
-                          double relative_tolerance) {
+                          double relative_tolerance, const Lookahead& lookahead) {
   if (given_targets.empty()) throw InputError("tune: give at least one --target");
   TuneResult r;
   std::vector<Target>& targets = r.targets;  // resolved once the fuel-optimal run is known
@@ -133,12 +167,17 @@ TuneResult tune_penalties(const std::vector<Target>& given_targets, const SolveF
       double& lo_f = factor_for(lo, t);
       double& hi_f = factor_for(hi, t);
       hi_f = std::max(hi_f * 2.0, first_guess_g);
+      auto prefetch = [&](const std::vector<Penalties>& candidates) {
+        if (lookahead.points > 1 && lookahead.prefetch) lookahead.prefetch(candidates);
+      };
+      prefetch(doubling_candidates(hi, t, lookahead.points));
       P2Summary at_hi = run(hi);
       int level_runs = 0;  // doublings in a row that left the metric where it was
       for (int k = 0; k < kMaxDoublings && !t.met(at_hi) && level_runs < kLevelRuns; ++k) {
         const double before = summary_metric(at_hi, t.metric);
         lo_f = hi_f;
         hi_f *= 2.0;
+        prefetch(doubling_candidates(hi, t, lookahead.points));
         at_hi = run(hi);
         level_runs = std::abs(summary_metric(at_hi, t.metric) - before) <= 1e-9 ? level_runs + 1 : 0;
       }
@@ -151,6 +190,7 @@ TuneResult tune_penalties(const std::vector<Target>& given_targets, const SolveF
         Penalties mid = hi;
         double& mid_f = factor_for(mid, t);
         mid_f = (lo_f + hi_f) / 2.0;
+        prefetch(bisection_candidates(hi, t, lo_f, hi_f, relative_tolerance, lookahead.points));
         const P2Summary at_mid = run(mid);
         if (t.met(at_mid)) {
           hi_f = mid_f;

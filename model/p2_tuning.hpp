@@ -50,8 +50,19 @@ struct TuneResult {
 // target's own penalty (shifts -> gear, starts -> start, reserve -> reserve)
 // is bracketed by doubling from `first_guess_g` and then bisected; with
 // several targets the factors are tuned in turn until all are met.
+//
+// The search is sequential, but it can say which points it may ask for next:
+// with a lookahead, before each solve it hands `prefetch` up to `points`
+// candidates (the next doublings, or the next levels of the bisection tree,
+// most likely first), so that a caller with several processes can solve them
+// at once and answer the later calls from its cache. The points visited, and
+// so the result and the history, are those of the plain search.
 using SolveFn = std::function<P2Summary(const Penalties&)>;
+struct Lookahead {
+  int points = 0;
+  std::function<void(const std::vector<Penalties>&)> prefetch;
+};
 TuneResult tune_penalties(const std::vector<Target>& targets, const SolveFn& solve, double first_guess_g = 0.1,
-                          double relative_tolerance = 0.02);
+                          double relative_tolerance = 0.02, const Lookahead& lookahead = {});
 
 }  // namespace hevdp

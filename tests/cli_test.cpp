@@ -215,6 +215,12 @@ TEST_F(Cli, MpiRanksGiveTheSingleProcessResults) {
     EXPECT_EQ(file_text(dir / "study_two" / f), file_text(dir / "study_one" / f)) << f;
   EXPECT_EQ(without_timings(dir / "study_two" / "study.json"), without_timings(dir / "study_one" / "study.json"));
 
+  const std::string tune = "tune " + mission + "--target 'gear_shifts_per_min<5' --target 'engine_starts_per_min<5' --out ";
+  ASSERT_EQ(hevdp(tune + (dir / "tune_one").string()).exit_code, 0);
+  const auto t = hevdp::testing::run_hevdp(mpirun, tune + (dir / "tune_two").string(), dir);
+  ASSERT_EQ(t.exit_code, 0) << t.stderr_text;
+  EXPECT_EQ(without_timings(dir / "tune_two" / "tune.json"), without_timings(dir / "tune_one" / "tune.json"));
+
   // A failure on the ranks ends the run with the error, not a hang.
   const auto bad = hevdp::testing::run_hevdp(mpirun, "sweep " + mission + "--gear-penalty -1 --out " +
                                                          (dir / "bad").string(), dir);

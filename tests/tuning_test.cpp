@@ -3,6 +3,8 @@
 // whose answer is known in closed form.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "model/errors.hpp"
 #include "model/p2_tuning.hpp"
 
@@ -103,6 +105,38 @@ TEST(Tuning, RelativeTargetsResolveAgainstTheFuelOptimalRun) {
   EXPECT_LT(r.penalties.reserve_g, 1.0 / 3.0 * 1.011);
   EXPECT_THROW(parse_target("torque_reserve_mean>=fuel_optimal0.075"), InputError);  // the offset needs its sign
   EXPECT_THROW(parse_target("torque_reserve_mean>=fuel_optimal+x"), InputError);
+}
+
+TEST(Tuning, LookaheadPredictsTheSearchWithoutChangingIt) {
+  // shifts/min = 20 / (1 + 4 phi), as above: a search with doubling and bisection.
+  auto trend = [](const Penalties& p) { return point(100 + p.gear_g, 20.0 / (1.0 + 4.0 * p.gear_g), 0.6); };
+  const Target target = parse_target("gear_shifts_per_min<1");
+  const TuneResult plain = tune_penalties({target}, trend, 0.1, 0.01);
+  for (int points : {2, 3, 7}) {
+    // What a caller with `points` ranks would do: solve each round's new
+    // candidates together, answer the search from that cache.
+    std::set<double> cached;
+    int parallel_rounds = 0, solves_outside_rounds = 0;
+    auto solve = [&](const Penalties& p) {
+      if (!cached.count(p.gear_g)) ++solves_outside_rounds;
+      return trend(p);
+    };
+    const Lookahead lookahead{points, [&](const std::vector<Penalties>& candidates) {
+                                EXPECT_LE(static_cast<int>(candidates.size()), points);
+                                bool new_work = false;
+                                for (const Penalties& c : candidates) new_work |= cached.insert(c.gear_g).second;
+                                parallel_rounds += new_work;
+                              }};
+    const TuneResult r = tune_penalties({target}, solve, 0.1, 0.01, lookahead);
+    // The same search: the same points in the same order, the same answer.
+    ASSERT_EQ(r.history.size(), plain.history.size()) << points;
+    for (size_t i = 0; i < r.history.size(); ++i) EXPECT_EQ(r.history[i].first.gear_g, plain.history[i].first.gear_g);
+    EXPECT_EQ(r.penalties.gear_g, plain.penalties.gear_g);
+    // Only the fuel-optimal run was not prefetched, and the rounds are fewer
+    // than the plain search's solves once two bisection levels fit in one.
+    EXPECT_EQ(solves_outside_rounds, 1) << points;
+    if (points >= 3) EXPECT_LT(parallel_rounds + 1, plain.solves) << points;
+  }
 }
 
 TEST(Tuning, AnUnreachableTargetStopsWhenTheMetricLevelsOff) {

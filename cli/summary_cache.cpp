@@ -1,0 +1,36 @@
+#include "cli/summary_cache.hpp"
+
+#include "cli/report.hpp"
+
+namespace hevdp::cli {
+
+P2Summary SummaryCache::get(const Penalties& p) {
+  auto it = known_.find(key(p));
+  if (it != known_.end()) return it->second;
+  if (group_ && group_->size() > 1) {
+    prefetch({p});  // one rank solves, the others hear the result
+    return known_.at(key(p));
+  }
+  return known_.emplace(key(p), solve_(p)).first->second;
+}
+
+void SummaryCache::prefetch(const std::vector<Penalties>& points) {
+  std::vector<Penalties> missing;
+  for (const Penalties& p : points)
+    if (!known_.count(key(p))) missing.push_back(p);
+  if (missing.empty()) return;
+  std::unique_ptr<ProcessGroup> alone;
+  ProcessGroup* group = group_;
+  if (!group) {
+    alone = single_process();
+    group = alone.get();
+  }
+  // Summaries travel as JSON, which round-trips them to the bit.
+  const std::vector<std::string> solved = run_distributed(*group, static_cast<int>(missing.size()), [&](int i) {
+    return summary_json(solve_(missing[i])).dump();
+  });
+  for (size_t i = 0; i < missing.size(); ++i)
+    known_.emplace(key(missing[i]), summary_from_json(nlohmann::ordered_json::parse(solved[i])));
+}
+
+}  // namespace hevdp::cli
