@@ -22,14 +22,7 @@ nlohmann::ordered_json tune_strategies(std::vector<Strategy>& strategies, P2Solv
   // All three tunings start from the fuel-optimal run: solve it once per rank.
   // The ranks tune different strategies, so the cache is this rank's alone.
   SolveCounter counter("study tuning", 0, !o.quiet && group.is_root());
-  SummaryCache cache(
-      [&](const Penalties& p) {
-        const std::string label = fmt::format("tune ({}, {}, {} g)", p.gear_g, p.start_g, p.reserve_g);
-        const P2Summary s = run_one(solver, p, o, group, label).summary;
-        counter.finished(label);
-        return s;
-      },
-      nullptr);
+  SummaryCache cache(tuning_solve(solver, o, group, counter), nullptr);
   const std::vector<std::string> records = run_distributed(group, static_cast<int>(targets.size()), [&](int i) {
     return tuning_json(tune_penalties({targets[i]}, [&](const Penalties& p) { return cache.get(p); })).dump();
   });

@@ -1,5 +1,7 @@
 #include "cli/summary_cache.hpp"
 
+#include <fmt/format.h>
+
 #include "cli/report.hpp"
 
 namespace hevdp::cli {
@@ -31,6 +33,16 @@ void SummaryCache::prefetch(const std::vector<Penalties>& points) {
   });
   for (size_t i = 0; i < missing.size(); ++i)
     known_.emplace(key(missing[i]), summary_from_json(nlohmann::ordered_json::parse(solved[i])));
+}
+
+SummaryCache::Solve tuning_solve(P2Solver& solver, const MissionOptions& o, const ProcessGroup& group,
+                                 SolveCounter& counter) {
+  return [&solver, &o, &group, &counter](const Penalties& p) {
+    const std::string label = fmt::format("tune ({}, {}, {} g)", p.gear_g, p.start_g, p.reserve_g);
+    const P2Summary s = run_one(solver, p, o, group, label).summary;
+    counter.finished(label);
+    return s;
+  };
 }
 
 }  // namespace hevdp::cli

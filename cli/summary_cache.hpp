@@ -8,7 +8,9 @@
 #include <map>
 #include <vector>
 
+#include "cli/mission_options.hpp"
 #include "cli/process_group.hpp"
+#include "cli/progress.hpp"
 #include "model/p2_results.hpp"
 
 namespace hevdp::cli {
@@ -31,5 +33,9 @@ class SummaryCache {
   ProcessGroup* group_;
   std::map<Key, P2Summary> known_;
 };
+
+// One solve of a tuning, counted and labelled by its factors.
+SummaryCache::Solve tuning_solve(P2Solver& solver, const MissionOptions& options, const ProcessGroup& group,
+                                 SolveCounter& counter);
 
 }  // namespace hevdp::cli

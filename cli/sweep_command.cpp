@@ -56,14 +56,7 @@ int cmd_tune(const MissionOptions& o, const std::vector<std::string>& target_tex
   SolveCounter counter("tune", 0, !o.quiet && group.is_root());
   // Every rank runs the (sequential) search in step; with N ranks each solve
   // round also solves the N - 1 points the search may ask for next.
-  SummaryCache cache(
-      [&](const Penalties& p) {
-        const std::string label = fmt::format("tune ({}, {}, {} g)", p.gear_g, p.start_g, p.reserve_g);
-        const P2Summary s = run_one(solver, p, o, group, label).summary;
-        counter.finished(label);
-        return s;
-      },
-      &group);
+  SummaryCache cache(tuning_solve(solver, o, group, counter), &group);
   const Lookahead lookahead{group.size(), [&](const std::vector<Penalties>& points) { cache.prefetch(points); }};
   const TuneResult r = tune_penalties(
       targets, [&](const Penalties& p) { return cache.get(p); }, 0.1, 0.02, lookahead);
