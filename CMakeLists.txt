@@ -44,6 +44,13 @@ target_compile_definitions(hevdp_dp PUBLIC
 # Vehicles, cycles and the p2 driveability problem.
 file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp)
 add_library(hevdp_model STATIC ${MODEL_SOURCES})
+# The vectorized stage loops (fallback/line_lanes.hpp) need GCC to turn the
+# shared headers' selects into vector blends: no errno from sqrt, no
+# floating-point traps assumed (the code never reads the flags), no jump
+# threading (it turns selects back into branches). None of these changes a
+# result bit: IEEE + - * / sqrt and comparisons give the same values.
+set(HEVDP_LINE_LANES_FLAGS -fno-math-errno -fno-trapping-math -fno-thread-jumps)
+set_source_files_properties(model/p2_line_lanes.cpp PROPERTIES COMPILE_OPTIONS "${HEVDP_LINE_LANES_FLAGS}")
 target_include_directories(hevdp_model PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/model)
 target_link_libraries(hevdp_model PUBLIC hevdp_dp Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
 

@@ -32,6 +32,21 @@
  * structure-aware stage evaluate each pair once per non-memory state, keep
  * the best per next memory value, and add the penalties per state, with the
  * same bits as the full grid.
+ *
+ * Line form (optional, used by the vectorized CPU stage). A model whose only
+ * state dimension besides the memory dimensions is continuous, whose stage
+ * cost does not depend on that dimension and whose next memory values depend
+ * on the control only may also provide
+ *   dp_real <model>_line_cost(params, inter)
+ *             the stage cost without the memory penalty; not below INFINITY
+ *             when the control is infeasible at this stage for every state.
+ *   dp_real <model>_line_next(params, inter, sinter, x)
+ *             the next value of the continuous dimension from its value x,
+ *             INFINITY when the pair is infeasible; written with selects,
+ *             not branches, so that a loop over x vectorizes.
+ *   void    <model>_line_memory(params, inter, u, x_next)
+ *             the next memory values.
+ * Its transition must be exactly these three put together (p2_transition).
  */
 #ifndef HEVDP_DP_COMMON_H
 #define HEVDP_DP_COMMON_H
@@ -93,15 +108,40 @@ DP_INLINE dp_real dp_state_value(const dp_state_grid* g, int d, int i) {
 /* Linear blend that never turns an infinite cost-to-go with zero weight into
  * NaN: weight 0 or 1 returns the end itself. */
 DP_INLINE dp_real dp_lerp(dp_real a, dp_real b, dp_real w) {
-  if (w == (dp_real)0) return a;
-  if (w == (dp_real)1) return b;
-  return a * ((dp_real)1 - w) + b * w;
+  dp_real blend = a * ((dp_real)1 - w) + b * w;
+  int at_a = w == (dp_real)0;
+  int at_b = w == (dp_real)1;
+  return at_a ? a : (at_b ? b : blend);
+}
+
+/* The steps of locating a continuous value t (in grid steps from lo) on a
+ * dimension of `size` nodes, shared by dp_interpolate and
+ * dp_interpolate_line. Loops over them vectorize only without branches, and
+ * the compiler may not evaluate a comparison or an operation the source does
+ * not (it could raise a floating-point flag): hence selects of values
+ * computed up front and & | instead of && ||, here and in the model's line
+ * form. (int)(t + 0.5) truncates toward zero, which is rounding for
+ * t > -0.5. */
+DP_INLINE int dp_on_dimension(dp_real t, int size) {
+  return (t >= (dp_real)(-DP_SNAP_STEPS)) & (t <= (dp_real)(size - 1) + (dp_real)DP_SNAP_STEPS);
+}
+DP_INLINE dp_real dp_snap_to_node(dp_real t) {
+  int nearest = (int)(t + (dp_real)0.5);
+  int snaps = (t - (dp_real)nearest <= (dp_real)DP_SNAP_STEPS) & ((dp_real)nearest - t <= (dp_real)DP_SNAP_STEPS);
+  return snaps ? (dp_real)nearest : t;
+}
+DP_INLINE int dp_lower_node(dp_real t, int size) {
+  int i0 = (int)t;
+  return i0 > size - 2 ? size - 2 : i0;
+}
+/* A discrete next value must be an exact index. */
+DP_INLINE int dp_is_index(dp_real x, int size) {
+  return x >= (dp_real)0 && x <= (dp_real)(size - 1) && (dp_real)(int)x == x;
 }
 
 /* Cost-to-go at an arbitrary next state: multilinear in the continuous
  * dimensions, exact index in the discrete ones. A next state off the grid
  * (or a discrete value that is not an exact index) costs INFINITY.
- * (int)(t + 0.5) truncates toward zero, which is rounding for t > -0.5.
  * Corners are reduced along the continuous dimensions in increasing order. */
 DP_INLINE dp_real dp_interpolate(const dp_state_grid* g, DP_GLOBAL const dp_real* cost_to_go,
                                  const dp_real* x) {
@@ -111,18 +151,13 @@ DP_INLINE dp_real dp_interpolate(const dp_state_grid* g, DP_GLOBAL const dp_real
   dp_real cont_weight[DP_MAX_DIMS];
   for (int d = 0; d < g->n_dims; ++d) {
     if (g->kind[d] == DP_DISCRETE) {
-      if (!(x[d] >= (dp_real)0 && x[d] <= (dp_real)(g->size[d] - 1))) return INFINITY;
-      int i = (int)x[d];
-      if ((dp_real)i != x[d]) return INFINITY;
-      base += i * g->stride[d];
+      if (!dp_is_index(x[d], g->size[d])) return INFINITY;
+      base += (int)x[d] * g->stride[d];
     } else {
       dp_real t = (x[d] - g->lo[d]) * g->inv_step[d];
-      if (!(t >= (dp_real)(-DP_SNAP_STEPS) && t <= (dp_real)(g->size[d] - 1) + (dp_real)DP_SNAP_STEPS)) return INFINITY;
-      int nearest = (int)(t + (dp_real)0.5);
-      if (t - (dp_real)nearest <= (dp_real)DP_SNAP_STEPS && (dp_real)nearest - t <= (dp_real)DP_SNAP_STEPS)
-        t = (dp_real)nearest;
-      int i0 = (int)t;
-      if (i0 > g->size[d] - 2) i0 = g->size[d] - 2;
+      if (!dp_on_dimension(t, g->size[d])) return INFINITY;
+      t = dp_snap_to_node(t);
+      int i0 = dp_lower_node(t, g->size[d]);
       base += i0 * g->stride[d];
       cont_stride[n_cont] = g->stride[d];
       cont_weight[n_cont] = t - (dp_real)i0;
@@ -147,6 +182,21 @@ DP_INLINE dp_real dp_interpolate(const dp_state_grid* g, DP_GLOBAL const dp_real
   return corner[0];
 }
 
+/* dp_interpolate on a grid with one continuous dimension (of `size` nodes
+ * from lo, flat stride `stride`), at its value x, where `row` is the cost-to-go
+ * shifted by the discrete dimensions' part of the flat index: the same bits.
+ * Branch-free for loops over x: off the grid the index arithmetic runs on the
+ * stand-in coordinate 0, so that every load stays inside the row. */
+DP_INLINE dp_real dp_interpolate_line(DP_GLOBAL const dp_real* row, int stride, dp_real lo, dp_real inv_step,
+                                      int size, dp_real x) {
+  dp_real t = (x - lo) * inv_step;
+  int on = dp_on_dimension(t, size);
+  t = dp_snap_to_node(on ? t : (dp_real)0);
+  int i0 = dp_lower_node(t, size);
+  dp_real value = dp_lerp(row[i0 * stride], row[(i0 + 1) * stride], t - (dp_real)i0);
+  return on ? value : INFINITY;
+}
+
 /* Stage cost plus cost-to-go; INFINITY when either is. */
 DP_INLINE dp_real dp_total_cost(dp_real stage_cost, const dp_state_grid* g,
                                 DP_GLOBAL const dp_real* cost_to_go_next, const dp_real* x_next) {
@@ -156,8 +206,8 @@ DP_INLINE dp_real dp_total_cost(dp_real stage_cost, const dp_state_grid* g,
 
 /* Total of a pair from the part before the memory penalty. */
 DP_INLINE dp_real dp_add_memory_penalty(dp_real before_memory, dp_real memory_penalty) {
-  if (!(before_memory < INFINITY)) return INFINITY;
-  return before_memory + memory_penalty;
+  dp_real total = before_memory + memory_penalty;
+  return before_memory < INFINITY ? total : INFINITY;
 }
 
 /* The argmin's order (see the top of this file). Infinite or NaN totals never
@@ -176,11 +226,21 @@ DP_INLINE dp_candidate dp_no_candidate(void) {
   return c;
 }
 
+/* Every comparison up front, so that loops over candidates vectorize. */
+DP_INLINE int dp_better(dp_real total, dp_real before_memory, int control, dp_real best_total,
+                        dp_real best_before_memory, int best_control) {
+  int finite = total < INFINITY;
+  int total_differs = total != best_total;
+  int total_less = total < best_total;
+  int before_differs = before_memory != best_before_memory;
+  int before_less = before_memory < best_before_memory;
+  int control_less = control < best_control;
+  int later_keys = before_differs ? before_less : control_less;
+  return finite & (total_differs ? total_less : later_keys);
+}
+
 DP_INLINE int dp_is_better(dp_real total, dp_real before_memory, int control, const dp_candidate* best) {
-  if (!(total < INFINITY)) return 0;
-  if (total != best->total) return total < best->total;
-  if (before_memory != best->before_memory) return before_memory < best->before_memory;
-  return control < best->control;
+  return dp_better(total, before_memory, control, best->total, best->before_memory, best->control);
 }
 
 DP_INLINE void dp_take(dp_candidate* best, dp_real total, dp_real before_memory, int control) {

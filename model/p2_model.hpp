@@ -25,6 +25,17 @@ struct P2Functions {
   static dp_real memory_penalty(const dp_real* p, const dp_real* x, const dp_real* x_next) {
     return p2_memory_penalty(p, x, x_next);
   }
+  // The line form (kernels/dp_common.h), for the vectorized CPU stage.
+  static constexpr bool kLineForm = true;
+  static dp_real line_cost(const dp_real* p, const dp_real* inter) { return p2_line_cost(p, inter); }
+  static dp_real line_next(const dp_real* p, const dp_real* inter, const dp_real* sinter, dp_real soc) {
+    return p2_line_next(p, inter, sinter, soc);
+  }
+  static void line_memory(const dp_real* p, const dp_real* inter, const dp_real* u, dp_real* x_next) {
+    p2_line_memory(p, inter, u, x_next);
+  }
+  // dp::line::run_blocks for p2, in model/p2_line_lanes.cpp.
+  static void line_blocks(dp::line::Isa isa, const dp::line::Stage& s, int begin, int end, const dp::line::Scratch& w);
 };
 
 using P2Model = dp::SharedHeaderModel<P2Functions>;

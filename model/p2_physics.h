@@ -274,12 +274,13 @@ DP_INLINE int p2_battery_current(DP_GLOBAL const dp_real* p, const dp_real* sint
   dp_real v_oc = sinter[P2_SINTER_OCV_V];
   dp_real r0 = sinter[P2_SINTER_R0_OHM];
   dp_real discriminant = v_oc * v_oc - (dp_real)4 * r0 * power_W;
-  *current_A = (dp_real)0;
-  if (discriminant < (dp_real)0) return P2_INFEASIBLE_BATTERY_POWER;
-  dp_real i = (dp_real)2 * power_W / (v_oc + sqrt(discriminant));
-  *current_A = i;
-  if (i > p[P2_BATT_CURRENT_MAX_A] || i < p[P2_BATT_CURRENT_MIN_A]) return P2_INFEASIBLE_BATTERY_CURRENT;
-  return 0;
+  /* Selects, not early returns, so that a loop over soc vectorizes
+   * (kernels/dp_common.h); the root of the stand-in 0 is never used. */
+  int too_much_power = discriminant < (dp_real)0;
+  dp_real i = (dp_real)2 * power_W / (v_oc + sqrt(too_much_power ? (dp_real)0 : discriminant));
+  int out_of_range = (i > p[P2_BATT_CURRENT_MAX_A]) | (i < p[P2_BATT_CURRENT_MIN_A]);
+  *current_A = too_much_power ? (dp_real)0 : i;
+  return too_much_power ? P2_INFEASIBLE_BATTERY_POWER : (out_of_range ? P2_INFEASIBLE_BATTERY_CURRENT : 0);
 }
 
 /* soc(k+1) = soc(k) - i dt / (3600 Q), with dt / (3600 Q) computed once
@@ -320,17 +321,34 @@ DP_INLINE void p2_prepare_control(DP_GLOBAL const dp_real* p, const dp_real* exo
  * returns fuel + L_reserve; the memory penalty L_gear + L_start, which
  * depends on the previous gear and engine state, is added after the
  * cost-to-go (kernels/dp_common.h). */
+/* The line form (kernels/dp_common.h): soc is the only state that is not a
+ * memory dimension and the stage cost does not depend on it. */
+DP_INLINE dp_real p2_line_cost(DP_GLOBAL const dp_real* p, const dp_real* inter) {
+  dp_real fuel_g = inter[P2_INTER_FUEL_G];
+  return fuel_g < INFINITY ? fuel_g + p2_torque_reserve_penalty(p, inter[P2_INTER_RESERVE_RATIO]) : INFINITY;
+}
+DP_INLINE dp_real p2_line_next(DP_GLOBAL const dp_real* p, const dp_real* inter, const dp_real* sinter, dp_real soc) {
+  dp_real current_A;
+  int infeasible = p2_battery_current(p, sinter, inter[P2_INTER_BATTERY_POWER_W], &current_A);
+  dp_real soc_next = p2_next_soc(p, soc, current_A);
+  return infeasible != 0 ? INFINITY : soc_next;
+}
+DP_INLINE void p2_line_memory(DP_GLOBAL const dp_real* p, const dp_real* inter, const dp_real* u, dp_real* x_next) {
+  (void)p;
+  x_next[P2_X_PREV_GEAR] = u[P2_U_GEAR];
+  x_next[P2_X_PREV_ENGINE_ON] = inter[P2_INTER_ENGINE_ON];
+}
+
 DP_INLINE dp_real p2_transition(DP_GLOBAL const dp_real* p, const dp_real* exo, const dp_real* inter,
                                 const dp_real* sinter, const dp_real* x, const dp_real* u, dp_real* x_next) {
   (void)exo; /* the stage's exogenous part was consumed by p2_prepare_control */
-  dp_real fuel_g = inter[P2_INTER_FUEL_G];
-  if (!(fuel_g < INFINITY)) return INFINITY;
-  dp_real current_A;
-  if (p2_battery_current(p, sinter, inter[P2_INTER_BATTERY_POWER_W], &current_A) != 0) return INFINITY;
-  x_next[P2_X_SOC] = p2_next_soc(p, x[P2_X_SOC], current_A);
-  x_next[P2_X_PREV_GEAR] = u[P2_U_GEAR];
-  x_next[P2_X_PREV_ENGINE_ON] = inter[P2_INTER_ENGINE_ON];
-  return fuel_g + p2_torque_reserve_penalty(p, inter[P2_INTER_RESERVE_RATIO]);
+  dp_real cost = p2_line_cost(p, inter);
+  if (!(cost < INFINITY)) return INFINITY;
+  dp_real soc_next = p2_line_next(p, inter, sinter, x[P2_X_SOC]);
+  if (soc_next == INFINITY) return INFINITY;
+  x_next[P2_X_SOC] = soc_next;
+  p2_line_memory(p, inter, u, x_next);
+  return cost;
 }
 
 DP_INLINE dp_real p2_memory_penalty(DP_GLOBAL const dp_real* p, const dp_real* x, const dp_real* x_next) {

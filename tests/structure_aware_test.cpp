@@ -50,6 +50,28 @@ TEST(StructureAware, P2CoarseGridIdenticalToTheFullGrid) { expect_p2_identical({
 
 TEST(StructureAware, P2DefaultGridIdenticalToTheFullGrid) { expect_p2_identical({0.4, 0.001, 0.8}, {0.0, 0.05, 2.0}); }
 
+TEST(StructureAware, P2IdenticalOnEveryInstructionSet) {
+  // The vectorized loops exist once per instruction set; CI may run only the
+  // SSE2 build, so every build this CPU can run is compared here.
+  const Cycle urban = load_cycle_csv(std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv");
+  P2Options o;
+  o.soc_grid = {0.4, 0.002, 0.8};
+  o.alpha_grid = {0.0, 0.1, 2.0};
+  o.penalties = {0.3, 8, 1};
+  const Problem p = build_p2_problem(default_vehicle(), urban, o);
+  const P2Model model;
+  auto reference = model.make_reference_stage(p);
+  const Solution a = solve_backward(p, model, *reference, std::size_t(1) << 34);
+  for (line::Isa isa : {line::Isa::kBaseline, line::Isa::kAvx2, line::Isa::kAvx512}) {
+    if (!line::supported(isa)) continue;
+    StructureAwareBellmanStage<P2Functions> stage(p, isa);
+    const Solution b = solve_backward(p, model, stage, std::size_t(1) << 34);
+    ASSERT_EQ(std::memcmp(a.cost_to_go.data(), b.cost_to_go.data(), a.cost_to_go.size() * sizeof(dp_real)), 0)
+        << "instruction set " << static_cast<int>(isa);
+    ASSERT_EQ(a.policy.bytes(), b.policy.bytes()) << "instruction set " << static_cast<int>(isa);
+  }
+}
+
 TEST(StructureAware, IdenticalWhateverTheThreadCount) {
   const Cycle urban = load_cycle_csv(std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv");
   P2Options o;

@@ -1,0 +1,157 @@
+// The inner loops of the structure-aware CPU stage for models in line form
+// (kernels/dp_common.h): a block of kLanes neighbouring states along the
+// continuous dimension shares each control's prepared data, and every lane
+// runs the reference's IEEE operations in the reference's order, so vector
+// lanes give the scalar bits. Compiled once per instruction set; the stage
+// picks the widest the CPU has (x86-64 without AVX runs the SSE2 build).
+#pragma once
+
+#include <cstdint>
+
+#include "dp_common.h"
+
+namespace hevdp::dp::line {
+
+// A control that can be feasible at this stage (finite line cost).
+struct Control {
+  int index;            // flat control index
+  int group;            // its next memory values (MemoryLayout::group_of)
+  dp_real cost;         // line_cost
+  const dp_real* inter;
+  const dp_real* row;   // cost-to-go at the next stage, shifted by the group's flat offset
+};
+
+struct Stage {
+  const dp_real* params;
+  const Control* controls;
+  int n_controls;
+  int n_groups;
+  const dp_real* penalty;  // [m * n_groups + k]: memory penalty from memory combination m into group k
+  const int* offsets;      // flat offset of memory combination m
+  const int* base_states;  // flat index of base state b
+  int n_base;
+  const dp_real* x;        // line value of base state b, padded with the last one to whole blocks
+  const dp_real* sinter;   // state intermediates of base state b, padded the same way
+  int stride;              // the line dimension's
+  dp_real lo;
+  dp_real inv_step;
+  int size;
+  dp_real* cost_to_go;
+  uint32_t* policy;
+};
+
+// Per thread: the best part before the memory penalty and its control, per
+// group and lane ([group * lanes + lane]).
+struct Scratch {
+  dp_real* before;
+  int* control;
+  // kLanes, read at run time: GCC unrolls a loop of known short trip count
+  // before it vectorizes, and the unrolled selects become branches.
+  int lanes;
+};
+
+template <class F, int kLanes>
+__attribute__((always_inline)) inline void run_block(const Stage& s, int first, const Scratch& w) {
+  constexpr int nsi = F::kStateIntermediate;
+  const int n_groups = s.n_groups;
+  for (int i = 0; i < n_groups * kLanes; ++i) {
+    w.before[i] = INFINITY;
+    w.control[i] = 0;
+  }
+  const dp_real* x = s.x + first;
+  const dp_real* sinter = s.sinter + static_cast<std::ptrdiff_t>(first) * nsi;
+  for (int a = 0; a < s.n_controls; ++a) {
+    const Control& c = s.controls[a];
+    dp_real* group_before = w.before + c.group * kLanes;
+    int* group_control = w.control + c.group * kLanes;
+    // Controls come in index order and only a strictly better pair replaces,
+    // so each group keeps the lowest index among equals, as the reference.
+#pragma omp simd
+    for (int l = 0; l < w.lanes; ++l) {
+      const dp_real x_next = F::line_next(s.params, c.inter, sinter + l * nsi, x[l]);
+      const dp_real before = c.cost + dp_interpolate_line(c.row, s.stride, s.lo, s.inv_step, s.size, x_next);
+      const bool take = before < group_before[l];
+      group_before[l] = take ? before : group_before[l];
+      group_control[l] = take ? c.index : group_control[l];
+    }
+  }
+  const int n_valid = s.n_base - first < kLanes ? s.n_base - first : kLanes;
+  for (int m = 0; m < n_groups; ++m) {
+    dp_real best_total[kLanes];
+    dp_real best_before[kLanes];
+    int best_control[kLanes];
+    for (int l = 0; l < kLanes; ++l) {
+      best_total[l] = INFINITY;
+      best_before[l] = INFINITY;
+      best_control[l] = 0;
+    }
+    for (int k = 0; k < n_groups; ++k) {
+      const dp_real penalty = s.penalty[m * n_groups + k];
+      const dp_real* group_before = w.before + k * kLanes;
+      const int* group_control = w.control + k * kLanes;
+#pragma omp simd
+      for (int l = 0; l < w.lanes; ++l) {
+        const dp_real total = dp_add_memory_penalty(group_before[l], penalty);
+        const bool take = dp_better(total, group_before[l], group_control[l], best_total[l], best_before[l], best_control[l]);
+        best_total[l] = take ? total : best_total[l];
+        best_before[l] = take ? group_before[l] : best_before[l];
+        best_control[l] = take ? group_control[l] : best_control[l];
+      }
+    }
+    for (int l = 0; l < n_valid; ++l) {
+      const int state = s.base_states[first + l] + s.offsets[m];
+      s.cost_to_go[state] = best_total[l];
+      s.policy[state] = static_cast<uint32_t>(best_control[l]);
+    }
+  }
+}
+
+enum class Isa { kBaseline, kAvx2, kAvx512 };
+
+// Blocks of 16 lanes: two AVX-512 registers, so that the divider and the
+// square root have two independent chains.
+constexpr int kLanes = 16;
+
+// Blocks [begin, end) of kLanes base states, one build per instruction set.
+// A model instantiates them in a source file of its own compiled with
+// HEVDP_LINE_LANES_FLAGS (CMakeLists.txt): without those GCC leaves these
+// loops scalar.
+template <class F>
+void run_blocks_baseline(const Stage& s, int begin, int end, const Scratch& w) {
+  for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b * kLanes, w);
+}
+template <class F>
+__attribute__((target("avx2"))) void run_blocks_avx2(const Stage& s, int begin, int end, const Scratch& w) {
+  for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b * kLanes, w);
+}
+template <class F>
+__attribute__((target("avx512f,prefer-vector-width=512"))) void run_blocks_avx512(const Stage& s, int begin, int end,
+                                                                                   const Scratch& w) {
+  for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b * kLanes, w);
+}
+template <class F>
+void run_blocks(Isa isa, const Stage& s, int begin, int end, const Scratch& w) {
+  switch (isa) {
+    case Isa::kAvx512: run_blocks_avx512<F>(s, begin, end, w); break;
+    case Isa::kAvx2: run_blocks_avx2<F>(s, begin, end, w); break;
+    default: run_blocks_baseline<F>(s, begin, end, w); break;
+  }
+}
+
+inline Isa best_isa() {
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f")) return Isa::kAvx512;
+  if (__builtin_cpu_supports("avx2")) return Isa::kAvx2;
+  return Isa::kBaseline;
+}
+
+inline bool supported(Isa isa) {
+  __builtin_cpu_init();
+  switch (isa) {
+    case Isa::kAvx512: return __builtin_cpu_supports("avx512f");
+    case Isa::kAvx2: return __builtin_cpu_supports("avx2");
+    default: return true;
+  }
+}
+
+}  // namespace hevdp::dp::line
