@@ -51,6 +51,15 @@ int main(int argc, char** argv) {
       auto stage = model.make_structure_aware_stage(*p);
       run_stage(s, *p, *stage);
     })->Unit(benchmark::kMillisecond)->UseRealTime();
+    // The cpu stage's vector loops per instruction set (cpu above takes the widest).
+    for (auto [isa, label] : {std::pair{dp::line::Isa::kBaseline, "sse2"}, std::pair{dp::line::Isa::kAvx2, "avx2"},
+                              std::pair{dp::line::Isa::kAvx512, "avx512"}}) {
+      if (!dp::line::supported(isa)) continue;
+      benchmark::RegisterBenchmark(fmt::format("stage/{}/cpu-{}", name, label).c_str(), [p, isa](benchmark::State& s) {
+        dp::StructureAwareBellmanStage<P2Functions> stage(*p, isa);
+        run_stage(s, *p, stage);
+      })->Unit(benchmark::kMillisecond)->UseRealTime();
+    }
     for (const dp::OpenClDevice& d : dp::list_opencl_devices()) {
       if (!d.fp64) continue;
       benchmark::RegisterBenchmark(fmt::format("stage/{}/opencl{}", name, d.index).c_str(), [p, d](benchmark::State& s) {

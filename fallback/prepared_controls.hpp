@@ -17,8 +17,11 @@ class PreparedControls {
         values_(grid.flat_values()),
         inter_(static_cast<std::size_t>(size_) * Functions::kIntermediate) {}
 
-  void prepare(const dp_real* params, const dp_real* exo) {
-    for (int c = 0; c < size_; ++c) Functions::prepare_control(params, exo, u(c), &inter_[c * Functions::kIntermediate]);
+  void prepare(const dp_real* params, const dp_real* exo) { prepare(params, exo, 0, size_); }
+  // Controls [begin, end) only.
+  void prepare(const dp_real* params, const dp_real* exo, int begin, int end) {
+    for (int c = begin; c < end; ++c)
+      Functions::prepare_control(params, exo, u(c), &inter_[static_cast<std::size_t>(c) * Functions::kIntermediate]);
   }
   int size() const { return size_; }
   const dp_real* u(int c) const { return &values_[static_cast<std::size_t>(c) * n_dims_]; }

@@ -1,0 +1,186 @@
+// The structure-aware stage for models in line form (kernels/dp_common.h):
+// what the vector loops of line_lanes.hpp read, one stage at a time or a
+// whole backward pass in one parallel region (stage_counters.hpp).
+#pragma once
+
+#include <omp.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "fallback/line_lanes.hpp"
+#include "fallback/prepared_controls.hpp"
+#include "fallback/stage_counters.hpp"
+#include "host/dp_memory_layout.hpp"
+#include "host/dp_problem.hpp"
+#include "host/dp_solver.hpp"
+
+namespace hevdp::dp {
+
+template <class Functions>
+class LineStage {
+ public:
+  // The dimension of the line, or -1 when the line form does not apply: it
+  // needs exactly one non-memory dimension, continuous, with two nodes or more.
+  static int line_dimension(const Problem& problem) {
+    const auto& dims = problem.states.dims();
+    int line_dim = -1;
+    for (int d = 0; d < problem.states.n_dims(); ++d) {
+      if (dims[d].memory) continue;
+      if (line_dim >= 0 || dims[d].kind != DP_CONTINUOUS || dims[d].size < 2) return -1;
+      line_dim = d;
+    }
+    return line_dim;
+  }
+
+  // sinter: the state intermediates of every base state.
+  LineStage(const Problem& problem, const MemoryLayout& layout, const std::vector<dp_real>& sinter, int line_dim,
+            line::Isa isa)
+      : problem_(problem), grid_(problem.states.to_shared()), layout_(layout), line_dim_(line_dim), isa_(isa) {
+    constexpr int nsi = Functions::kStateIntermediate;
+    n_base_ = static_cast<int>(layout.base_states.size());
+    n_blocks_ = (n_base_ + kLanes - 1) / kLanes;
+    const int padded = n_blocks_ * kLanes;
+    x_.resize(padded);
+    sinter_.resize(static_cast<std::size_t>(padded) * nsi);
+    for (int b = 0; b < padded; ++b) {
+      const int from = std::min(b, n_base_ - 1);
+      x_[b] = layout.base_values[static_cast<std::size_t>(from) * DP_MAX_DIMS + line_dim];
+      for (int k = 0; k < nsi; ++k)
+        sinter_[static_cast<std::size_t>(b) * nsi + k] = sinter[static_cast<std::size_t>(from) * nsi + k];
+    }
+    // The memory penalty reads only memory dimensions (dp_common.h), so it is
+    // one number per (memory combination, group).
+    const int ng = layout.n_groups;
+    penalty_.resize(static_cast<std::size_t>(ng) * ng);
+    dp_real xm[DP_MAX_DIMS];
+    dp_real xk[DP_MAX_DIMS];
+    for (int m = 0; m < ng; ++m)
+      for (int k = 0; k < ng; ++k) {
+        for (int d = 0; d < DP_MAX_DIMS; ++d) xm[d] = xk[d] = layout.base_values[d];
+        layout.set_memory_values(m, grid_, xm);
+        layout.set_memory_values(k, grid_, xk);
+        penalty_[static_cast<std::size_t>(m) * ng + k] = Functions::memory_penalty(problem.params.data(), xm, xk);
+      }
+  }
+
+  // One stage from controls prepared for it.
+  void run(const PreparedControls<Functions>& controls, const dp_real* cost_to_go_next, dp_real* cost_to_go,
+           uint32_t* policy) {
+    selected_.clear();
+    select(controls, 0, controls.size(), cost_to_go_next, selected_);
+    const line::Stage s = view(selected_, cost_to_go, policy);
+#pragma omp parallel
+    {
+      Workspace w(layout_.n_groups);
+      // Blocks are independent, so the thread count changes no bit.
+      const int n_threads = omp_get_num_threads();
+      const int t = omp_get_thread_num();
+      const int begin = static_cast<int>(static_cast<long long>(n_blocks_) * t / n_threads);
+      const int end = static_cast<int>(static_cast<long long>(n_blocks_) * (t + 1) / n_threads);
+      Functions::line_blocks(isa_, s, begin, end, w.scratch());
+    }
+  }
+
+  // Every stage, last to first. Per stage two kinds of work items: preparing
+  // a chunk of controls (independent of the cost-to-go, so it overlaps the
+  // blocks of the stage after) and a block of kLanes base states (after
+  // every block of the stage after). Buffers alternate between even and odd
+  // stages: stage k reuses those of stage k + 2, which is complete by then.
+  void run_backward(const PreparedControls<Functions>& control_table, Solution& sol, const Progress& progress) {
+    const int n_stages = sol.n_stages;
+    const int nc = control_table.size();
+    const int n_chunks = (nc + kPrepareChunk - 1) / kPrepareChunk;
+    std::vector<StageCounters> counters(static_cast<std::size_t>(n_stages));
+    std::vector<PreparedControls<Functions>> prepared(2, control_table);
+    std::vector<std::vector<std::vector<line::Control>>> chunk_selected(
+        2, std::vector<std::vector<line::Control>>(static_cast<std::size_t>(n_chunks)));
+    std::vector<std::vector<line::Control>> selected(2);
+    std::vector<std::vector<uint32_t>> policy_rows(2, std::vector<uint32_t>(static_cast<std::size_t>(sol.n_states)));
+    const dp_real* params = problem_.params.data();
+#pragma omp parallel
+    {
+      Workspace w(layout_.n_groups);
+      for (int k = n_stages - 1; k >= 0; --k) {
+        StageCounters& sc = counters[k];
+        const int p = k & 1;
+        const dp_real* cost_to_go_next = sol.cost_to_go_at(k + 1);
+        for (int j; (j = sc.prepare_claimed.fetch_add(1, std::memory_order_relaxed)) < n_chunks;) {
+          const int begin = j * kPrepareChunk;
+          const int end = std::min(nc, begin + kPrepareChunk);
+          prepared[p].prepare(params, problem_.exo_at(k), begin, end);
+          chunk_selected[p][j].clear();
+          select(prepared[p], begin, end, cost_to_go_next, chunk_selected[p][j]);
+          if (sc.prepare_finished.fetch_add(1, std::memory_order_acq_rel) == n_chunks - 1) {
+            selected[p].clear();  // in control order, as the reference's loop
+            for (const auto& chunk : chunk_selected[p]) selected[p].insert(selected[p].end(), chunk.begin(), chunk.end());
+            sc.ready.store(1, std::memory_order_release);
+          }
+        }
+        wait_for_flag(sc.ready);
+        if (k + 1 < n_stages) wait_for_flag(counters[k + 1].done);
+        const line::Stage s = view(selected[p], sol.cost_to_go.data() + k * sol.n_states, policy_rows[p].data());
+        for (int b; (b = sc.blocks_claimed.fetch_add(1, std::memory_order_relaxed)) < n_blocks_;) {
+          Functions::line_blocks(isa_, s, b, b + 1, w.scratch());
+          if (sc.blocks_finished.fetch_add(1, std::memory_order_acq_rel) == n_blocks_ - 1) {
+            sol.policy.set_stage(k, policy_rows[p].data());
+            if (progress) progress(n_stages - k, n_stages);
+            sc.done.store(1, std::memory_order_release);
+          }
+        }
+      }
+    }
+  }
+
+ private:
+  static constexpr int kLanes = line::kLanes;
+  static constexpr int kPrepareChunk = 32;
+
+  struct Workspace {
+    explicit Workspace(int n_groups)
+        : before(static_cast<std::size_t>(n_groups) * kLanes), control(before.size()) {}
+    line::Scratch scratch() { return {before.data(), control.data(), kLanes}; }
+    std::vector<dp_real> before;
+    std::vector<int> control;
+  };
+
+  // Appends the controls [begin, end) that can be feasible at this stage:
+  // the others, and those whose next memory values are off the grid
+  // (dp_interpolate), never reach the lanes.
+  void select(const PreparedControls<Functions>& controls, int begin, int end, const dp_real* cost_to_go_next,
+              std::vector<line::Control>& out) const {
+    const dp_real* params = problem_.params.data();
+    dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
+    for (int c = begin; c < end; ++c) {
+      const dp_real cost = Functions::line_cost(params, controls.inter(c));
+      if (!(cost < INFINITY)) continue;
+      Functions::line_memory(params, controls.inter(c), controls.u(c), x_next);
+      bool on_grid = true;
+      for (int d : layout_.dims) on_grid = on_grid && dp_is_index(x_next[d], grid_.size[d]);
+      if (!on_grid) continue;
+      const int group = layout_.group_of(x_next);
+      out.push_back({c, group, cost, controls.inter(c), cost_to_go_next + layout_.offsets[group]});
+    }
+  }
+
+  line::Stage view(const std::vector<line::Control>& controls, dp_real* cost_to_go, uint32_t* policy) const {
+    return {problem_.params.data(), controls.data(), static_cast<int>(controls.size()), layout_.n_groups,
+            penalty_.data(), layout_.offsets.data(), layout_.base_states.data(), n_base_, x_.data(), sinter_.data(),
+            grid_.stride[line_dim_], grid_.lo[line_dim_], grid_.inv_step[line_dim_], grid_.size[line_dim_],
+            cost_to_go, policy};
+  }
+
+  const Problem& problem_;
+  dp_state_grid grid_;
+  const MemoryLayout& layout_;
+  int line_dim_;
+  line::Isa isa_;
+  int n_base_ = 0;
+  int n_blocks_ = 0;
+  std::vector<dp_real> x_;       // line value per base state, padded with the last to whole blocks
+  std::vector<dp_real> sinter_;  // the same for the state intermediates
+  std::vector<dp_real> penalty_;
+  std::vector<line::Control> selected_;
+};
+
+}  // namespace hevdp::dp
