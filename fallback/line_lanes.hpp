@@ -18,7 +18,7 @@ struct Control {
   int group;            // its next memory values (MemoryLayout::group_of)
   dp_real cost;         // line_cost
   const dp_real* inter;
-  const dp_real* row;   // cost-to-go at the next stage, shifted by the group's flat offset
+  const dp_real* row;   // the group's cost-to-go at the next stage along the line (Stage::rows_out)
 };
 
 struct Stage {
@@ -31,13 +31,16 @@ struct Stage {
   const int* base_states;  // flat index of base state b
   int n_base;
   const dp_real* x;        // line value of base state b, padded with the last one to whole blocks
-  const dp_real* sinter;   // state intermediates of base state b, padded the same way
-  int stride;              // the line dimension's
-  dp_real lo;
+  const dp_real* sinter;   // intermediate i of base state b at [i * row_length + b], padded the same way
+  int row_length;          // base states padded to whole blocks
+  dp_real lo;              // the line dimension's grid
   dp_real inv_step;
   int size;
   dp_real* cost_to_go;
   uint32_t* policy;
+  // The cost-to-go again, one contiguous row per memory combination
+  // ([m * row_length + b]), so that the stage before loads neighbours.
+  dp_real* rows_out;
 };
 
 // Per thread: the best part before the memory penalty and its control, per
@@ -45,6 +48,8 @@ struct Stage {
 struct Scratch {
   dp_real* before;
   int* control;
+  dp_real* lane_real;  // 3 x lanes: weight, value at the node, at the next node
+  int* lane_int;       // 2 x lanes: node, on the grid
   // kLanes, read at run time: GCC unrolls a loop of known short trip count
   // before it vectorizes, and the unrolled selects become branches.
   int lanes;
@@ -52,24 +57,40 @@ struct Scratch {
 
 template <class F, int kLanes>
 __attribute__((always_inline)) inline void run_block(const Stage& s, int first, const Scratch& w) {
-  constexpr int nsi = F::kStateIntermediate;
   const int n_groups = s.n_groups;
   for (int i = 0; i < n_groups * kLanes; ++i) {
     w.before[i] = INFINITY;
     w.control[i] = 0;
   }
   const dp_real* x = s.x + first;
-  const dp_real* sinter = s.sinter + static_cast<std::ptrdiff_t>(first) * nsi;
+  const dp_real* sinter = s.sinter + first;
+  const int lanes = w.lanes;
+  dp_real* weight = w.lane_real;
+  dp_real* at_node = weight + lanes;
+  dp_real* at_next = at_node + lanes;
+  int* node = w.lane_int;
+  int* on = node + lanes;
   for (int a = 0; a < s.n_controls; ++a) {
     const Control& c = s.controls[a];
     dp_real* group_before = w.before + c.group * kLanes;
     int* group_control = w.control + c.group * kLanes;
+    // The interpolation in its two halves (dp_line_node, dp_line_value)
+    // around a plain loop of loads: vectorized, the loads become an
+    // emulated gather that costs more than the rest of the lane.
+#pragma omp simd
+    for (int l = 0; l < lanes; ++l) {
+      const dp_real x_next = F::line_next(s.params, c.inter, sinter + l, s.row_length, x[l]);
+      node[l] = dp_line_node(s.lo, s.inv_step, s.size, x_next, &weight[l], &on[l]);
+    }
+    for (int l = 0; l < lanes; ++l) {
+      at_node[l] = c.row[node[l]];
+      at_next[l] = c.row[node[l] + 1];
+    }
     // Controls come in index order and only a strictly better pair replaces,
     // so each group keeps the lowest index among equals, as the reference.
 #pragma omp simd
-    for (int l = 0; l < w.lanes; ++l) {
-      const dp_real x_next = F::line_next(s.params, c.inter, sinter + l * nsi, x[l]);
-      const dp_real before = c.cost + dp_interpolate_line(c.row, s.stride, s.lo, s.inv_step, s.size, x_next);
+    for (int l = 0; l < lanes; ++l) {
+      const dp_real before = c.cost + dp_line_value(at_node[l], at_next[l], weight[l], on[l]);
       const bool take = before < group_before[l];
       group_before[l] = take ? before : group_before[l];
       group_control[l] = take ? c.index : group_control[l];
@@ -102,15 +123,18 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
       const int state = s.base_states[first + l] + s.offsets[m];
       s.cost_to_go[state] = best_total[l];
       s.policy[state] = static_cast<uint32_t>(best_control[l]);
+      s.rows_out[m * s.row_length + first + l] = best_total[l];
     }
   }
 }
 
 enum class Isa { kBaseline, kAvx2, kAvx512 };
 
-// Blocks of 16 lanes: two AVX-512 registers, so that the divider and the
-// square root have two independent chains.
-constexpr int kLanes = 16;
+// Lanes per block: with fewer, each control's chain of square root,
+// division and loads is too short to hide its latency; with more, the blocks
+// of a stage are too few to share between threads. 32 measured best on
+// SSE2, AVX2 and AVX-512 (bench/bellman_stage_bench.cpp).
+constexpr int kLanes = 32;
 
 // Blocks [begin, end) of kLanes base states, one build per instruction set.
 // A model instantiates them in a source file of its own compiled with

@@ -40,15 +40,16 @@ class LineStage {
     constexpr int nsi = Functions::kStateIntermediate;
     n_base_ = static_cast<int>(layout.base_states.size());
     n_blocks_ = (n_base_ + kLanes - 1) / kLanes;
-    const int padded = n_blocks_ * kLanes;
-    x_.resize(padded);
-    sinter_.resize(static_cast<std::size_t>(padded) * nsi);
-    for (int b = 0; b < padded; ++b) {
+    row_length_ = n_blocks_ * kLanes;
+    x_.resize(row_length_);
+    sinter_.resize(static_cast<std::size_t>(row_length_) * nsi);
+    for (int b = 0; b < row_length_; ++b) {
       const int from = std::min(b, n_base_ - 1);
       x_[b] = layout.base_values[static_cast<std::size_t>(from) * DP_MAX_DIMS + line_dim];
       for (int k = 0; k < nsi; ++k)
-        sinter_[static_cast<std::size_t>(b) * nsi + k] = sinter[static_cast<std::size_t>(from) * nsi + k];
+        sinter_[static_cast<std::size_t>(k) * row_length_ + b] = sinter[static_cast<std::size_t>(from) * nsi + k];
     }
+    for (auto& rows : rows_) rows.resize(static_cast<std::size_t>(layout.n_groups) * row_length_);
     // The memory penalty reads only memory dimensions (dp_common.h), so it is
     // one number per (memory combination, group).
     const int ng = layout.n_groups;
@@ -67,9 +68,10 @@ class LineStage {
   // One stage from controls prepared for it.
   void run(const PreparedControls<Functions>& controls, const dp_real* cost_to_go_next, dp_real* cost_to_go,
            uint32_t* policy) {
+    to_rows(cost_to_go_next, rows_[1]);
     selected_.clear();
-    select(controls, 0, controls.size(), cost_to_go_next, selected_);
-    const line::Stage s = view(selected_, cost_to_go, policy);
+    select(controls, 0, controls.size(), rows_[1].data(), selected_);
+    const line::Stage s = view(selected_, cost_to_go, policy, rows_[0].data());
 #pragma omp parallel
     {
       Workspace w(layout_.n_groups);
@@ -98,19 +100,20 @@ class LineStage {
     std::vector<std::vector<line::Control>> selected(2);
     std::vector<std::vector<uint32_t>> policy_rows(2, std::vector<uint32_t>(static_cast<std::size_t>(sol.n_states)));
     const dp_real* params = problem_.params.data();
+    to_rows(sol.cost_to_go_at(n_stages), rows_[n_stages & 1]);
 #pragma omp parallel
     {
       Workspace w(layout_.n_groups);
       for (int k = n_stages - 1; k >= 0; --k) {
         StageCounters& sc = counters[k];
         const int p = k & 1;
-        const dp_real* cost_to_go_next = sol.cost_to_go_at(k + 1);
+        const dp_real* rows_next = rows_[(k + 1) & 1].data();
         for (int j; (j = sc.prepare_claimed.fetch_add(1, std::memory_order_relaxed)) < n_chunks;) {
           const int begin = j * kPrepareChunk;
           const int end = std::min(nc, begin + kPrepareChunk);
           prepared[p].prepare(params, problem_.exo_at(k), begin, end);
           chunk_selected[p][j].clear();
-          select(prepared[p], begin, end, cost_to_go_next, chunk_selected[p][j]);
+          select(prepared[p], begin, end, rows_next, chunk_selected[p][j]);
           if (sc.prepare_finished.fetch_add(1, std::memory_order_acq_rel) == n_chunks - 1) {
             selected[p].clear();  // in control order, as the reference's loop
             for (const auto& chunk : chunk_selected[p]) selected[p].insert(selected[p].end(), chunk.begin(), chunk.end());
@@ -119,7 +122,8 @@ class LineStage {
         }
         wait_for_flag(sc.ready);
         if (k + 1 < n_stages) wait_for_flag(counters[k + 1].done);
-        const line::Stage s = view(selected[p], sol.cost_to_go.data() + k * sol.n_states, policy_rows[p].data());
+        const line::Stage s =
+            view(selected[p], sol.cost_to_go.data() + k * sol.n_states, policy_rows[p].data(), rows_[p].data());
         for (int b; (b = sc.blocks_claimed.fetch_add(1, std::memory_order_relaxed)) < n_blocks_;) {
           Functions::line_blocks(isa_, s, b, b + 1, w.scratch());
           if (sc.blocks_finished.fetch_add(1, std::memory_order_acq_rel) == n_blocks_ - 1) {
@@ -138,16 +142,26 @@ class LineStage {
 
   struct Workspace {
     explicit Workspace(int n_groups)
-        : before(static_cast<std::size_t>(n_groups) * kLanes), control(before.size()) {}
-    line::Scratch scratch() { return {before.data(), control.data(), kLanes}; }
+        : before(static_cast<std::size_t>(n_groups) * kLanes), control(before.size()), lane_real(3 * kLanes),
+          lane_int(2 * kLanes) {}
+    line::Scratch scratch() { return {before.data(), control.data(), lane_real.data(), lane_int.data(), kLanes}; }
     std::vector<dp_real> before;
     std::vector<int> control;
+    std::vector<dp_real> lane_real;
+    std::vector<int> lane_int;
   };
+
+  // The cost-to-go as rows along the line, one per memory combination.
+  void to_rows(const dp_real* cost_to_go, std::vector<dp_real>& rows) const {
+    for (int m = 0; m < layout_.n_groups; ++m)
+      for (int b = 0; b < n_base_; ++b)
+        rows[static_cast<std::size_t>(m) * row_length_ + b] = cost_to_go[layout_.base_states[b] + layout_.offsets[m]];
+  }
 
   // Appends the controls [begin, end) that can be feasible at this stage:
   // the others, and those whose next memory values are off the grid
   // (dp_interpolate), never reach the lanes.
-  void select(const PreparedControls<Functions>& controls, int begin, int end, const dp_real* cost_to_go_next,
+  void select(const PreparedControls<Functions>& controls, int begin, int end, const dp_real* rows_next,
               std::vector<line::Control>& out) const {
     const dp_real* params = problem_.params.data();
     dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
@@ -159,15 +173,16 @@ class LineStage {
       for (int d : layout_.dims) on_grid = on_grid && dp_is_index(x_next[d], grid_.size[d]);
       if (!on_grid) continue;
       const int group = layout_.group_of(x_next);
-      out.push_back({c, group, cost, controls.inter(c), cost_to_go_next + layout_.offsets[group]});
+      out.push_back({c, group, cost, controls.inter(c), rows_next + static_cast<std::size_t>(group) * row_length_});
     }
   }
 
-  line::Stage view(const std::vector<line::Control>& controls, dp_real* cost_to_go, uint32_t* policy) const {
+  line::Stage view(const std::vector<line::Control>& controls, dp_real* cost_to_go, uint32_t* policy,
+                   dp_real* rows_out) const {
     return {problem_.params.data(), controls.data(), static_cast<int>(controls.size()), layout_.n_groups,
             penalty_.data(), layout_.offsets.data(), layout_.base_states.data(), n_base_, x_.data(), sinter_.data(),
-            grid_.stride[line_dim_], grid_.lo[line_dim_], grid_.inv_step[line_dim_], grid_.size[line_dim_],
-            cost_to_go, policy};
+            row_length_, grid_.lo[line_dim_], grid_.inv_step[line_dim_], grid_.size[line_dim_],
+            cost_to_go, policy, rows_out};
   }
 
   const Problem& problem_;
@@ -177,8 +192,10 @@ class LineStage {
   line::Isa isa_;
   int n_base_ = 0;
   int n_blocks_ = 0;
+  int row_length_ = 0;            // base states padded to whole blocks
   std::vector<dp_real> x_;       // line value per base state, padded with the last to whole blocks
-  std::vector<dp_real> sinter_;  // the same for the state intermediates
+  std::vector<dp_real> sinter_;  // the same for each state intermediate, one after the other
+  std::vector<dp_real> rows_[2];  // the cost-to-go along the line of even and odd stages
   std::vector<dp_real> penalty_;
   std::vector<line::Control> selected_;
 };

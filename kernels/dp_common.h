@@ -40,10 +40,12 @@
  *   dp_real <model>_line_cost(params, inter)
  *             the stage cost without the memory penalty; not below INFINITY
  *             when the control is infeasible at this stage for every state.
- *   dp_real <model>_line_next(params, inter, sinter, x)
+ *   dp_real <model>_line_next(params, inter, sinter, sinter_stride, x)
  *             the next value of the continuous dimension from its value x,
- *             INFINITY when the pair is infeasible; written with selects,
- *             not branches, so that a loop over x vectorizes.
+ *             INFINITY when the pair is infeasible; state intermediate i is
+ *             sinter[i * sinter_stride] (lanes of states side by side).
+ *             Written with selects, not branches, so that a loop over x
+ *             vectorizes.
  *   void    <model>_line_memory(params, inter, u, x_next)
  *             the next memory values.
  * Its transition must be exactly these three put together (p2_transition).
@@ -185,16 +187,29 @@ DP_INLINE dp_real dp_interpolate(const dp_state_grid* g, DP_GLOBAL const dp_real
 /* dp_interpolate on a grid with one continuous dimension (of `size` nodes
  * from lo, flat stride `stride`), at its value x, where `row` is the cost-to-go
  * shifted by the discrete dimensions' part of the flat index: the same bits.
- * Branch-free for loops over x: off the grid the index arithmetic runs on the
- * stand-in coordinate 0, so that every load stays inside the row. */
+ * In two halves around its two loads, for callers that gather them
+ * separately: dp_line_node gives the lower node and the weight, and whether x
+ * lies on the grid; dp_line_value blends the two loaded values. Branch-free
+ * for loops over x: off the grid the index arithmetic runs on the stand-in
+ * coordinate 0, so that every load stays inside the row. */
+DP_INLINE int dp_line_node(dp_real lo, dp_real inv_step, int size, dp_real x, dp_real* weight, int* on) {
+  dp_real t = (x - lo) * inv_step;
+  *on = dp_on_dimension(t, size);
+  t = dp_snap_to_node(*on ? t : (dp_real)0);
+  int i0 = dp_lower_node(t, size);
+  *weight = t - (dp_real)i0;
+  return i0;
+}
+DP_INLINE dp_real dp_line_value(dp_real at_node, dp_real at_next_node, dp_real weight, int on) {
+  dp_real value = dp_lerp(at_node, at_next_node, weight);
+  return on ? value : INFINITY;
+}
 DP_INLINE dp_real dp_interpolate_line(DP_GLOBAL const dp_real* row, int stride, dp_real lo, dp_real inv_step,
                                       int size, dp_real x) {
-  dp_real t = (x - lo) * inv_step;
-  int on = dp_on_dimension(t, size);
-  t = dp_snap_to_node(on ? t : (dp_real)0);
-  int i0 = dp_lower_node(t, size);
-  dp_real value = dp_lerp(row[i0 * stride], row[(i0 + 1) * stride], t - (dp_real)i0);
-  return on ? value : INFINITY;
+  dp_real weight;
+  int on;
+  int i0 = dp_line_node(lo, inv_step, size, x, &weight, &on);
+  return dp_line_value(row[i0 * stride], row[(i0 + 1) * stride], weight, on);
 }
 
 /* Stage cost plus cost-to-go; INFINITY when either is. */

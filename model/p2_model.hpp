@@ -28,8 +28,9 @@ struct P2Functions {
   // The line form (kernels/dp_common.h), for the vectorized CPU stage.
   static constexpr bool kLineForm = true;
   static dp_real line_cost(const dp_real* p, const dp_real* inter) { return p2_line_cost(p, inter); }
-  static dp_real line_next(const dp_real* p, const dp_real* inter, const dp_real* sinter, dp_real soc) {
-    return p2_line_next(p, inter, sinter, soc);
+  static dp_real line_next(const dp_real* p, const dp_real* inter, const dp_real* sinter, int sinter_stride,
+                           dp_real soc) {
+    return p2_line_next(p, inter, sinter, sinter_stride, soc);
   }
   static void line_memory(const dp_real* p, const dp_real* inter, const dp_real* u, dp_real* x_next) {
     p2_line_memory(p, inter, u, x_next);

@@ -260,27 +260,42 @@ DP_INLINE void p2_operating_point_at(DP_GLOBAL const dp_real* p, dp_real speed_m
 /* Open-circuit voltage and internal resistance at a state of charge. */
 #define P2_SINTER_OCV_V 0
 #define P2_SINTER_R0_OHM 1
-#define P2_N_STATE_INTERMEDIATE 2
+/* The two products of the discriminant that depend on the state only,
+ * computed once per state rather than once per (state, control) pair. */
+#define P2_SINTER_OCV_SQUARED 2
+#define P2_SINTER_FOUR_R0 3
+#define P2_N_STATE_INTERMEDIATE 4
 
 DP_INLINE void p2_prepare_state(DP_GLOBAL const dp_real* p, const dp_real* x, dp_real* sinter) {
-  sinter[P2_SINTER_OCV_V] = p2_lookup1(p, P2_TAB_BATT_OCV, x[P2_X_SOC]);
-  sinter[P2_SINTER_R0_OHM] = p2_lookup1(p, P2_TAB_BATT_R0, x[P2_X_SOC]);
+  dp_real v_oc = p2_lookup1(p, P2_TAB_BATT_OCV, x[P2_X_SOC]);
+  dp_real r0 = p2_lookup1(p, P2_TAB_BATT_R0, x[P2_X_SOC]);
+  sinter[P2_SINTER_OCV_V] = v_oc;
+  sinter[P2_SINTER_R0_OHM] = r0;
+  sinter[P2_SINTER_OCV_SQUARED] = v_oc * v_oc;
+  sinter[P2_SINTER_FOUR_R0] = (dp_real)4 * r0;
 }
 
 /* Battery current for a terminal power from the equivalent circuit
  * P = (v_oc + R0 i) i, in the cancellation-free form of the root that is
  * zero at zero power. Returns the P2_INFEASIBLE_* flags (0 when feasible). */
+/* The root without its checks: *too_much_power when the discriminant is
+ * negative (the result is then meaningless). Selects, not early returns, so
+ * that a loop over soc vectorizes (kernels/dp_common.h). */
+DP_INLINE dp_real p2_battery_root(const dp_real* sinter, int sinter_stride, dp_real power_W, int* too_much_power) {
+  dp_real discriminant = sinter[P2_SINTER_OCV_SQUARED * sinter_stride] - sinter[P2_SINTER_FOUR_R0 * sinter_stride] * power_W;
+  *too_much_power = discriminant < (dp_real)0;
+  return (dp_real)2 * power_W / (sinter[P2_SINTER_OCV_V * sinter_stride] + sqrt(*too_much_power ? (dp_real)0 : discriminant));
+}
+DP_INLINE int p2_current_out_of_range(DP_GLOBAL const dp_real* p, dp_real current_A) {
+  return (current_A > p[P2_BATT_CURRENT_MAX_A]) | (current_A < p[P2_BATT_CURRENT_MIN_A]);
+}
+
 DP_INLINE int p2_battery_current(DP_GLOBAL const dp_real* p, const dp_real* sinter, dp_real power_W, dp_real* current_A) {
-  dp_real v_oc = sinter[P2_SINTER_OCV_V];
-  dp_real r0 = sinter[P2_SINTER_R0_OHM];
-  dp_real discriminant = v_oc * v_oc - (dp_real)4 * r0 * power_W;
-  /* Selects, not early returns, so that a loop over soc vectorizes
-   * (kernels/dp_common.h); the root of the stand-in 0 is never used. */
-  int too_much_power = discriminant < (dp_real)0;
-  dp_real i = (dp_real)2 * power_W / (v_oc + sqrt(too_much_power ? (dp_real)0 : discriminant));
-  int out_of_range = (i > p[P2_BATT_CURRENT_MAX_A]) | (i < p[P2_BATT_CURRENT_MIN_A]);
+  int too_much_power;
+  dp_real i = p2_battery_root(sinter, 1, power_W, &too_much_power);
   *current_A = too_much_power ? (dp_real)0 : i;
-  return too_much_power ? P2_INFEASIBLE_BATTERY_POWER : (out_of_range ? P2_INFEASIBLE_BATTERY_CURRENT : 0);
+  if (too_much_power) return P2_INFEASIBLE_BATTERY_POWER;
+  return p2_current_out_of_range(p, i) ? P2_INFEASIBLE_BATTERY_CURRENT : 0;
 }
 
 /* soc(k+1) = soc(k) - i dt / (3600 Q), with dt / (3600 Q) computed once
@@ -327,11 +342,13 @@ DP_INLINE dp_real p2_line_cost(DP_GLOBAL const dp_real* p, const dp_real* inter)
   dp_real fuel_g = inter[P2_INTER_FUEL_G];
   return fuel_g < INFINITY ? fuel_g + p2_torque_reserve_penalty(p, inter[P2_INTER_RESERVE_RATIO]) : INFINITY;
 }
-DP_INLINE dp_real p2_line_next(DP_GLOBAL const dp_real* p, const dp_real* inter, const dp_real* sinter, dp_real soc) {
-  dp_real current_A;
-  int infeasible = p2_battery_current(p, sinter, inter[P2_INTER_BATTERY_POWER_W], &current_A);
+DP_INLINE dp_real p2_line_next(DP_GLOBAL const dp_real* p, const dp_real* inter, const dp_real* sinter,
+                               int sinter_stride, dp_real soc) {
+  int too_much_power;
+  dp_real current_A = p2_battery_root(sinter, sinter_stride, inter[P2_INTER_BATTERY_POWER_W], &too_much_power);
+  int infeasible = too_much_power | p2_current_out_of_range(p, current_A);
   dp_real soc_next = p2_next_soc(p, soc, current_A);
-  return infeasible != 0 ? INFINITY : soc_next;
+  return infeasible ? INFINITY : soc_next;
 }
 DP_INLINE void p2_line_memory(DP_GLOBAL const dp_real* p, const dp_real* inter, const dp_real* u, dp_real* x_next) {
   (void)p;
@@ -344,7 +361,7 @@ DP_INLINE dp_real p2_transition(DP_GLOBAL const dp_real* p, const dp_real* exo, 
   (void)exo; /* the stage's exogenous part was consumed by p2_prepare_control */
   dp_real cost = p2_line_cost(p, inter);
   if (!(cost < INFINITY)) return INFINITY;
-  dp_real soc_next = p2_line_next(p, inter, sinter, x[P2_X_SOC]);
+  dp_real soc_next = p2_line_next(p, inter, sinter, 1, x[P2_X_SOC]);
   if (soc_next == INFINITY) return INFINITY;
   x_next[P2_X_SOC] = soc_next;
   p2_line_memory(p, inter, u, x_next);
