@@ -112,8 +112,10 @@ DP_INLINE int p2_interval(DP_GLOBAL const dp_real* x, int n, dp_real q) {
   int hi = n - 1;
   while (hi - lo > 1) {
     int mid = (lo + hi) / 2;
-    if (q < x[mid]) hi = mid;
-    else lo = mid;
+    /* Selects: the branch would be mispredicted every other step. */
+    int below = q < x[mid];
+    hi = below ? mid : hi;
+    lo = below ? lo : mid;
   }
   return lo;
 }
