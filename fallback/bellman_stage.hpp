@@ -75,6 +75,7 @@ class SharedHeaderModel : public Model {
  public:
   std::string name() const override { return Functions::kName; }
   std::string kernel_source() const override { return Functions::kernel_source(); }
+  bool has_line_form() const override { return HasLineForm<Functions>::value; }
   int n_intermediate() const override { return Functions::kIntermediate; }
   void prepare_control(const dp_real* params, const dp_real* exo, const dp_real* u, dp_real* inter) const override {
     Functions::prepare_control(params, exo, u, inter);

@@ -20,18 +20,7 @@ namespace hevdp::dp {
 template <class Functions>
 class LineStage {
  public:
-  // The dimension of the line, or -1 when the line form does not apply: it
-  // needs exactly one non-memory dimension, continuous, with two nodes or more.
-  static int line_dimension(const Problem& problem) {
-    const auto& dims = problem.states.dims();
-    int line_dim = -1;
-    for (int d = 0; d < problem.states.n_dims(); ++d) {
-      if (dims[d].memory) continue;
-      if (line_dim >= 0 || dims[d].kind != DP_CONTINUOUS || dims[d].size < 2) return -1;
-      line_dim = d;
-    }
-    return line_dim;
-  }
+  static int line_dimension(const Problem& problem) { return dp::line_dimension(problem.states); }
 
   // sinter: the state intermediates of every base state.
   LineStage(const Problem& problem, const MemoryLayout& layout, const std::vector<dp_real>& sinter, int line_dim,

@@ -36,4 +36,15 @@ std::vector<int> MemoryLayout::packed() const {
   return out;
 }
 
+int line_dimension(const StateGrid& grid) {
+  int line_dim = -1;
+  for (int d = 0; d < grid.n_dims(); ++d) {
+    const StateDim& dim = grid.dims()[d];
+    if (dim.memory) continue;
+    if (line_dim >= 0 || dim.kind != DP_CONTINUOUS || dim.size < 2) return -1;
+    line_dim = d;
+  }
+  return line_dim;
+}
+
 }  // namespace hevdp::dp

@@ -33,4 +33,8 @@ struct MemoryLayout {
   std::vector<int> packed() const;
 };
 
+// The dimension of the line form (kernels/dp_common.h): the only non-memory
+// dimension when it is continuous with two nodes or more, else -1.
+int line_dimension(const StateGrid& grid);
+
 }  // namespace hevdp::dp

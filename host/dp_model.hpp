@@ -32,6 +32,8 @@ class Model {
   // The model's shared header, embedded in the binary, and the prefix of its
   // function names (<prefix>_prepare_control ...), for the OpenCL build.
   virtual std::string kernel_source() const = 0;
+  // Whether the header also has the line form (kernels/dp_common.h).
+  virtual bool has_line_form() const { return false; }
   // The scalar reference Bellman stage for this model (fallback/).
   virtual std::unique_ptr<BellmanStage> make_reference_stage(const Problem& problem) const = 0;
   // The CPU stage that evaluates each pair once per non-memory state (fallback/).

@@ -21,9 +21,15 @@ std::string program_source(const Model& model, int n_groups) {
       "#define DP_MODEL_MEMORY_PENALTY {0}_memory_penalty\n"
       "#define DP_MODEL_N_INTERMEDIATE {1}\n"
       "#define DP_MODEL_N_STATE_INTERMEDIATE {2}\n"
+      "{7}"
       "{3}\n{4}\n{5}\n",
       prefix, model.n_intermediate(), model.n_state_intermediate(), hevdp_embedded_dp_common_h(),
-      model.kernel_source(), hevdp_embedded_bellman_stage_cl(), n_groups);
+      model.kernel_source(), hevdp_embedded_bellman_stage_cl(), n_groups,
+      model.has_line_form() ? fmt::format("#define DP_MODEL_LINE_COST {0}_line_cost\n"
+                                          "#define DP_MODEL_LINE_NEXT {0}_line_next\n"
+                                          "#define DP_MODEL_LINE_MEMORY {0}_line_memory\n",
+                                          prefix)
+                            : std::string());
 }
 
 template <class T>
@@ -31,6 +37,24 @@ cl::Buffer upload(const cl::Context& context, const std::vector<T>& data) {
   // A zero-size buffer is invalid in OpenCL; keep one element.
   std::vector<T> copy = data.empty() ? std::vector<T>(1) : data;
   return cl::Buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, copy.size() * sizeof(T), copy.data());
+}
+
+// The memory penalty from each memory combination into each group; it reads
+// only memory dimensions (dp_common.h).
+std::vector<dp_real> memory_penalty_table(const Problem& problem, const Model& model, const MemoryLayout& layout) {
+  const dp_state_grid g = problem.states.to_shared();
+  const int ng = layout.n_groups;
+  std::vector<dp_real> table(static_cast<std::size_t>(ng) * ng);
+  dp_real xm[DP_MAX_DIMS];
+  dp_real xk[DP_MAX_DIMS];
+  for (int m = 0; m < ng; ++m)
+    for (int k = 0; k < ng; ++k) {
+      for (int d = 0; d < DP_MAX_DIMS; ++d) xm[d] = xk[d] = layout.base_values[d];
+      layout.set_memory_values(m, g, xm);
+      layout.set_memory_values(k, g, xk);
+      table[static_cast<std::size_t>(m) * ng + k] = model.memory_penalty(problem.params.data(), xm, xk);
+    }
+  return table;
 }
 
 }  // namespace
@@ -69,8 +93,11 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
       for (const auto& [dev, text] : e.getBuildLog()) log += text;
       throw OpenClUnavailable(fmt::format("OpenCL program build failed on '{}':\n{}", device.name, log));
     }
-    prepare_controls_ = cl::Kernel(program_, "dp_prepare_controls");
-    bellman_ = cl::Kernel(program_, options.structure_aware ? "dp_bellman_stage_structured" : "dp_bellman_stage");
+    const int line_dim = options.structure_aware && model.has_line_form() ? line_dimension(problem.states) : -1;
+    prepare_controls_ = cl::Kernel(program_, line_dim >= 0 ? "dp_prepare_line_controls" : "dp_prepare_controls");
+    bellman_ = cl::Kernel(program_, line_dim >= 0              ? "dp_bellman_stage_line"
+                                    : options.structure_aware ? "dp_bellman_stage_structured"
+                                                              : "dp_bellman_stage");
     cl::Kernel prepare_states(program_, "dp_prepare_states");
 
     const dp_state_grid grid = problem.states.to_shared();
@@ -123,6 +150,16 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
     bellman_.setArg(arg++, cost_to_go_ring_);
     offsets_arg_ = arg;  // next row, out row, policy ring, policy row
     bellman_.setArg(arg + 2, policy_ring_);
+    if (line_dim >= 0) {
+      memory_penalty_ = upload(context_, memory_penalty_table(problem, model, layout));
+      line_controls_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(dp_real) * 2 * std::max(1LL, n_controls_));
+      prepare_controls_.setArg(8, grid_);
+      prepare_controls_.setArg(9, memory_layout_);
+      prepare_controls_.setArg(10, line_controls_);
+      bellman_.setArg(arg + 4, static_cast<cl_int>(line_dim));
+      bellman_.setArg(arg + 5, memory_penalty_);
+      bellman_.setArg(arg + 6, line_controls_);
+    }
     queue_.finish();
   } catch (const cl::Error& e) {
     throw OpenClUnavailable(fmt::format("OpenCL device '{}': {}", device.name, describe_cl_error(e)));

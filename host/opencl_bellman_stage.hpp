@@ -57,7 +57,7 @@ class OpenClBellmanStage : public BellmanStage {
   long long work_items_ = 0;  // states, or base states when structure-aware
   int stage_arg_ = 0, offsets_arg_ = 0;  // positions of the per-stage kernel arguments
   cl::Buffer params_, grid_, exo_, controls_, inter_, states_, sinter_, cost_to_go_ring_, policy_ring_;
-  cl::Buffer base_states_, memory_layout_;
+  cl::Buffer base_states_, memory_layout_, memory_penalty_, line_controls_;
 };
 
 }  // namespace hevdp::dp

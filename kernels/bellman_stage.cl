@@ -151,3 +151,107 @@ __kernel void dp_bellman_stage_structured(__global const dp_real* params, __glob
     policy_ring[policy_offset + s] = (uint)best.control;
   }
 }
+
+#ifdef DP_MODEL_LINE_NEXT
+/* dp_prepare_controls for the line stage, plus per control what every work
+ * item would otherwise repeat: line[2c] the line cost, INFINITY also when
+ * the next memory values are off the grid; line[2c + 1] the group. */
+__kernel void dp_prepare_line_controls(__global const dp_real* params, __global const dp_real* exo, int n_exo,
+                                       int stage, __global const dp_real* controls, int n_u, int n_controls,
+                                       __global dp_real* inter, __global const dp_state_grid* grid_in,
+                                       __global const int* memory_layout, __global dp_real* line) {
+  int c = get_global_id(0);
+  if (c >= n_controls) return;
+  dp_state_grid g = *grid_in;
+  int n_mem = memory_layout[0];
+  __global const int* mem_dims = memory_layout + 1;
+  __global const int* group_strides = memory_layout + 1 + n_mem;
+  dp_real e[DP_MAX_EXO];
+  for (int i = 0; i < n_exo; ++i) e[i] = exo[stage * n_exo + i];
+  dp_real u[DP_MAX_CONTROL_DIMS];
+  for (int j = 0; j < n_u; ++j) u[j] = controls[c * n_u + j];
+  dp_real out[DP_MAX_INTERMEDIATE];
+  DP_MODEL_PREPARE_CONTROL(params, e, u, out);
+  for (int i = 0; i < DP_MODEL_N_INTERMEDIATE; ++i) inter[c * DP_MODEL_N_INTERMEDIATE + i] = out[i];
+  dp_real cost = DP_MODEL_LINE_COST(params, out);
+  dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
+  DP_MODEL_LINE_MEMORY(params, out, u, x_next);
+  int k = 0;
+  for (int j = 0; j < n_mem; ++j) {
+    if (!dp_is_index(x_next[mem_dims[j]], g.size[mem_dims[j]])) {
+      cost = INFINITY;
+      k = 0;
+      break;
+    }
+    k += (int)x_next[mem_dims[j]] * group_strides[j];
+  }
+  line[2 * c] = cost < INFINITY ? cost : INFINITY;
+  line[2 * c + 1] = (dp_real)k;
+}
+
+/* The structure-aware stage for models in line form (dp_common.h), as the
+ * CPU's fallback/line_lanes.hpp: one work item per base state, whose only
+ * non-memory dimension line_dim is continuous. A control infeasible at this
+ * stage, or whose next memory values are off the grid (dp_prepare_line_controls),
+ * is skipped by every work item alike; the rest is the line form's selects. The memory penalty
+ * reads only memory dimensions, so the host passes it as a table,
+ * memory_penalty[m * DP_N_GROUPS + k] from memory combination m into group k. */
+__kernel void dp_bellman_stage_line(__global const dp_real* params, __global const dp_state_grid* grid_in,
+                                    __global const dp_real* exo, int n_exo, int stage,
+                                    __global const dp_real* controls, int n_u, int n_controls,
+                                    __global const dp_real* inter, __global const dp_real* states,
+                                    __global const dp_real* sinter, __global const int* base_states,
+                                    int n_base, __global const int* memory_layout,
+                                    __global dp_real* cost_to_go_ring, int next_offset, int out_offset,
+                                    __global uint* policy_ring, int policy_offset, int line_dim,
+                                    __global const dp_real* memory_penalty, __global const dp_real* line) {
+  int b = get_global_id(0);
+  if (b >= n_base) return;
+  dp_state_grid g = *grid_in;
+  int n_mem = memory_layout[0];
+  __global const int* mem_dims = memory_layout + 1;
+  __global const int* group_strides = memory_layout + 1 + n_mem;
+  __global const int* mem_offsets = memory_layout + 1 + 2 * n_mem;
+  (void)exo;
+  (void)n_exo;
+  (void)stage;
+  int base = base_states[b];
+  dp_real x = states[base * DP_MAX_DIMS + line_dim];
+  dp_real si[DP_MAX_STATE_INTERMEDIATE];
+  for (int i = 0; i < DP_MODEL_N_STATE_INTERMEDIATE; ++i) si[i] = sinter[base * DP_MODEL_N_STATE_INTERMEDIATE + i];
+  __global const dp_real* cost_to_go_next = cost_to_go_ring + next_offset;
+  int stride = g.stride[line_dim];
+  dp_real lo = g.lo[line_dim];
+  dp_real inv_step = g.inv_step[line_dim];
+  int size = g.size[line_dim];
+
+  dp_real group_before[DP_N_GROUPS];
+  int group_control[DP_N_GROUPS];
+  for (int k = 0; k < DP_N_GROUPS; ++k) {
+    group_before[k] = INFINITY;
+    group_control[k] = 0;
+  }
+  for (int c = 0; c < n_controls; ++c) {
+    dp_real cost = line[2 * c];
+    if (!(cost < INFINITY)) continue;
+    int k = (int)line[2 * c + 1];
+    dp_real in[DP_MAX_INTERMEDIATE];
+    for (int i = 0; i < DP_MODEL_N_INTERMEDIATE; ++i) in[i] = inter[c * DP_MODEL_N_INTERMEDIATE + i];
+    dp_real line_next = DP_MODEL_LINE_NEXT(params, in, si, 1, x);
+    dp_real before = cost + dp_interpolate_line(cost_to_go_next + mem_offsets[k], stride, lo, inv_step, size, line_next);
+    int take = before < group_before[k]; /* strict: the lowest index among equals */
+    group_before[k] = take ? before : group_before[k];
+    group_control[k] = take ? c : group_control[k];
+  }
+  for (int m = 0; m < DP_N_GROUPS; ++m) {
+    dp_candidate best = dp_no_candidate();
+    for (int k = 0; k < DP_N_GROUPS; ++k) {
+      dp_real total = dp_add_memory_penalty(group_before[k], memory_penalty[m * DP_N_GROUPS + k]);
+      if (dp_is_better(total, group_before[k], group_control[k], &best)) dp_take(&best, total, group_before[k], group_control[k]);
+    }
+    int s = base + mem_offsets[m];
+    cost_to_go_ring[out_offset + s] = best.total;
+    policy_ring[policy_offset + s] = (uint)best.control;
+  }
+}
+#endif
