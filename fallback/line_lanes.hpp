@@ -48,8 +48,8 @@ struct Stage {
 struct Scratch {
   dp_real* before;
   int* control;
-  dp_real* lane_real;  // 3 x lanes: weight, value at the node, at the next node
-  int* lane_int;       // 2 x lanes: node, on the grid
+  dp_real* lane_real;  // 2 x 3 x lanes: weight, value at the node, at the next node
+  int* lane_int;       // 2 x 2 x lanes: node, on the grid
   // kLanes, read at run time: GCC unrolls a loop of known short trip count
   // before it vectorizes, and the unrolled selects become branches.
   int lanes;
@@ -65,27 +65,37 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
   const dp_real* x = s.x + first;
   const dp_real* sinter = s.sinter + first;
   const int lanes = w.lanes;
-  dp_real* weight = w.lane_real;
-  dp_real* at_node = weight + lanes;
-  dp_real* at_next = at_node + lanes;
-  int* node = w.lane_int;
-  int* on = node + lanes;
-  for (int a = 0; a < s.n_controls; ++a) {
+  // The interpolation in its two halves (dp_line_node, dp_line_value) around
+  // a plain loop of loads: vectorized, the loads become an emulated gather
+  // that costs more than the rest of the lane. The first half of the next
+  // control runs before the second half of this one, so that the square
+  // root and the division overlap the loads; buffers alternate by control.
+  auto locate = [&](int a) {
     const Control& c = s.controls[a];
-    dp_real* group_before = w.before + c.group * kLanes;
-    int* group_control = w.control + c.group * kLanes;
-    // The interpolation in its two halves (dp_line_node, dp_line_value)
-    // around a plain loop of loads: vectorized, the loads become an
-    // emulated gather that costs more than the rest of the lane.
+    dp_real* weight = w.lane_real + (a & 1) * 3 * lanes;
+    int* node = w.lane_int + (a & 1) * 2 * lanes;
+    int* on = node + lanes;
 #pragma omp simd
     for (int l = 0; l < lanes; ++l) {
       const dp_real x_next = F::line_next(s.params, c.inter, sinter + l, s.row_length, x[l]);
       node[l] = dp_line_node(s.lo, s.inv_step, s.size, x_next, &weight[l], &on[l]);
     }
+  };
+  if (s.n_controls > 0) locate(0);
+  for (int a = 0; a < s.n_controls; ++a) {
+    const Control& c = s.controls[a];
+    const dp_real* weight = w.lane_real + (a & 1) * 3 * lanes;
+    dp_real* at_node = w.lane_real + (a & 1) * 3 * lanes + lanes;
+    dp_real* at_next = at_node + lanes;
+    const int* node = w.lane_int + (a & 1) * 2 * lanes;
+    const int* on = node + lanes;
     for (int l = 0; l < lanes; ++l) {
       at_node[l] = c.row[node[l]];
       at_next[l] = c.row[node[l] + 1];
     }
+    if (a + 1 < s.n_controls) locate(a + 1);
+    dp_real* group_before = w.before + c.group * kLanes;
+    int* group_control = w.control + c.group * kLanes;
     // Controls come in index order and only a strictly better pair replaces,
     // so each group keeps the lowest index among equals, as the reference.
 #pragma omp simd

@@ -131,8 +131,8 @@ class LineStage {
 
   struct Workspace {
     explicit Workspace(int n_groups)
-        : before(static_cast<std::size_t>(n_groups) * kLanes), control(before.size()), lane_real(3 * kLanes),
-          lane_int(2 * kLanes) {}
+        : before(static_cast<std::size_t>(n_groups) * kLanes), control(before.size()), lane_real(6 * kLanes),
+          lane_int(4 * kLanes) {}
     line::Scratch scratch() { return {before.data(), control.data(), lane_real.data(), lane_int.data(), kLanes}; }
     std::vector<dp_real> before;
     std::vector<int> control;
