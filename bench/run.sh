@@ -4,11 +4,14 @@
 # the four-strategy study, and the one-stage micro-benchmark (Google
 # Benchmark). Writes a markdown report (default bench/results.md) with ratios
 # against the scalar reference measured in the same run.
-# Usage: bash bench/run.sh [report.md] [shared-data-dir]
+# Usage: bash bench/run.sh [report.md] [shared-data-dir] [baseline-hevdp]
+# With a baseline binary (an older build), the paper solves and the study on
+# cpu and opencl also run with it, alternating with this build, twice.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 report=${1:-bench/results.md}
 data=$(realpath "${2:-../shared/data}")
+baseline=${3:-}
 bash scripts/build.sh > /dev/null
 bin=./build/hevdp
 work=$(mktemp -d)
@@ -21,9 +24,9 @@ declare -A grids=([tiny]="--soc-grid 0.4:0.002:0.8 --alpha-grid 0:0.1:2"
                   [paper]="--soc-grid 0.4:0.001:0.8 --alpha-grid 0:0.05:2"
                   [fine]="--soc-grid 0.4:0.0001:0.8 --alpha-grid 0:0.01:2")
 # seconds, peak RSS MiB of one fuel-optimal solve
-solve() {  # workload backend
+solve() {  # workload backend [binary]
   local out="$work/$1_$2"
-  /usr/bin/time -f "%M" -o "$out.rss" $bin solve ${cycles[$1]} ${grids[$1]} --backend "$2" -q --out "$out" 2> "$out.err" ||
+  /usr/bin/time -f "%M" -o "$out.rss" ${3:-$bin} solve ${cycles[$1]} ${grids[$1]} --backend "$2" -q --out "$out" 2> "$out.err" ||
     { echo "solve $1 $2 failed: $(cat "$out.err")" >&2; return 1; }
   local seconds
   seconds=$(grep '"solve_seconds"' "$out/summary.json" | tr -dc '0-9.')
@@ -45,7 +48,7 @@ solve() {  # workload backend
     ref=""
     for b in reference cpu opencl; do
       if [ "$w" = fine ] && [ "$b" = reference ]; then
-        echo "| $w | reference | not run (about 10 x cpu by the stage benchmark) | | |"
+        echo "| $w | reference | not run (see the stage benchmark) | | |"
         continue
       fi
       read -r s m < <(solve "$w" "$b")
@@ -67,6 +70,27 @@ solve() {  # workload backend
   cmp -s "$work/study_cpu/table_performance.csv" "$work/study_reference/table_performance.csv" &&
     cmp -s "$work/study_opencl/table_performance.csv" "$work/study_reference/table_performance.csv" &&
     echo && echo "The three studies' tables are byte-identical."
+  if [ -n "$baseline" ]; then
+    echo
+    echo "## Against the baseline binary $baseline (paper workload, alternating runs)"
+    echo
+    echo "| run | what | baseline s | this build s | x |"
+    echo "|---|---|---|---|---|"
+    for run in 1 2; do
+      for b in cpu opencl; do
+        read -r old _ < <(solve paper "$b" "$baseline")
+        read -r new _ < <(solve paper "$b")
+        echo "| $run | solve, $b | $old | $new | $(awk -v a="$old" -v b="$new" 'BEGIN{printf "%.1f", a/b}') |"
+      done
+      times=()
+      for exe in "$baseline" "$bin"; do
+        start=$(date +%s.%N)
+        $exe study "${paper[@]}" ${grids[paper]} --backend cpu -q --out "$work/study_base_${run}_${#times[@]}" 2> /dev/null
+        times+=("$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN{printf "%.2f", b-a}')")
+      done
+      echo "| $run | study, cpu | ${times[0]} | ${times[1]} | $(awk -v a="${times[0]}" -v b="${times[1]}" 'BEGIN{printf "%.1f", a/b}') |"
+    done
+  fi
   echo
   echo "## One Bellman stage (Google Benchmark, wall time; pairs = full-grid state x control pairs)"
   echo
