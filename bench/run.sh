@@ -36,6 +36,8 @@ solve() {  # workload backend [binary]
   echo "# hevdp performance ($(date -u +%Y-%m-%d))"
   echo
   echo "Machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(free -g | awk '/Mem:/{print $2}') GiB."
+  # Other jobs on the same cores slow every row; the load says how busy it was.
+  echo "Load average (1, 5, 15 min) at the start: $(cut -d' ' -f1-3 /proc/loadavg)."
   echo "OpenCL devices:"
   echo
   $bin devices
@@ -97,5 +99,7 @@ solve() {  # workload backend [binary]
   echo '```'
   ./build/bench/bellman_stage_bench --benchmark_min_time=0.5 2>/dev/null | grep -E '^(stage|Benchmark|-)'
   echo '```'
+  echo
+  echo "Load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)."
 } > "$report"
 echo "wrote $report"
