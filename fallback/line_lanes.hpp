@@ -154,6 +154,11 @@ template <class F>
 void run_blocks_baseline(const Stage& s, int begin, int end, const Scratch& w) {
   for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b * kLanes, w);
 }
+
+// The wider builds exist on x86 with GCC (whose target attribute takes the
+// vector width); elsewhere only the baseline build runs.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define HEVDP_LINE_WIDE_BUILDS 1
 template <class F>
 __attribute__((target("avx2"))) void run_blocks_avx2(const Stage& s, int begin, int end, const Scratch& w) {
   for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b * kLanes, w);
@@ -163,29 +168,37 @@ __attribute__((target("avx512f,prefer-vector-width=512"))) void run_blocks_avx51
                                                                                    const Scratch& w) {
   for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b * kLanes, w);
 }
+#endif
+
 template <class F>
 void run_blocks(Isa isa, const Stage& s, int begin, int end, const Scratch& w) {
   switch (isa) {
+#ifdef HEVDP_LINE_WIDE_BUILDS
     case Isa::kAvx512: run_blocks_avx512<F>(s, begin, end, w); break;
     case Isa::kAvx2: run_blocks_avx2<F>(s, begin, end, w); break;
+#endif
     default: run_blocks_baseline<F>(s, begin, end, w); break;
   }
 }
 
-inline Isa best_isa() {
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f")) return Isa::kAvx512;
-  if (__builtin_cpu_supports("avx2")) return Isa::kAvx2;
-  return Isa::kBaseline;
-}
-
+// Whether this build and this CPU (and its OS) can run the loops for isa.
 inline bool supported(Isa isa) {
+#ifdef HEVDP_LINE_WIDE_BUILDS
   __builtin_cpu_init();
   switch (isa) {
     case Isa::kAvx512: return __builtin_cpu_supports("avx512f");
     case Isa::kAvx2: return __builtin_cpu_supports("avx2");
     default: return true;
   }
+#else
+  return isa == Isa::kBaseline;
+#endif
+}
+
+inline Isa best_isa() {
+  if (supported(Isa::kAvx512)) return Isa::kAvx512;
+  if (supported(Isa::kAvx2)) return Isa::kAvx2;
+  return Isa::kBaseline;
 }
 
 }  // namespace hevdp::dp::line
