@@ -6,33 +6,57 @@
 // fraction of the work: the p2 problem evaluates 10x fewer pairs.
 #pragma once
 
+#include <memory>
+#include <type_traits>
 #include <vector>
 
-#include "host/dp_memory_layout.hpp"
+#include "fallback/line_stage.hpp"
 #include "fallback/prepared_controls.hpp"
+#include "host/dp_memory_layout.hpp"
 #include "host/dp_problem.hpp"
 #include "host/dp_solver.hpp"
 
 namespace hevdp::dp {
 
+template <class F, class = void>
+struct HasLineForm : std::false_type {};
+template <class F>
+struct HasLineForm<F, std::enable_if_t<F::kLineForm>> : std::true_type {};
+
 template <class Functions>
 class StructureAwareBellmanStage : public BellmanStage {
  public:
-  explicit StructureAwareBellmanStage(const Problem& problem)
+  // isa: the instruction set of the line-form loops (the widest the CPU has
+  // by default); every choice gives the same bits.
+  explicit StructureAwareBellmanStage(const Problem& problem, line::Isa isa = line::best_isa())
       : problem_(problem),
         grid_(problem.states.to_shared()),
         controls_(problem.controls),
         layout_(problem.states),
-        sinter_(layout_.base_states.size() * Functions::kStateIntermediate) {
+        sinter_(layout_.base_states.size() * Functions::kStateIntermediate),
+        isa_(isa) {
     params_changed();
   }
 
   // The transition and the state intermediates do not read memory
   // dimensions, so one base state stands for all its memory combinations.
+  // The line stage copies them and tabulates the memory penalties, which
+  // read the penalty factors: it is built anew.
   void params_changed() override {
     for (size_t b = 0; b < layout_.base_states.size(); ++b)
       Functions::prepare_state(problem_.params.data(), &layout_.base_values[b * DP_MAX_DIMS],
                                &sinter_[b * Functions::kStateIntermediate]);
+    if constexpr (HasLineForm<Functions>::value) {
+      const int line_dim = LineStage<Functions>::line_dimension(problem_);
+      if (line_dim >= 0) line_ = std::make_unique<LineStage<Functions>>(problem_, layout_, sinter_, line_dim, isa_);
+    }
+  }
+
+  void run_backward(Solution& solution, const Progress& progress) override {
+    if constexpr (HasLineForm<Functions>::value) {
+      if (line_) return line_->run_backward(controls_, solution, progress);
+    }
+    BellmanStage::run_backward(solution, progress);
   }
 
   std::string backend_name() const override { return "cpu"; }
@@ -43,6 +67,9 @@ class StructureAwareBellmanStage : public BellmanStage {
     const dp_real* exo = problem_.exo_at(stage);
     constexpr int nsi = Functions::kStateIntermediate;
     controls_.prepare(params, exo);
+    if constexpr (HasLineForm<Functions>::value) {
+      if (line_) return line_->run(controls_, cost_to_go_next, cost_to_go, policy);
+    }
     const int nc = controls_.size();
     const int n_base = static_cast<int>(layout_.base_states.size());
 #pragma omp parallel
@@ -95,6 +122,8 @@ class StructureAwareBellmanStage : public BellmanStage {
   PreparedControls<Functions> controls_;
   MemoryLayout layout_;
   std::vector<dp_real> sinter_;  // per base state
+  line::Isa isa_;
+  std::unique_ptr<LineStage<Functions>> line_;  // when the model and the grid have the line form
 };
 
 }  // namespace hevdp::dp

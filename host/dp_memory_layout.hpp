@@ -29,8 +29,29 @@ struct MemoryLayout {
   void set_memory_values(int m, const dp_state_grid& g, dp_real* x) const {
     for (size_t j = 0; j < dims.size(); ++j) x[dims[j]] = (dp_real)((m / group_strides[j]) % g.size[dims[j]]);
   }
+  // The memory penalty from each memory combination m into each group k, at
+  // [m * n_groups + k]: it reads only memory dimensions (dp_common.h), so
+  // this table is all of it. penalty(x, x_next) -> dp_real.
+  template <class Penalty>
+  std::vector<dp_real> penalty_table(const dp_state_grid& g, Penalty&& penalty) const {
+    std::vector<dp_real> table(static_cast<std::size_t>(n_groups) * n_groups);
+    dp_real xm[DP_MAX_DIMS];
+    dp_real xk[DP_MAX_DIMS];
+    for (int m = 0; m < n_groups; ++m)
+      for (int k = 0; k < n_groups; ++k) {
+        for (int d = 0; d < DP_MAX_DIMS; ++d) xm[d] = xk[d] = base_values[d];
+        set_memory_values(m, g, xm);
+        set_memory_values(k, g, xk);
+        table[static_cast<std::size_t>(m) * n_groups + k] = penalty(xm, xk);
+      }
+    return table;
+  }
   // [n_dims, dims.., group_strides.., offsets..] for the kernel.
   std::vector<int> packed() const;
 };
+
+// The dimension of the line form (kernels/dp_common.h): the only non-memory
+// dimension when it is continuous with two nodes or more, else -1.
+int line_dimension(const StateGrid& grid);
 
 }  // namespace hevdp::dp

@@ -35,7 +35,7 @@ class OpenClBellmanStage : public BellmanStage {
   std::string device_name() const override { return device_.name; }
   void run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) override;
   void run_backward(Solution& solution, const Progress& progress) override;
-  void params_changed() override;  // uploads the params and prepares the states again
+  void params_changed() override;  // uploads the params (and the memory penalty table) and prepares the states again
 
   // Device memory the solve needs with a given batch size.
   static std::size_t device_bytes(const Problem& problem, const Model& model, int batch_stages);
@@ -45,6 +45,9 @@ class OpenClBellmanStage : public BellmanStage {
   cl::NDRange global_range(long long items) const;
 
   const Problem& problem_;
+  const Model& model_;
+  MemoryLayout layout_;
+  bool line_form_ = false;  // the line-form kernels, with their memory penalty table
   OpenClDevice device_;
   OpenClOptions options_;
   int batch_ = 1;
@@ -59,7 +62,7 @@ class OpenClBellmanStage : public BellmanStage {
   long long work_items_ = 0;  // states, or base states when structure-aware
   int stage_arg_ = 0, offsets_arg_ = 0;  // positions of the per-stage kernel arguments
   cl::Buffer params_, grid_, exo_, controls_, inter_, states_, sinter_, cost_to_go_ring_, policy_ring_;
-  cl::Buffer base_states_, memory_layout_;
+  cl::Buffer base_states_, memory_layout_, memory_penalty_, line_controls_;
 };
 
 }  // namespace hevdp::dp

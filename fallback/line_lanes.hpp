@@ -1,0 +1,204 @@
+// The inner loops of the structure-aware CPU stage for models in line form
+// (kernels/dp_common.h): a block of kLanes neighbouring states along the
+// continuous dimension shares each control's prepared data, and every lane
+// runs the reference's IEEE operations in the reference's order, so vector
+// lanes give the scalar bits. Compiled once per instruction set; the stage
+// picks the widest the CPU has (x86-64 without AVX runs the SSE2 build).
+#pragma once
+
+#include <cstdint>
+
+#include "dp_common.h"
+
+namespace hevdp::dp::line {
+
+// A control that can be feasible at this stage (finite line cost).
+struct Control {
+  int index;            // flat control index
+  int group;            // its next memory values (MemoryLayout::group_of)
+  dp_real cost;         // line_cost
+  const dp_real* inter;
+  const dp_real* row;   // the group's cost-to-go at the next stage along the line (Stage::rows_out)
+};
+
+struct Stage {
+  const dp_real* params;
+  const Control* controls;
+  int n_controls;
+  int n_groups;
+  const dp_real* penalty;  // [m * n_groups + k]: memory penalty from memory combination m into group k
+  const int* offsets;      // flat offset of memory combination m
+  const int* base_states;  // flat index of base state b
+  int n_base;
+  const dp_real* x;        // line value of base state b, padded with the last one to whole blocks
+  const dp_real* sinter;   // intermediate i of base state b at [i * row_length + b], padded the same way
+  int row_length;          // base states padded to whole blocks
+  dp_real lo;              // the line dimension's grid
+  dp_real inv_step;
+  int size;
+  dp_real* cost_to_go;
+  uint32_t* policy;
+  // The cost-to-go again, one contiguous row per memory combination
+  // ([m * row_length + b]), so that the stage before loads neighbours.
+  dp_real* rows_out;
+};
+
+// Per thread: the best part before the memory penalty and its control, per
+// group and lane ([group * lanes + lane]).
+struct Scratch {
+  dp_real* before;
+  int* control;
+  dp_real* lane_real;  // 2 x 3 x lanes: weight, value at the node, at the next node
+  int* lane_int;       // 2 x 2 x lanes: node, on the grid
+  // kLanes, read at run time: GCC unrolls a loop of known short trip count
+  // before it vectorizes, and the unrolled selects become branches.
+  int lanes;
+};
+
+template <class F, int kLanes>
+__attribute__((always_inline)) inline void run_block(const Stage& s, int first, const Scratch& w) {
+  const int n_groups = s.n_groups;
+  for (int i = 0; i < n_groups * kLanes; ++i) {
+    w.before[i] = INFINITY;
+    w.control[i] = 0;
+  }
+  const dp_real* x = s.x + first;
+  const dp_real* sinter = s.sinter + first;
+  const int lanes = w.lanes;
+  // The interpolation in its two halves (dp_line_node, dp_line_value) around
+  // a plain loop of loads: vectorized, the loads become an emulated gather
+  // that costs more than the rest of the lane. The first half of the next
+  // control runs before the second half of this one, so that the square
+  // root and the division overlap the loads; buffers alternate by control.
+  auto locate = [&](int a) {
+    const Control& c = s.controls[a];
+    dp_real* weight = w.lane_real + (a & 1) * 3 * lanes;
+    int* node = w.lane_int + (a & 1) * 2 * lanes;
+    int* on = node + lanes;
+#pragma omp simd
+    for (int l = 0; l < lanes; ++l) {
+      const dp_real x_next = F::line_next(s.params, c.inter, sinter + l, s.row_length, x[l]);
+      node[l] = dp_line_node(s.lo, s.inv_step, s.size, x_next, &weight[l], &on[l]);
+    }
+  };
+  if (s.n_controls > 0) locate(0);
+  for (int a = 0; a < s.n_controls; ++a) {
+    const Control& c = s.controls[a];
+    const dp_real* weight = w.lane_real + (a & 1) * 3 * lanes;
+    dp_real* at_node = w.lane_real + (a & 1) * 3 * lanes + lanes;
+    dp_real* at_next = at_node + lanes;
+    const int* node = w.lane_int + (a & 1) * 2 * lanes;
+    const int* on = node + lanes;
+    for (int l = 0; l < lanes; ++l) {
+      at_node[l] = c.row[node[l]];
+      at_next[l] = c.row[node[l] + 1];
+    }
+    if (a + 1 < s.n_controls) locate(a + 1);
+    dp_real* group_before = w.before + c.group * kLanes;
+    int* group_control = w.control + c.group * kLanes;
+    // Controls come in index order and only a strictly better pair replaces,
+    // so each group keeps the lowest index among equals, as the reference.
+#pragma omp simd
+    for (int l = 0; l < lanes; ++l) {
+      const dp_real before = c.cost + dp_line_value(at_node[l], at_next[l], weight[l], on[l]);
+      const bool take = before < group_before[l];
+      group_before[l] = take ? before : group_before[l];
+      group_control[l] = take ? c.index : group_control[l];
+    }
+  }
+  const int n_valid = s.n_base - first < kLanes ? s.n_base - first : kLanes;
+  for (int m = 0; m < n_groups; ++m) {
+    dp_real best_total[kLanes];
+    dp_real best_before[kLanes];
+    int best_control[kLanes];
+    for (int l = 0; l < kLanes; ++l) {
+      best_total[l] = INFINITY;
+      best_before[l] = INFINITY;
+      best_control[l] = 0;
+    }
+    for (int k = 0; k < n_groups; ++k) {
+      const dp_real penalty = s.penalty[m * n_groups + k];
+      const dp_real* group_before = w.before + k * kLanes;
+      const int* group_control = w.control + k * kLanes;
+#pragma omp simd
+      for (int l = 0; l < w.lanes; ++l) {
+        const dp_real total = dp_add_memory_penalty(group_before[l], penalty);
+        const bool take = dp_better(total, group_before[l], group_control[l], best_total[l], best_before[l], best_control[l]);
+        best_total[l] = take ? total : best_total[l];
+        best_before[l] = take ? group_before[l] : best_before[l];
+        best_control[l] = take ? group_control[l] : best_control[l];
+      }
+    }
+    for (int l = 0; l < n_valid; ++l) {
+      const int state = s.base_states[first + l] + s.offsets[m];
+      s.cost_to_go[state] = best_total[l];
+      s.policy[state] = static_cast<uint32_t>(best_control[l]);
+      s.rows_out[m * s.row_length + first + l] = best_total[l];
+    }
+  }
+}
+
+enum class Isa { kBaseline, kAvx2, kAvx512 };
+
+// Lanes per block: with fewer, each control's chain of square root,
+// division and loads is too short to hide its latency; with more, the blocks
+// of a stage are too few to share between threads. 32 measured best on
+// SSE2, AVX2 and AVX-512 (bench/bellman_stage_bench.cpp).
+constexpr int kLanes = 32;
+
+// Blocks [begin, end) of kLanes base states, one build per instruction set.
+// A model instantiates them in a source file of its own compiled with
+// HEVDP_LINE_LANES_FLAGS (CMakeLists.txt): without those GCC leaves these
+// loops scalar.
+template <class F>
+void run_blocks_baseline(const Stage& s, int begin, int end, const Scratch& w) {
+  for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b * kLanes, w);
+}
+
+// The wider builds exist on x86 with GCC (whose target attribute takes the
+// vector width); elsewhere only the baseline build runs.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define HEVDP_LINE_WIDE_BUILDS 1
+template <class F>
+__attribute__((target("avx2"))) void run_blocks_avx2(const Stage& s, int begin, int end, const Scratch& w) {
+  for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b * kLanes, w);
+}
+template <class F>
+__attribute__((target("avx512f,prefer-vector-width=512"))) void run_blocks_avx512(const Stage& s, int begin, int end,
+                                                                                   const Scratch& w) {
+  for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b * kLanes, w);
+}
+#endif
+
+template <class F>
+void run_blocks(Isa isa, const Stage& s, int begin, int end, const Scratch& w) {
+  switch (isa) {
+#ifdef HEVDP_LINE_WIDE_BUILDS
+    case Isa::kAvx512: run_blocks_avx512<F>(s, begin, end, w); break;
+    case Isa::kAvx2: run_blocks_avx2<F>(s, begin, end, w); break;
+#endif
+    default: run_blocks_baseline<F>(s, begin, end, w); break;
+  }
+}
+
+// Whether this build and this CPU (and its OS) can run the loops for isa.
+inline bool supported(Isa isa) {
+#ifdef HEVDP_LINE_WIDE_BUILDS
+  __builtin_cpu_init();
+  switch (isa) {
+    case Isa::kAvx512: return __builtin_cpu_supports("avx512f");
+    case Isa::kAvx2: return __builtin_cpu_supports("avx2");
+    default: return true;
+  }
+#else
+  return isa == Isa::kBaseline;
+#endif
+}
+
+inline Isa best_isa() {
+  if (supported(Isa::kAvx512)) return Isa::kAvx512;
+  if (supported(Isa::kAvx2)) return Isa::kAvx2;
+  return Isa::kBaseline;
+}
+
+}  // namespace hevdp::dp::line
