@@ -87,7 +87,9 @@ solve() {  # workload backend [binary]
       times=()
       for exe in "$baseline" "$bin"; do
         start=$(date +%s.%N)
-        $exe study "${paper[@]}" ${grids[paper]} --backend cpu -q --out "$work/study_base_${run}_${#times[@]}" 2> /dev/null
+        # Explicit factors: both binaries solve the same four strategies, whatever their defaults.
+        $exe study "${paper[@]}" ${grids[paper]} --backend cpu -q --study-gear-penalty 0.2375 \
+          --study-start-penalty 5.1 --study-reserve-penalty 6.6 --out "$work/study_base_${run}_${#times[@]}" 2> /dev/null
         times+=("$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN{printf "%.2f", b-a}')")
       done
       echo "| $run | study, cpu | ${times[0]} | ${times[1]} | $(awk -v a="${times[0]}" -v b="${times[1]}" 'BEGIN{printf "%.1f", a/b}') |"
