@@ -52,8 +52,8 @@ void add_mission_options(CLI::App* cmd, MissionOptions& o) {
       ->check(CLI::IsMember({"auto", "opencl", "cpu", "reference"}))
       ->capture_default_str();
   cmd->add_option("--device", o.backend.device, "OpenCL device number from `hevdp devices` (default: first with fp64)");
-  cmd->add_option("--work-group-size", o.backend.opencl.local_size, "OpenCL work-group size (0: the runtime's choice)")
-      ->capture_default_str()
+  cmd->add_option("--work-group-size", o.backend.opencl.local_size,
+                  "OpenCL work-group size (0: the runtime's choice; default: 64 on GPUs, 16 on CPU devices)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("-q,--quiet", o.quiet, "No progress bar, tables or backend notice (warnings still print)");
   cmd->add_option("--out", o.out, "Output folder")->required();

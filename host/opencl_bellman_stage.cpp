@@ -58,6 +58,7 @@ std::size_t OpenClBellmanStage::device_bytes(const Problem& p, const Model& mode
 OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& model, const OpenClDevice& device,
                                        const OpenClOptions& options)
     : problem_(problem), model_(model), layout_(problem.states), device_(device), options_(options) {
+  if (options_.local_size == OpenClOptions::kAutoLocalSize) options_.local_size = device.is_gpu ? 64 : 16;
   n_states_ = problem.states.n_states();
   n_controls_ = problem.controls.n_controls();
   batch_ = std::max(1, std::min(options.batch_stages, problem.n_stages));

@@ -16,8 +16,12 @@ namespace hevdp::dp {
 
 struct OpenClOptions {
   // Work-group size; 0 lets the runtime choose (PoCL then runs the whole
-  // stage on one thread, so the default is explicit).
-  int local_size = 64;
+  // stage on one thread, so the default is explicit). kAutoLocalSize: 64 on
+  // GPUs; 16 on CPU devices, where each work group is one task for a core
+  // and 401 soc states in groups of 64 leave one core with 4 of 7 groups
+  // (paper workload on PoCL: 1.49 s with 16, 1.80 s with 64; same bits).
+  static constexpr int kAutoLocalSize = -1;
+  int local_size = kAutoLocalSize;
   int batch_stages = 64;  // stages per read-back of cost-to-go and policy
   // One work item per non-memory state (dp_bellman_stage_structured) rather
   // than per state over the full control grid (dp_bellman_stage); same bits.
