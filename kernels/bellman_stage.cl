@@ -10,19 +10,27 @@
  */
 #pragma OPENCL FP_CONTRACT OFF
 
+/* Control c's state-independent part at this stage, into inter[c] and out;
+ * u gets the control's values. */
+inline void dp_prepare_one_control(__global const dp_real* params, __global const dp_real* exo, int n_exo, int stage,
+                                   __global const dp_real* controls, int n_u, int c, __global dp_real* inter,
+                                   dp_real* u, dp_real* out) {
+  dp_real e[DP_MAX_EXO];
+  for (int i = 0; i < n_exo; ++i) e[i] = exo[stage * n_exo + i];
+  for (int j = 0; j < n_u; ++j) u[j] = controls[c * n_u + j];
+  DP_MODEL_PREPARE_CONTROL(params, e, u, out);
+  for (int i = 0; i < DP_MODEL_N_INTERMEDIATE; ++i) inter[c * DP_MODEL_N_INTERMEDIATE + i] = out[i];
+}
+
 /* Once per stage: the state-independent part of every control. */
 __kernel void dp_prepare_controls(__global const dp_real* params, __global const dp_real* exo, int n_exo, int stage,
                                   __global const dp_real* controls, int n_u, int n_controls,
                                   __global dp_real* inter) {
   int c = get_global_id(0);
   if (c >= n_controls) return;
-  dp_real e[DP_MAX_EXO];
-  for (int i = 0; i < n_exo; ++i) e[i] = exo[stage * n_exo + i];
   dp_real u[DP_MAX_CONTROL_DIMS];
-  for (int j = 0; j < n_u; ++j) u[j] = controls[c * n_u + j];
   dp_real out[DP_MAX_INTERMEDIATE];
-  DP_MODEL_PREPARE_CONTROL(params, e, u, out);
-  for (int i = 0; i < DP_MODEL_N_INTERMEDIATE; ++i) inter[c * DP_MODEL_N_INTERMEDIATE + i] = out[i];
+  dp_prepare_one_control(params, exo, n_exo, stage, controls, n_u, c, inter, u, out);
 }
 
 /* Once per solve: state values and their state-only intermediates. */
@@ -166,13 +174,9 @@ __kernel void dp_prepare_line_controls(__global const dp_real* params, __global 
   int n_mem = memory_layout[0];
   __global const int* mem_dims = memory_layout + 1;
   __global const int* group_strides = memory_layout + 1 + n_mem;
-  dp_real e[DP_MAX_EXO];
-  for (int i = 0; i < n_exo; ++i) e[i] = exo[stage * n_exo + i];
   dp_real u[DP_MAX_CONTROL_DIMS];
-  for (int j = 0; j < n_u; ++j) u[j] = controls[c * n_u + j];
   dp_real out[DP_MAX_INTERMEDIATE];
-  DP_MODEL_PREPARE_CONTROL(params, e, u, out);
-  for (int i = 0; i < DP_MODEL_N_INTERMEDIATE; ++i) inter[c * DP_MODEL_N_INTERMEDIATE + i] = out[i];
+  dp_prepare_one_control(params, exo, n_exo, stage, controls, n_u, c, inter, u, out);
   dp_real cost = DP_MODEL_LINE_COST(params, out);
   dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
   DP_MODEL_LINE_MEMORY(params, out, u, x_next);
