@@ -64,7 +64,8 @@ TEST(OpenCl, TinyModelBitIdenticalAcrossWorkGroupSizesAndBatches) {
                          fmt::format("structure-aware {} local {} batch {}", structured, local, batch));
 }
 
-Cycle artemis_urban() { return load_cycle_csv(std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv"); }
+using testing::coarse_p2_options;
+Cycle artemis_urban() { return testing::shared_artemis_urban(); }
 
 void expect_p2_identical(const P2Options& o, const std::vector<int>& local_sizes, bool structured) {
   const Vehicle v = default_vehicle();
@@ -95,10 +96,7 @@ std::vector<Penalties> four_strategies() {
 
 TEST(OpenCl, P2CoarseGridArtemisUrbanAllStrategies) {
   for (const Penalties& pen : four_strategies()) {
-    P2Options o;
-    o.soc_grid = {0.4, 0.002, 0.8};
-    o.alpha_grid = {0.0, 0.1, 2.0};
-    o.penalties = pen;
+    const P2Options o = coarse_p2_options(pen);
     expect_p2_identical(o, {64, 0}, true);
     expect_p2_identical(o, {64}, false);
   }
@@ -118,10 +116,7 @@ TEST(OpenCl, P2DefaultGridArtemisUrbanAllStrategies) {
 TEST(OpenCl, SummariesEqualThroughTheSolvePath) {
   const Vehicle v = default_vehicle();
   const Cycle c = artemis_urban();
-  P2Options o;
-  o.soc_grid = {0.4, 0.002, 0.8};
-  o.alpha_grid = {0.0, 0.1, 2.0};
-  o.penalties = {0.3, 8, 1};
+  const P2Options o = coarse_p2_options({0.3, 8, 1});
   const SolveSettings cpu = testing::cpu_backend();
   SolveSettings ocl;
   ocl.backend.kind = "opencl";
@@ -143,17 +138,12 @@ TEST(OpenCl, OneSolverForManyPenaltiesGivesTheCpuBits) {
   // A sweep keeps the device program and buffers; params_changed re-uploads the factors.
   const Vehicle v = default_vehicle();
   const Cycle c = artemis_urban();
-  P2Options o;
-  o.soc_grid = {0.4, 0.002, 0.8};
-  o.alpha_grid = {0.0, 0.1, 2.0};
   SolveSettings ocl;
   ocl.backend.kind = "opencl";
-  P2Solver solver(v, c, o, ocl);
+  P2Solver solver(v, c, coarse_p2_options(), ocl);
   for (const Penalties& pen : four_strategies()) {
-    P2Options fresh = o;
-    fresh.penalties = pen;
     const P2Run on_device = solver.solve(pen, "x");
-    const P2Run on_cpu = solve_p2(v, c, fresh, testing::cpu_backend(), "x");
+    const P2Run on_cpu = solve_p2(v, c, coarse_p2_options(pen), testing::cpu_backend(), "x");
     EXPECT_EQ(on_device.summary.backend, "opencl");
     EXPECT_EQ(cli::trajectory_csv(on_device), cli::trajectory_csv(on_cpu));  // shortest round-trip text: same bits
   }

@@ -17,13 +17,7 @@ namespace {
 
 using testing::cpu_backend;
 
-P2Options coarse(Penalties pen = {}) {
-  P2Options o;
-  o.soc_grid = {0.4, 0.002, 0.8};  // coarse, yet fine enough that grid-edge infeasibility does not creep in (docs/dp_engine.md)
-  o.alpha_grid = {0.0, 0.1, 2.0};
-  o.penalties = pen;
-  return o;
-}
+P2Options coarse(const Penalties& pen = {}) { return testing::coarse_p2_options(pen); }
 
 TEST(P2Solve, TrajectoryAgreesWithThePhysicsStepByStep) {
   const Vehicle v = default_vehicle();

@@ -12,6 +12,7 @@
 #include "model/p2_model.hpp"
 #include "model/p2_problem.hpp"
 #include "model/p2_study.hpp"
+#include "test_support.hpp"
 
 namespace hevdp::dp {
 namespace {
@@ -34,7 +35,7 @@ TEST(StructureAware, TinyModelIdenticalToTheFullGrid) {
 }
 
 void expect_p2_identical(const dp::UniformRange& soc, const dp::UniformRange& alpha) {
-  const Cycle urban = load_cycle_csv(std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv");
+  const Cycle urban = testing::shared_artemis_urban();
   const Vehicle v = default_vehicle();
   const P2Model model;
   for (const Strategy& s : paper_strategies(StudyFactors{})) {
@@ -46,19 +47,22 @@ void expect_p2_identical(const dp::UniformRange& soc, const dp::UniformRange& al
   }
 }
 
-TEST(StructureAware, P2CoarseGridIdenticalToTheFullGrid) { expect_p2_identical({0.4, 0.002, 0.8}, {0.0, 0.1, 2.0}); }
+TEST(StructureAware, P2CoarseGridIdenticalToTheFullGrid) {
+  const P2Options coarse = testing::coarse_p2_options();
+  expect_p2_identical(coarse.soc_grid, coarse.alpha_grid);
+}
+
+// Artemis Urban on the coarse grid with every penalty on.
+Problem urban_coarse_problem() {
+  return build_p2_problem(default_vehicle(), testing::shared_artemis_urban(), testing::coarse_p2_options({0.3, 8, 1}));
+}
 
 TEST(StructureAware, P2DefaultGridIdenticalToTheFullGrid) { expect_p2_identical({0.4, 0.001, 0.8}, {0.0, 0.05, 2.0}); }
 
 TEST(StructureAware, P2IdenticalOnEveryInstructionSet) {
   // The vectorized loops exist once per instruction set; CI may run only the
   // SSE2 build, so every build this CPU can run is compared here.
-  const Cycle urban = load_cycle_csv(std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv");
-  P2Options o;
-  o.soc_grid = {0.4, 0.002, 0.8};
-  o.alpha_grid = {0.0, 0.1, 2.0};
-  o.penalties = {0.3, 8, 1};
-  const Problem p = build_p2_problem(default_vehicle(), urban, o);
+  const Problem p = urban_coarse_problem();
   const P2Model model;
   auto reference = model.make_reference_stage(p);
   const Solution a = solve_backward(p, model, *reference, std::size_t(1) << 34);
@@ -73,12 +77,7 @@ TEST(StructureAware, P2IdenticalOnEveryInstructionSet) {
 }
 
 TEST(StructureAware, IdenticalWhateverTheThreadCount) {
-  const Cycle urban = load_cycle_csv(std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv");
-  P2Options o;
-  o.soc_grid = {0.4, 0.002, 0.8};
-  o.alpha_grid = {0.0, 0.1, 2.0};
-  o.penalties = {0.3, 8, 1};
-  const Problem p = build_p2_problem(default_vehicle(), urban, o);
+  const Problem p = urban_coarse_problem();
   const P2Model model;
   std::vector<Solution> solutions;
   const int max_threads = omp_get_max_threads();

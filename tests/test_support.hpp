@@ -27,6 +27,21 @@ struct ProgramRun {
   std::string stderr_text;
 };
 
+// The tests' coarse p2 grid: coarse, yet fine enough that grid-edge
+// infeasibility does not creep in (docs/dp_engine.md).
+inline P2Options coarse_p2_options(const Penalties& penalties = {}) {
+  P2Options o;
+  o.soc_grid = {0.4, 0.002, 0.8};
+  o.alpha_grid = {0.0, 0.1, 2.0};
+  o.penalties = penalties;
+  return o;
+}
+
+// Artemis Urban from the shared data; a missing file fails the test (InputError).
+inline Cycle shared_artemis_urban() {
+  return load_cycle_csv(std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv");
+}
+
 // Runs `env HEVDP_BINARY args`, stdout discarded; stderr goes through a file in `scratch_dir`.
 inline ProgramRun run_hevdp(const std::string& env, const std::string& args, const std::filesystem::path& scratch_dir) {
   const std::string err = (scratch_dir / "stderr.txt").string();
