@@ -322,13 +322,19 @@ def _read_vehicle(res, folder):
         res.notes.append(f"note: {path} has a different engine from {res.vehicle_path}; the engine map uses the latter")
 
 
-def _read_study(res, folder, path):
-    study = load_json(path)
-    if not isinstance(study, dict):
+def _load_with_entries(path, key):
+    """The JSON object in path and its non-empty array `key` (strategies, points)."""
+    obj = load_json(path)
+    if not isinstance(obj, dict):
         raise InputError(f"{path}: top level must be an object")
-    strategies = get_field(study, "strategies", "", path, "array")
-    if not strategies:
-        raise InputError(f"{path}: field 'strategies' is empty")
+    entries = get_field(obj, key, "", path, "array")
+    if not entries:
+        raise InputError(f"{path}: field '{key}' is empty")
+    return obj, entries
+
+
+def _read_study(res, folder, path):
+    study, strategies = _load_with_entries(path, "strategies")
     if "mission" in study:
         _set_mission(res, study["mission"], "mission.", path)
     existing = {s.key for s in res.strategies}
@@ -368,12 +374,7 @@ def _read_solve(res, folder, path):
 
 
 def _read_sweep(res, folder, path):
-    j = load_json(path)
-    if not isinstance(j, dict):
-        raise InputError(f"{path}: top level must be an object")
-    points = get_field(j, "points", "", path, "array")
-    if not points:
-        raise InputError(f"{path}: field 'points' is empty")
+    j, points = _load_with_entries(path, "points")
     for i, p in enumerate(points):
         check_summary(p, f"points[{i}].", path)
     if "mission" in j:
