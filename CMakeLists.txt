@@ -30,8 +30,11 @@ function(hevdp_embed_sources out)
 endfunction()
 hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_kernels.cpp
   ${CMAKE_SOURCE_DIR}/kernels/dp_common.h
+  ${CMAKE_SOURCE_DIR}/kernels/dp_lanes.h
+  ${CMAKE_SOURCE_DIR}/kernels/dp_vector_lanes.h
   ${CMAKE_SOURCE_DIR}/kernels/bellman_stage.cl
-  ${CMAKE_SOURCE_DIR}/model/p2_physics.h)
+  ${CMAKE_SOURCE_DIR}/model/p2_physics.h
+  ${CMAKE_SOURCE_DIR}/model/p2_lanes.h)
 
 # Generic DP engine (host/) and its scalar reference stage (fallback/): no vehicle knowledge.
 file(GLOB DP_SOURCES CONFIGURE_DEPENDS host/*.cpp fallback/*.cpp)

@@ -53,8 +53,11 @@ void add_mission_options(CLI::App* cmd, MissionOptions& o) {
       ->capture_default_str();
   cmd->add_option("--device", o.backend.device, "OpenCL device number from `hevdp devices` (default: first with fp64)");
   cmd->add_option("--work-group-size", o.backend.opencl.local_size,
-                  "OpenCL work-group size (0: the runtime's choice; default: 64 on GPUs, 16 on CPU devices)")
+                  "OpenCL work-group size (0: the runtime's choice; default: 64 on GPUs, 2 on CPU devices)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--work-item-lanes", o.backend.opencl.lanes,
+                  "soc states per OpenCL work item, 1 or 8 (vector types; default: 1 on GPUs, 8 on CPU devices)")
+      ->check(CLI::IsMember({1, 8}));
   cmd->add_flag("-q,--quiet", o.quiet, "No progress bar, tables or backend notice (warnings still print)");
   cmd->add_option("--out", o.out, "Output folder")->required();
 }

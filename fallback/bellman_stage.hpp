@@ -80,8 +80,12 @@ class SharedHeaderModel : public Model {
 
  public:
   std::string name() const override { return Functions::kName; }
-  std::string kernel_source() const override { return Functions::kernel_source(); }
+  KernelSource kernel_source() const override { return Functions::kernel_source(); }
   bool has_line_form() const override { return HasLineForm<Functions>::value; }
+  KernelSource line_lanes_source() const override {
+    if constexpr (HasLineForm<Functions>::value) return Functions::line_lanes_source();
+    return {};
+  }
   int n_intermediate() const override { return Functions::kIntermediate; }
   void prepare_control(const dp_real* params, const dp_real* exo, const dp_real* u, dp_real* inter) const override {
     Functions::prepare_control(params, exo, u, inter);

@@ -12,6 +12,13 @@ namespace hevdp::dp {
 struct Problem;
 class BellmanStage;
 
+// A shared header for the OpenCL build: its file name, as other shared
+// headers #include it, and its text, embedded in the binary.
+struct KernelSource {
+  std::string name;
+  std::string text;
+};
+
 class Model {
  public:
   virtual ~Model() = default;
@@ -29,11 +36,14 @@ class Model {
                              const dp_real* x, const dp_real* u, dp_real* x_next) const = 0;
   // The stage cost's part that depends on the memory dimensions (dp_common.h).
   virtual dp_real memory_penalty(const dp_real* params, const dp_real* x, const dp_real* x_next) const = 0;
-  // The model's shared header, embedded in the binary, and the prefix of its
-  // function names (<prefix>_prepare_control ...), for the OpenCL build.
-  virtual std::string kernel_source() const = 0;
+  // The model's shared header, for the OpenCL build; name() is the prefix of
+  // its function names (<prefix>_prepare_control ...).
+  virtual KernelSource kernel_source() const = 0;
   // Whether the header also has the line form (kernels/dp_common.h).
   virtual bool has_line_form() const { return false; }
+  // The line form's per-lane header that the model's header includes
+  // (stamped per lane width, like kernels/dp_lanes.h); empty without one.
+  virtual KernelSource line_lanes_source() const { return {}; }
   // The scalar reference Bellman stage for this model (fallback/).
   virtual std::unique_ptr<BellmanStage> make_reference_stage(const Problem& problem) const = 0;
   // The CPU stage that evaluates each pair once per non-memory state (fallback/).
@@ -43,7 +53,8 @@ class Model {
 // Adapts a struct of static functions that forward to the shared header.
 // Functions must provide: kName (the function prefix), kIntermediate,
 // kStateIntermediate, prepare_control, prepare_state, transition, memory_penalty and
-// kernel_source() (the embedded header text).
+// kernel_source() (the embedded header's KernelSource); with kLineForm also
+// line_cost, line_next, line_memory and line_lanes_source().
 template <class Functions>
 class SharedHeaderModel;
 

@@ -1,36 +1,14 @@
 #include "host/opencl_bellman_stage.hpp"
 
+#include "host/opencl_program_source.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
-
-const char* hevdp_embedded_dp_common_h();
-const char* hevdp_embedded_bellman_stage_cl();
+#include <stdexcept>
 
 namespace hevdp::dp {
 namespace {
-
-std::string program_source(const Model& model, int n_groups) {
-  const std::string prefix = model.name();
-  return fmt::format(
-      "#pragma OPENCL EXTENSION cl_khr_fp64 : enable\n"
-      "#define DP_N_GROUPS {6}\n"
-      "#define DP_MODEL_PREPARE_CONTROL {0}_prepare_control\n"
-      "#define DP_MODEL_PREPARE_STATE {0}_prepare_state\n"
-      "#define DP_MODEL_TRANSITION {0}_transition\n"
-      "#define DP_MODEL_MEMORY_PENALTY {0}_memory_penalty\n"
-      "#define DP_MODEL_N_INTERMEDIATE {1}\n"
-      "#define DP_MODEL_N_STATE_INTERMEDIATE {2}\n"
-      "{7}"
-      "{3}\n{4}\n{5}\n",
-      prefix, model.n_intermediate(), model.n_state_intermediate(), hevdp_embedded_dp_common_h(),
-      model.kernel_source(), hevdp_embedded_bellman_stage_cl(), n_groups,
-      model.has_line_form() ? fmt::format("#define DP_MODEL_LINE_COST {0}_line_cost\n"
-                                          "#define DP_MODEL_LINE_NEXT {0}_line_next\n"
-                                          "#define DP_MODEL_LINE_MEMORY {0}_line_memory\n",
-                                          prefix)
-                            : std::string());
-}
 
 template <class T>
 cl::Buffer upload(const cl::Context& context, const std::vector<T>& data) {
@@ -58,7 +36,10 @@ std::size_t OpenClBellmanStage::device_bytes(const Problem& p, const Model& mode
 OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& model, const OpenClDevice& device,
                                        const OpenClOptions& options)
     : problem_(problem), model_(model), layout_(problem.states), device_(device), options_(options) {
-  if (options_.local_size == OpenClOptions::kAutoLocalSize) options_.local_size = device.is_gpu ? 64 : 16;
+  if (options_.lanes == OpenClOptions::kAuto) options_.lanes = device.is_gpu ? 1 : 8;
+  if (options_.lanes != 1 && options_.lanes != 8)
+    throw std::invalid_argument(fmt::format("OpenCL lanes must be 1 or 8, not {}", options_.lanes));
+  if (options_.local_size == OpenClOptions::kAuto) options_.local_size = device.is_gpu ? 64 : 2;
   n_states_ = problem.states.n_states();
   n_controls_ = problem.controls.n_controls();
   batch_ = std::max(1, std::min(options.batch_stages, problem.n_stages));
@@ -74,7 +55,10 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
     context_ = cl::Context(device.device);
     queue_ = cl::CommandQueue(context_, device.device);
     const MemoryLayout& layout = layout_;
-    program_ = cl::Program(context_, program_source(model, layout.n_groups));
+    const int line_dim = options.structure_aware && model.has_line_form() ? line_dimension(problem.states) : -1;
+    line_form_ = line_dim >= 0;
+    lanes_ = line_form_ ? options_.lanes : 1;
+    program_ = cl::Program(context_, opencl_program_source(model, layout.n_groups, lanes_));
     try {
       program_.build({device.device}, "");  // no -cl-mad-enable or fast-math: bits must match the reference
     } catch (const cl::BuildError& e) {
@@ -82,7 +66,6 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
       for (const auto& [dev, text] : e.getBuildLog()) log += text;
       throw OpenClUnavailable(fmt::format("OpenCL program build failed on '{}':\n{}", device.name, log));
     }
-    const int line_dim = options.structure_aware && model.has_line_form() ? line_dimension(problem.states) : -1;
     prepare_controls_ = cl::Kernel(program_, line_dim >= 0 ? "dp_prepare_line_controls" : "dp_prepare_controls");
     bellman_ = cl::Kernel(program_, line_dim >= 0              ? "dp_bellman_stage_line"
                                     : options.structure_aware ? "dp_bellman_stage_structured"
@@ -131,15 +114,15 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
     if (options.structure_aware) {
       base_states_ = upload(context_, layout.base_states);
       memory_layout_ = upload(context_, layout.packed());
-      work_items_ = static_cast<long long>(layout.base_states.size());
+      const auto n_base = static_cast<long long>(layout.base_states.size());
+      work_items_ = (n_base + lanes_ - 1) / lanes_;
       bellman_.setArg(arg++, base_states_);
-      bellman_.setArg(arg++, static_cast<cl_int>(work_items_));
+      bellman_.setArg(arg++, static_cast<cl_int>(n_base));
       bellman_.setArg(arg++, memory_layout_);
     }
     bellman_.setArg(arg++, cost_to_go_ring_);
     offsets_arg_ = arg;  // next row, out row, policy ring, policy row
     bellman_.setArg(arg + 2, policy_ring_);
-    line_form_ = line_dim >= 0;
     if (line_form_) {
       memory_penalty_ = upload(context_, memory_penalty_table(problem, model, layout));
       line_controls_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(dp_real) * 2 * std::max(1LL, n_controls_));

@@ -193,13 +193,20 @@ __kernel void dp_prepare_line_controls(__global const dp_real* params, __global 
   line[2 * c + 1] = (dp_real)k;
 }
 
+#if DP_LANES == 1 /* else kernels/dp_vector_lanes.h */
+#define DP_LANE_LOAD(values) ((values)[0])
+#define DP_LANE_STORE(lanes, values) ((values)[0] = (lanes))
+#endif
+
 /* The structure-aware stage for models in line form (dp_common.h), as the
- * CPU's fallback/line_lanes.hpp: one work item per base state, whose only
- * non-memory dimension line_dim is continuous. A control infeasible at this
- * stage, or whose next memory values are off the grid (dp_prepare_line_controls),
- * is skipped by every work item alike; the rest is the line form's selects. The memory penalty
- * reads only memory dimensions, so the host passes it as a table,
- * memory_penalty[m * DP_N_GROUPS + k] from memory combination m into group k. */
+ * CPU's fallback/line_lanes.hpp: one work item per DP_LANES consecutive base
+ * states (lanes of dp_lanes.h), whose only non-memory dimension line_dim is
+ * continuous. A control infeasible at this stage, or whose next memory values
+ * are off the grid (dp_prepare_line_controls), is skipped by every work item
+ * alike; the rest is the line form's selects. The memory penalty reads only
+ * memory dimensions, so the host passes it as a table,
+ * memory_penalty[m * DP_N_GROUPS + k] from memory combination m into group k.
+ * Lanes past the last base state repeat it and are not stored. */
 __kernel void dp_bellman_stage_line(__global const dp_real* params, __global const dp_state_grid* grid_in,
                                     __global const dp_real* exo, int n_exo, int stage,
                                     __global const dp_real* controls, int n_u, int n_controls,
@@ -209,31 +216,39 @@ __kernel void dp_bellman_stage_line(__global const dp_real* params, __global con
                                     __global dp_real* cost_to_go_ring, int next_offset, int out_offset,
                                     __global uint* policy_ring, int policy_offset, int line_dim,
                                     __global const dp_real* memory_penalty, __global const dp_real* line) {
-  int b = get_global_id(0);
-  if (b >= n_base) return;
+  int first = get_global_id(0) * DP_LANES;
+  if (first >= n_base) return;
   dp_state_grid g = *grid_in;
   int n_mem = memory_layout[0];
-  __global const int* mem_dims = memory_layout + 1;
-  __global const int* group_strides = memory_layout + 1 + n_mem;
   __global const int* mem_offsets = memory_layout + 1 + 2 * n_mem;
   (void)exo;
   (void)n_exo;
   (void)stage;
-  int base = base_states[b];
-  dp_real x = states[base * DP_MAX_DIMS + line_dim];
-  dp_real si[DP_MAX_STATE_INTERMEDIATE];
-  for (int i = 0; i < DP_MODEL_N_STATE_INTERMEDIATE; ++i) si[i] = sinter[base * DP_MODEL_N_STATE_INTERMEDIATE + i];
+  (void)controls;
+  (void)n_u;
+  int base[DP_LANES];
+  dp_real x_values[DP_LANES];
+  dp_real si_values[DP_MAX_STATE_INTERMEDIATE][DP_LANES];
+  for (int l = 0; l < DP_LANES; ++l) {
+    base[l] = base_states[min(first + l, n_base - 1)];
+    x_values[l] = states[base[l] * DP_MAX_DIMS + line_dim];
+    for (int i = 0; i < DP_MODEL_N_STATE_INTERMEDIATE; ++i)
+      si_values[i][l] = sinter[base[l] * DP_MODEL_N_STATE_INTERMEDIATE + i];
+  }
+  dp_lane_real x = DP_LANE_LOAD(x_values);
+  dp_lane_real si[DP_MAX_STATE_INTERMEDIATE];
+  for (int i = 0; i < DP_MODEL_N_STATE_INTERMEDIATE; ++i) si[i] = DP_LANE_LOAD(si_values[i]);
   __global const dp_real* cost_to_go_next = cost_to_go_ring + next_offset;
   int stride = g.stride[line_dim];
   dp_real lo = g.lo[line_dim];
   dp_real inv_step = g.inv_step[line_dim];
   int size = g.size[line_dim];
 
-  dp_real group_before[DP_N_GROUPS];
-  int group_control[DP_N_GROUPS];
+  dp_lane_real group_before[DP_N_GROUPS];
+  dp_lane_int group_control[DP_N_GROUPS];
   for (int k = 0; k < DP_N_GROUPS; ++k) {
-    group_before[k] = INFINITY;
-    group_control[k] = 0;
+    group_before[k] = (dp_lane_real)INFINITY;
+    group_control[k] = (dp_lane_int)0;
   }
   for (int c = 0; c < n_controls; ++c) {
     dp_real cost = line[2 * c];
@@ -241,21 +256,32 @@ __kernel void dp_bellman_stage_line(__global const dp_real* params, __global con
     int k = (int)line[2 * c + 1];
     dp_real in[DP_MAX_INTERMEDIATE];
     for (int i = 0; i < DP_MODEL_N_INTERMEDIATE; ++i) in[i] = inter[c * DP_MODEL_N_INTERMEDIATE + i];
-    dp_real line_next = DP_MODEL_LINE_NEXT(params, in, si, 1, x);
-    dp_real before = cost + dp_interpolate_line(cost_to_go_next + mem_offsets[k], stride, lo, inv_step, size, line_next);
-    int take = before < group_before[k]; /* strict: the lowest index among equals */
+    dp_lane_real line_next = DP_MODEL_LINE_NEXT(params, in, si, 1, x);
+    dp_lane_real before = cost + dp_interpolate_line(cost_to_go_next + mem_offsets[k], stride, lo, inv_step, size, line_next);
+    dp_lane_int take = before < group_before[k]; /* strict: the lowest index among equals */
     group_before[k] = take ? before : group_before[k];
-    group_control[k] = take ? c : group_control[k];
+    group_control[k] = take ? (dp_lane_int)c : group_control[k];
   }
   for (int m = 0; m < DP_N_GROUPS; ++m) {
-    dp_candidate best = dp_no_candidate();
+    dp_lane_real best_total = (dp_lane_real)INFINITY;
+    dp_lane_real best_before = (dp_lane_real)INFINITY;
+    dp_lane_int best_control = (dp_lane_int)0;
     for (int k = 0; k < DP_N_GROUPS; ++k) {
-      dp_real total = dp_add_memory_penalty(group_before[k], memory_penalty[m * DP_N_GROUPS + k]);
-      if (dp_is_better(total, group_before[k], group_control[k], &best)) dp_take(&best, total, group_before[k], group_control[k]);
+      dp_lane_real total = dp_add_memory_penalty(group_before[k], memory_penalty[m * DP_N_GROUPS + k]);
+      dp_lane_int take = dp_better(total, group_before[k], group_control[k], best_total, best_before, best_control);
+      best_total = take ? total : best_total;
+      best_before = take ? group_before[k] : best_before;
+      best_control = take ? group_control[k] : best_control;
     }
-    int s = base + mem_offsets[m];
-    cost_to_go_ring[out_offset + s] = best.total;
-    policy_ring[policy_offset + s] = (uint)best.control;
+    dp_real totals[DP_LANES];
+    dp_real controls_taken[DP_LANES];
+    DP_LANE_STORE(best_total, totals);
+    DP_LANE_STORE(DP_LANE_REAL(best_control), controls_taken);
+    for (int l = 0; l < DP_LANES && first + l < n_base; ++l) {
+      int s = base[l] + mem_offsets[m];
+      cost_to_go_ring[out_offset + s] = totals[l];
+      policy_ring[policy_offset + s] = (uint)controls_taken[l];
+    }
   }
 }
 #endif

@@ -57,10 +57,13 @@
 #pragma OPENCL FP_CONTRACT OFF
 #define DP_GLOBAL __global
 #define DP_INLINE inline
+/* dp_lanes.h is stamped per lane width with the same names. */
+#define DP_OVERLOADABLE __attribute__((overloadable))
 #else
 #include <math.h> /* INFINITY and sqrt, the C names the kernels use too */
 #define DP_GLOBAL
 #define DP_INLINE static inline
+#define DP_OVERLOADABLE
 #endif
 
 /* Double only: the kernels need cl_khr_fp64 (see docs/opencl.md). */
@@ -107,35 +110,16 @@ DP_INLINE dp_real dp_state_value(const dp_state_grid* g, int d, int i) {
   return g->lo[d] + (dp_real)i * g->step[d];
 }
 
-/* Linear blend that never turns an infinite cost-to-go with zero weight into
- * NaN: weight 0 or 1 returns the end itself. */
-DP_INLINE dp_real dp_lerp(dp_real a, dp_real b, dp_real w) {
-  dp_real blend = a * ((dp_real)1 - w) + b * w;
-  int at_a = w == (dp_real)0;
-  int at_b = w == (dp_real)1;
-  return at_a ? a : (at_b ? b : blend);
-}
+/* The line form's per-state arithmetic (dp_lanes.h), here with one state
+ * per lane; kernels/dp_vector_lanes.h stamps it again for OpenCL vectors. */
+#define dp_lane_real dp_real
+#define dp_lane_int int
+#define DP_LANE_INT(x) ((int)(x))
+#define DP_LANE_REAL(i) ((dp_real)(i))
+#define DP_LANE_GATHER(row, i) ((row)[i])
+#define DP_LANE_FN DP_INLINE DP_OVERLOADABLE
+#include "dp_lanes.h"
 
-/* The steps of locating a continuous value t (in grid steps from lo) on a
- * dimension of `size` nodes, shared by dp_interpolate and
- * dp_interpolate_line. Loops over them vectorize only without branches, and
- * the compiler may not evaluate a comparison or an operation the source does
- * not (it could raise a floating-point flag): hence selects of values
- * computed up front and & | instead of && ||, here and in the model's line
- * form. (int)(t + 0.5) truncates toward zero, which is rounding for
- * t > -0.5. */
-DP_INLINE int dp_on_dimension(dp_real t, int size) {
-  return (t >= (dp_real)(-DP_SNAP_STEPS)) & (t <= (dp_real)(size - 1) + (dp_real)DP_SNAP_STEPS);
-}
-DP_INLINE dp_real dp_snap_to_node(dp_real t) {
-  int nearest = (int)(t + (dp_real)0.5);
-  int snaps = (t - (dp_real)nearest <= (dp_real)DP_SNAP_STEPS) & ((dp_real)nearest - t <= (dp_real)DP_SNAP_STEPS);
-  return snaps ? (dp_real)nearest : t;
-}
-DP_INLINE int dp_lower_node(dp_real t, int size) {
-  int i0 = (int)t;
-  return i0 > size - 2 ? size - 2 : i0;
-}
 /* A discrete next value must be an exact index. */
 DP_INLINE int dp_is_index(dp_real x, int size) {
   return x >= (dp_real)0 && x <= (dp_real)(size - 1) && (dp_real)(int)x == x;
@@ -184,45 +168,11 @@ DP_INLINE dp_real dp_interpolate(const dp_state_grid* g, DP_GLOBAL const dp_real
   return corner[0];
 }
 
-/* dp_interpolate on a grid with one continuous dimension (of `size` nodes
- * from lo, flat stride `stride`), at its value x, where `row` is the cost-to-go
- * shifted by the discrete dimensions' part of the flat index: the same bits.
- * In two halves around its two loads, for callers that gather them
- * separately: dp_line_node gives the lower node and the weight, and whether x
- * lies on the grid; dp_line_value blends the two loaded values. Branch-free
- * for loops over x: off the grid the index arithmetic runs on the stand-in
- * coordinate 0, so that every load stays inside the row. */
-DP_INLINE int dp_line_node(dp_real lo, dp_real inv_step, int size, dp_real x, dp_real* weight, int* on) {
-  dp_real t = (x - lo) * inv_step;
-  *on = dp_on_dimension(t, size);
-  t = dp_snap_to_node(*on ? t : (dp_real)0);
-  int i0 = dp_lower_node(t, size);
-  *weight = t - (dp_real)i0;
-  return i0;
-}
-DP_INLINE dp_real dp_line_value(dp_real at_node, dp_real at_next_node, dp_real weight, int on) {
-  dp_real value = dp_lerp(at_node, at_next_node, weight);
-  return on ? value : INFINITY;
-}
-DP_INLINE dp_real dp_interpolate_line(DP_GLOBAL const dp_real* row, int stride, dp_real lo, dp_real inv_step,
-                                      int size, dp_real x) {
-  dp_real weight;
-  int on;
-  int i0 = dp_line_node(lo, inv_step, size, x, &weight, &on);
-  return dp_line_value(row[i0 * stride], row[(i0 + 1) * stride], weight, on);
-}
-
 /* Stage cost plus cost-to-go; INFINITY when either is. */
 DP_INLINE dp_real dp_total_cost(dp_real stage_cost, const dp_state_grid* g,
                                 DP_GLOBAL const dp_real* cost_to_go_next, const dp_real* x_next) {
   if (!(stage_cost < INFINITY)) return INFINITY;
   return stage_cost + dp_interpolate(g, cost_to_go_next, x_next);
-}
-
-/* Total of a pair from the part before the memory penalty. */
-DP_INLINE dp_real dp_add_memory_penalty(dp_real before_memory, dp_real memory_penalty) {
-  dp_real total = before_memory + memory_penalty;
-  return before_memory < INFINITY ? total : INFINITY;
 }
 
 /* The argmin's order (see the top of this file). Infinite or NaN totals never
@@ -239,19 +189,6 @@ DP_INLINE dp_candidate dp_no_candidate(void) {
   c.before_memory = INFINITY;
   c.control = 0;
   return c;
-}
-
-/* Every comparison up front, so that loops over candidates vectorize. */
-DP_INLINE int dp_better(dp_real total, dp_real before_memory, int control, dp_real best_total,
-                        dp_real best_before_memory, int best_control) {
-  int finite = total < INFINITY;
-  int total_differs = total != best_total;
-  int total_less = total < best_total;
-  int before_differs = before_memory != best_before_memory;
-  int before_less = before_memory < best_before_memory;
-  int control_less = control < best_control;
-  int later_keys = before_differs ? before_less : control_less;
-  return finite & (total_differs ? total_less : later_keys);
 }
 
 DP_INLINE int dp_is_better(dp_real total, dp_real before_memory, int control, const dp_candidate* best) {

@@ -6,11 +6,12 @@
 #include "p2_physics.h"
 
 const char* hevdp_embedded_p2_physics_h();
+const char* hevdp_embedded_p2_lanes_h();
 
 namespace hevdp {
 
 struct P2Functions {
-  static const char* kernel_source() { return hevdp_embedded_p2_physics_h(); }
+  static dp::KernelSource kernel_source() { return {"p2_physics.h", hevdp_embedded_p2_physics_h()}; }
   static constexpr const char* kName = "p2";
   static constexpr int kIntermediate = P2_N_INTERMEDIATE;
   static void prepare_control(const dp_real* p, const dp_real* exo, const dp_real* u, dp_real* inter) {
@@ -35,6 +36,7 @@ struct P2Functions {
   static void line_memory(const dp_real* p, const dp_real* inter, const dp_real* u, dp_real* x_next) {
     p2_line_memory(p, inter, u, x_next);
   }
+  static dp::KernelSource line_lanes_source() { return {"p2_lanes.h", hevdp_embedded_p2_lanes_h()}; }
   // dp::line::run_blocks for p2, in model/p2_line_lanes.cpp.
   static void line_blocks(dp::line::Isa isa, const dp::line::Stage& s, int begin, int end, const dp::line::Scratch& w);
 };

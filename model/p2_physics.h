@@ -13,9 +13,7 @@
 #ifndef HEVDP_P2_PHYSICS_H
 #define HEVDP_P2_PHYSICS_H
 
-#ifndef HEVDP_DP_COMMON_H /* the kernel build concatenates dp_common.h first */
 #include "dp_common.h"
-#endif
 
 #define P2_MAX_GEARS 8
 
@@ -277,33 +275,26 @@ DP_INLINE void p2_prepare_state(DP_GLOBAL const dp_real* p, const dp_real* x, dp
   sinter[P2_SINTER_FOUR_R0] = (dp_real)4 * r0;
 }
 
+/* What p2_prepare_control leaves per (stage, control), in inter[]. */
+#define P2_INTER_FUEL_G 0 /* INFINITY when the control is infeasible */
+#define P2_INTER_BATTERY_POWER_W 1
+#define P2_INTER_ENGINE_ON 2
+#define P2_INTER_RESERVE_RATIO 3
+#define P2_N_INTERMEDIATE 4
+
+/* The battery and soc arithmetic of the line form, per soc lane. */
+#include "p2_lanes.h"
+
 /* Battery current for a terminal power from the equivalent circuit
  * P = (v_oc + R0 i) i, in the cancellation-free form of the root that is
- * zero at zero power. Returns the P2_INFEASIBLE_* flags (0 when feasible). */
-/* The root without its checks: *too_much_power when the discriminant is
- * negative (the result is then meaningless). Selects, not early returns, so
- * that a loop over soc vectorizes (kernels/dp_common.h). */
-DP_INLINE dp_real p2_battery_root(const dp_real* sinter, int sinter_stride, dp_real power_W, int* too_much_power) {
-  dp_real discriminant = sinter[P2_SINTER_OCV_SQUARED * sinter_stride] - sinter[P2_SINTER_FOUR_R0 * sinter_stride] * power_W;
-  *too_much_power = discriminant < (dp_real)0;
-  return (dp_real)2 * power_W / (sinter[P2_SINTER_OCV_V * sinter_stride] + sqrt(*too_much_power ? (dp_real)0 : discriminant));
-}
-DP_INLINE int p2_current_out_of_range(DP_GLOBAL const dp_real* p, dp_real current_A) {
-  return (current_A > p[P2_BATT_CURRENT_MAX_A]) | (current_A < p[P2_BATT_CURRENT_MIN_A]);
-}
-
+ * zero at zero power (p2_battery_root). Returns the P2_INFEASIBLE_* flags
+ * (0 when feasible). */
 DP_INLINE int p2_battery_current(DP_GLOBAL const dp_real* p, const dp_real* sinter, dp_real power_W, dp_real* current_A) {
   int too_much_power;
   dp_real i = p2_battery_root(sinter, 1, power_W, &too_much_power);
   *current_A = too_much_power ? (dp_real)0 : i;
   if (too_much_power) return P2_INFEASIBLE_BATTERY_POWER;
   return p2_current_out_of_range(p, i) ? P2_INFEASIBLE_BATTERY_CURRENT : 0;
-}
-
-/* soc(k+1) = soc(k) - i dt / (3600 Q), with dt / (3600 Q) computed once
- * (model/p2_params.cpp) to keep a division out of the hot loop. */
-DP_INLINE dp_real p2_next_soc(DP_GLOBAL const dp_real* p, dp_real soc, dp_real current_A) {
-  return soc - current_A * p[P2_SOC_PER_AMPERE_STEP];
 }
 
 /* Driveability penalties of the paper's section 3, in grams of fuel. */
@@ -319,12 +310,6 @@ DP_INLINE dp_real p2_torque_reserve_penalty(DP_GLOBAL const dp_real* p, dp_real 
 
 /* ---- the DP model contract (kernels/dp_common.h) ---- */
 
-#define P2_INTER_FUEL_G 0 /* INFINITY when the control is infeasible */
-#define P2_INTER_BATTERY_POWER_W 1
-#define P2_INTER_ENGINE_ON 2
-#define P2_INTER_RESERVE_RATIO 3
-#define P2_N_INTERMEDIATE 4
-
 DP_INLINE void p2_prepare_control(DP_GLOBAL const dp_real* p, const dp_real* exo, const dp_real* u, dp_real* inter) {
   p2_operating_point op;
   p2_operating_point_at(p, exo[P2_EXO_SPEED_MPS], exo[P2_EXO_ACCEL_MPS2], u[P2_U_ALPHA], (int)u[P2_U_GEAR], &op);
@@ -339,18 +324,11 @@ DP_INLINE void p2_prepare_control(DP_GLOBAL const dp_real* p, const dp_real* exo
  * depends on the previous gear and engine state, is added after the
  * cost-to-go (kernels/dp_common.h). */
 /* The line form (kernels/dp_common.h): soc is the only state that is not a
- * memory dimension and the stage cost does not depend on it. */
+ * memory dimension and the stage cost does not depend on it. Its next soc is
+ * p2_line_next (p2_lanes.h). */
 DP_INLINE dp_real p2_line_cost(DP_GLOBAL const dp_real* p, const dp_real* inter) {
   dp_real fuel_g = inter[P2_INTER_FUEL_G];
   return fuel_g < INFINITY ? fuel_g + p2_torque_reserve_penalty(p, inter[P2_INTER_RESERVE_RATIO]) : INFINITY;
-}
-DP_INLINE dp_real p2_line_next(DP_GLOBAL const dp_real* p, const dp_real* inter, const dp_real* sinter,
-                               int sinter_stride, dp_real soc) {
-  int too_much_power;
-  dp_real current_A = p2_battery_root(sinter, sinter_stride, inter[P2_INTER_BATTERY_POWER_W], &too_much_power);
-  int infeasible = too_much_power | p2_current_out_of_range(p, current_A);
-  dp_real soc_next = p2_next_soc(p, soc, current_A);
-  return infeasible ? INFINITY : soc_next;
 }
 DP_INLINE void p2_line_memory(DP_GLOBAL const dp_real* p, const dp_real* inter, const dp_real* u, dp_real* x_next) {
   (void)p;

@@ -13,9 +13,7 @@
 #ifndef HEVDP_TEST_INTEGRATOR_MODEL_H
 #define HEVDP_TEST_INTEGRATOR_MODEL_H
 
-#ifndef HEVDP_DP_COMMON_H /* the kernel build concatenates dp_common.h first */
 #include "dp_common.h"
-#endif
 
 #define INTEGRATOR_N_INTERMEDIATE 1
 #define INTEGRATOR_N_STATE_INTERMEDIATE 1

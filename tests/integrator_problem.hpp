@@ -12,7 +12,7 @@ const char* hevdp_embedded_integrator_model_h();
 namespace hevdp::dp {
 
 struct IntegratorFunctions {
-  static const char* kernel_source() { return hevdp_embedded_integrator_model_h(); }
+  static KernelSource kernel_source() { return {"integrator_model.h", hevdp_embedded_integrator_model_h()}; }
   static constexpr const char* kName = "integrator";
   static constexpr int kIntermediate = INTEGRATOR_N_INTERMEDIATE;
   static constexpr int kStateIntermediate = INTEGRATOR_N_STATE_INTERMEDIATE;

@@ -42,8 +42,14 @@ Solution reference(const Problem& p, const Model& model) {
   return solve_with(p, model, *stage);
 }
 
-Solution opencl(const Problem& p, const Model& model, int local_size, int batch = 64, bool structure_aware = true) {
-  OpenClBellmanStage stage(p, model, select_opencl_device(-1), {local_size, batch, structure_aware});
+Solution opencl(const Problem& p, const Model& model, int local_size, int batch = 64, bool structure_aware = true,
+                int lanes = OpenClOptions::kAuto) {
+  OpenClOptions options;
+  options.lanes = lanes;
+  options.local_size = local_size;
+  options.batch_stages = batch;
+  options.structure_aware = structure_aware;
+  OpenClBellmanStage stage(p, model, select_opencl_device(-1), options);
   return solve_with(p, model, stage);
 }
 
@@ -67,7 +73,9 @@ TEST(OpenCl, TinyModelBitIdenticalAcrossWorkGroupSizesAndBatches) {
 using testing::coarse_p2_options;
 Cycle artemis_urban() { return testing::shared_artemis_urban(); }
 
-void expect_p2_identical(const P2Options& o, const std::vector<int>& local_sizes, bool structured) {
+// lanes: of the line-form kernel (structure-aware only): 1 as on GPUs, 8 as on CPU devices.
+void expect_p2_identical(const P2Options& o, const std::vector<int>& local_sizes, bool structured,
+                         const std::vector<int>& lanes = {OpenClOptions::kAuto}) {
   const Vehicle v = default_vehicle();
   const Cycle c = artemis_urban();
   const Problem p = build_p2_problem(v, c, o);
@@ -77,9 +85,10 @@ void expect_p2_identical(const P2Options& o, const std::vector<int>& local_sizes
   const ForwardResult fref = forward_value_based(p, model, ref, x0);
   const std::string what = fmt::format("penalties {}/{}/{} soc {} alpha {}", o.penalties.gear_g, o.penalties.start_g,
                                        o.penalties.reserve_g, o.soc_grid.to_string(), o.alpha_grid.to_string());
-  for (int local : local_sizes) {
-    const Solution ocl = opencl(p, model, local, 64, structured);
-    expect_same_bits(ref, ocl, what + fmt::format(" local {} structure-aware {}", local, structured));
+  for (int local : local_sizes)
+  for (int lane : lanes) {
+    const Solution ocl = opencl(p, model, local, 64, structured, lane);
+    expect_same_bits(ref, ocl, what + fmt::format(" local {} structure-aware {} lanes {}", local, structured, lane));
     const ForwardResult f = forward_value_based(p, model, ocl, x0);
     ASSERT_EQ(f.states.size(), fref.states.size());
     EXPECT_EQ(std::memcmp(f.states.data(), fref.states.data(), f.states.size() * sizeof(dp_real)), 0) << what;
@@ -97,7 +106,7 @@ std::vector<Penalties> four_strategies() {
 TEST(OpenCl, P2CoarseGridArtemisUrbanAllStrategies) {
   for (const Penalties& pen : four_strategies()) {
     const P2Options o = coarse_p2_options(pen);
-    expect_p2_identical(o, {64, 0}, true);
+    expect_p2_identical(o, {64, 0, 3}, true, {1, 8});
     expect_p2_identical(o, {64}, false);
   }
 }
@@ -106,7 +115,7 @@ TEST(OpenCl, P2DefaultGridArtemisUrbanAllStrategies) {
   for (const Penalties& pen : four_strategies()) {
     P2Options o;  // the default grid
     o.penalties = pen;
-    expect_p2_identical(o, {64}, true);
+    expect_p2_identical(o, {2}, true, {1, 8});  // 401 soc states: the last lanes of 8 are padding
   }
   P2Options o;  // the full-grid kernel once at the default grid
   o.penalties = four_strategies()[1];

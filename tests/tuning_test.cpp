@@ -135,7 +135,9 @@ TEST(Tuning, LookaheadPredictsTheSearchWithoutChangingIt) {
     // Only the fuel-optimal run was not prefetched, and the rounds are fewer
     // than the plain search's solves once two bisection levels fit in one.
     EXPECT_EQ(solves_outside_rounds, 1) << points;
-    if (points >= 3) EXPECT_LT(parallel_rounds + 1, plain.solves) << points;
+    if (points >= 3) {
+      EXPECT_LT(parallel_rounds + 1, plain.solves) << points;
+    }
   }
 }
 
