@@ -33,19 +33,23 @@
  * the best per next memory value, and add the penalties per state, with the
  * same bits as the full grid.
  *
- * Line form (optional, used by the vectorized CPU stage). A model whose only
- * state dimension besides the memory dimensions is continuous, whose stage
- * cost does not depend on that dimension and whose next memory values depend
- * on the control only may also provide
+ * Line form (optional, used by the vectorized CPU stage and the line-form
+ * OpenCL kernel). A model whose only state dimension besides the memory
+ * dimensions is continuous, whose stage cost does not depend on that
+ * dimension and whose next memory values depend on the control only may also
+ * provide
  *   dp_real <model>_line_cost(params, inter)
  *             the stage cost without the memory penalty; not below INFINITY
  *             when the control is infeasible at this stage for every state.
- *   dp_real <model>_line_next(params, inter, sinter, sinter_stride, x)
+ *   dp_lane_real <model>_line_next(params, inter, sinter, sinter_stride, x)
  *             the next value of the continuous dimension from its value x,
  *             INFINITY when the pair is infeasible; state intermediate i is
  *             sinter[i * sinter_stride] (lanes of states side by side).
  *             Written with selects, not branches, so that a loop over x
- *             vectorizes.
+ *             vectorizes, and in the lane types of dp_lanes.h, in a header
+ *             without include guard that the model's header includes: the
+ *             OpenCL program stamps it again with vector lanes
+ *             (model/p2_lanes.h).
  *   void    <model>_line_memory(params, inter, u, x_next)
  *             the next memory values.
  * Its transition must be exactly these three put together (p2_transition).
