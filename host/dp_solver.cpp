@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -87,7 +88,10 @@ ForwardResult simulate(const Problem& problem, const Model& model, const std::ve
   const long long nc = problem.controls.n_controls();
   const int ni = model.n_intermediate();
   const std::vector<dp_real> u = problem.controls.flat_values();
-  std::vector<dp_real> inter(static_cast<std::size_t>(nc) * ni);
+  // Every control of a block of stages is prepared at once, on all cores:
+  // on one thread this was 7 % of a whole paper solve.
+  constexpr int kBlockStages = 64;
+  std::vector<dp_real> block_inter(static_cast<std::size_t>(kBlockStages * nc) * ni);
   std::vector<dp_real> sinter(static_cast<std::size_t>(model.n_state_intermediate()));
   ForwardResult r;
   r.n_dims = nd;
@@ -96,10 +100,17 @@ ForwardResult simulate(const Problem& problem, const Model& model, const std::ve
   std::vector<dp_real> x_next(nd);
   for (int k = 0; k < problem.n_stages; ++k) {
     const dp_real* exo = problem.exo_at(k);
-    for (long long c = 0; c < nc; ++c) model.prepare_control(problem.params.data(), exo, &u[c * nu], &inter[c * ni]);
+    if (k % kBlockStages == 0) {
+      const long long pairs = std::min(kBlockStages, problem.n_stages - k) * static_cast<long long>(nc);
+#pragma omp parallel for schedule(static)
+      for (long long j = 0; j < pairs; ++j)
+        model.prepare_control(problem.params.data(), problem.exo_at(k + static_cast<int>(j / nc)), &u[(j % nc) * nu],
+                              &block_inter[j * ni]);
+    }
+    const dp_real* inter = &block_inter[(k % kBlockStages) * nc * ni];
     const dp_real* x = r.state_at(k);
     model.prepare_state(problem.params.data(), x, sinter.data());
-    long long c = choose(k, x, sinter.data(), u.data(), inter.data());
+    long long c = choose(k, x, sinter.data(), u.data(), inter);
     const dp_real partial =
         model.transition(problem.params.data(), exo, &inter[c * ni], sinter.data(), x, &u[c * nu], x_next.data());
     const dp_real cost = dp_add_memory_penalty(partial, model.memory_penalty(problem.params.data(), x, x_next.data()));
