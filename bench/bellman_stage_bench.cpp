@@ -1,6 +1,6 @@
 // One Bellman stage per workload (bench/workloads.hpp) and backend: the
 // scalar full-grid reference, the structure-aware CPU stage, and OpenCL
-// (structure-aware) on every device with fp64. The counter pairs/s counts
+// (structure-aware) on every device with fp64, with both lane widths. The counter pairs/s counts
 // full-grid state x control pairs per second of wall time, so backends
 // compare on the same work.
 #include <benchmark/benchmark.h>
@@ -60,13 +60,24 @@ int main(int argc, char** argv) {
         run_stage(s, *p, stage);
       })->Unit(benchmark::kMillisecond)->UseRealTime();
     }
+    // OpenCL with the device's default lanes, then with the other lane
+    // width (1 or 8 soc states per work item) for comparison.
     for (const dp::OpenClDevice& d : dp::list_opencl_devices()) {
       if (!d.fp64) continue;
-      benchmark::RegisterBenchmark(fmt::format("stage/{}/opencl{}", name, d.index).c_str(), [p, d](benchmark::State& s) {
-        dp::OpenClBellmanStage stage(*p, model, d);
-        s.SetLabel(d.name);
-        run_stage(s, *p, stage);
-      })->Unit(benchmark::kMillisecond)->UseRealTime();
+      for (const char* variant : {"", "-lanes1", "-lanes8"}) {
+        const int lanes = variant[0] ? variant[6] - '0' : dp::OpenClOptions::kAuto;
+        if (lanes == (d.is_gpu ? 1 : 8)) continue;  // the default, above
+        benchmark::RegisterBenchmark(fmt::format("stage/{}/opencl{}{}", name, d.index, variant).c_str(),
+                                     [p, d, lanes](benchmark::State& s) {
+                                       dp::OpenClOptions options;
+                                       options.lanes = lanes;
+                                       dp::OpenClBellmanStage stage(*p, model, d, options);
+                                       s.SetLabel(d.name);
+                                       run_stage(s, *p, stage);
+                                     })
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+      }
     }
   }
   benchmark::Initialize(&argc, argv);
