@@ -23,14 +23,26 @@ declare -A cycles=([tiny]="--cycle $work/tiny.csv" [paper]="${paper[*]}" [fine]=
 declare -A grids=([tiny]="--soc-grid 0.4:0.002:0.8 --alpha-grid 0:0.1:2"
                   [paper]="--soc-grid 0.4:0.001:0.8 --alpha-grid 0:0.05:2"
                   [fine]="--soc-grid 0.4:0.0001:0.8 --alpha-grid 0:0.01:2")
-# seconds, peak RSS MiB of one fuel-optimal solve
+# seconds, peak RSS MiB and full-grid state x control pairs per second (G) of
+# one fuel-optimal solve
 solve() {  # workload backend [binary]
   local out="$work/$1_$2"
+  rm -rf "$out"  # no file of an earlier run (of the other binary) may stay
   /usr/bin/time -f "%M" -o "$out.rss" ${3:-$bin} solve ${cycles[$1]} ${grids[$1]} --backend "$2" -q --out "$out" 2> "$out.err" ||
     { echo "solve $1 $2 failed: $(cat "$out.err")" >&2; return 1; }
-  local seconds
-  seconds=$(grep '"solve_seconds"' "$out/summary.json" | tr -dc '0-9.')
-  echo "$seconds $(( $(tail -n 1 "$out.rss") / 1024 ))"
+  python3 - "$out/summary.json" "$out/vehicle.json" "$out.rss" <<'PY'
+import json, os, sys
+s = json.load(open(sys.argv[1]))
+rss_mib = int(open(sys.argv[3]).read().split()[-1]) // 1024
+rate = "-"  # a baseline binary may write no vehicle.json
+if os.path.exists(sys.argv[2]):
+    gears = len(json.load(open(sys.argv[2]))["transmission"]["gear_ratios"])
+    stages = round(s["duration_s"] / s["mission"]["dt_s"])
+    # states: soc x previous gear x previous engine state; controls: alpha x gear
+    pairs = s["grid"]["soc_points"] * gears * 2 * s["grid"]["alpha_points"] * gears * stages
+    rate = f"{pairs / s['solve_seconds'] / 1e9:.2f}"
+print(s["solve_seconds"], rss_mib, rate)
+PY
 }
 {
   echo "# hevdp performance ($(date -u +%Y-%m-%d))"
@@ -44,19 +56,19 @@ solve() {  # workload backend [binary]
   echo
   echo "## Whole solves (fuel-optimal; backward and forward pass)"
   echo
-  echo "| workload | backend | solve s | x reference | peak RSS MiB |"
-  echo "|---|---|---|---|---|"
+  echo "| workload | backend | solve s | x reference | peak RSS MiB | full-grid pairs/s (G) |"
+  echo "|---|---|---|---|---|---|"
   for w in tiny paper fine; do
     ref=""
     for b in reference cpu opencl; do
       if [ "$w" = fine ] && [ "$b" = reference ]; then
-        echo "| $w | reference | not run (see the stage benchmark) | | |"
+        echo "| $w | reference | not run (see the stage benchmark) | | | |"
         continue
       fi
-      read -r s m < <(solve "$w" "$b")
+      read -r s m rate < <(solve "$w" "$b")
       [ "$b" = reference ] && ref=$s
       ratio=$([ -n "$ref" ] && awk -v r="$ref" -v s="$s" 'BEGIN{printf "%.1f", r/s}' || echo "")
-      echo "| $w | $b | $s | $ratio | $m |"
+      echo "| $w | $b | $s | $ratio | $m | $rate |"
     done
   done
   echo
