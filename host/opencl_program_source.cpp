@@ -70,6 +70,8 @@ std::string opencl_program_source(const Model& model, int n_groups, int lanes) {
         "#define DP_MODEL_LINE_NEXT {0}_line_next\n"
         "#define DP_MODEL_LINE_MEMORY {0}_line_memory\n",
         prefix);
+    if (lanes > 1 && model_lanes.name.empty())
+      throw std::logic_error("model '" + prefix + "' has the line form but no line_lanes_source()");
     if (lanes > 1)  // the per-lane functions once more, on vectors (same names, overloaded)
       top += fmt::format("#include \"dp_vector_lanes.h\"\n#include \"dp_lanes.h\"\n#include \"{}\"\n", model_lanes.name);
   }
