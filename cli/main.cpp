@@ -2,6 +2,7 @@
 
 #include "cli/app.hpp"
 
+#ifdef HEVDP_WITH_MPI
 namespace {
 
 // Started by mpirun (Open MPI, or a PMI launcher)? A plain run stays a single
@@ -13,6 +14,7 @@ bool launched_by_mpi() {
 }
 
 }  // namespace
+#endif
 
 int main(int argc, char** argv) {
 #ifdef HEVDP_WITH_MPI
