@@ -100,10 +100,14 @@ P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions
               const std::string& name) {
   ProgressBar bar(name, talks(o, group));
   P2Run run = solver.solve(penalties, name, [&bar](int done, int total) { bar.update(done, total); });
-  if (!run.summary.feasible)
-    throw std::runtime_error(fmt::format("{}: no feasible strategy from the initial state (the cost-to-go is infinite): "
-                                         "widen --soc-grid or the final soc window",
-                                         name));
+  if (!run.summary.feasible) {
+    const int step = run.summary.first_infeasible_step;
+    throw std::runtime_error(fmt::format(
+        "{}: {}; widen --soc-grid or make its step finer, or widen the final soc window", name,
+        step == 0 ? std::string("no feasible strategy from the initial state (its cost-to-go is infinite on this grid)")
+                  : fmt::format("the strategy reaches a state with no feasible control at step {} of {}", step,
+                                run.steps.size())));
+  }
   if (!run.summary.soc_final_in_window)
     fmt::print(stderr, "hevdp: warning: {}: final soc {:.4f} lies outside the final window [{}, {}]\n", name,
                run.summary.soc_final, solver.options().final_soc_min(), solver.options().final_soc_max());

@@ -79,7 +79,21 @@ void check_initial_state(const Problem& problem, const std::vector<dp_real>& x0)
   }
 }
 
-// Drives the model from x0, choosing each stage's control with `choose`.
+// Whether x lies on the state grid as dp_interpolate sees it: continuous
+// values within the snap tolerance of the edges, discrete ones exact indices.
+bool on_grid(const dp_state_grid& g, const dp_real* x) {
+  for (int d = 0; d < g.n_dims; ++d) {
+    const bool on = g.kind[d] == DP_DISCRETE ? dp_is_index(x[d], g.size[d])
+                                             : dp_on_dimension((x[d] - g.lo[d]) * g.inv_step[d], g.size[d]) != 0;
+    if (!on) return false;
+  }
+  return true;
+}
+
+// Drives the model from x0, choosing each stage's control with `choose`
+// (-1: no control has a finite total there). The trajectory is infeasible
+// from the first stage where no control is, whose control is infeasible, or
+// whose next state leaves the grid (where the cost-to-go is not defined).
 template <class Choose>
 ForwardResult simulate(const Problem& problem, const Model& model, const std::vector<dp_real>& x0, Choose choose) {
   check_initial_state(problem, x0);
@@ -98,6 +112,7 @@ ForwardResult simulate(const Problem& problem, const Model& model, const std::ve
   r.states.assign(x0.begin(), x0.end());
   r.states.resize((static_cast<std::size_t>(problem.n_stages) + 1) * nd);
   std::vector<dp_real> x_next(nd);
+  const dp_state_grid grid = problem.states.to_shared();
   for (int k = 0; k < problem.n_stages; ++k) {
     const dp_real* exo = problem.exo_at(k);
     if (k % kBlockStages == 0) {
@@ -111,10 +126,12 @@ ForwardResult simulate(const Problem& problem, const Model& model, const std::ve
     const dp_real* x = r.state_at(k);
     model.prepare_state(problem.params.data(), x, sinter.data());
     long long c = choose(k, x, sinter.data(), u.data(), inter);
+    const bool no_feasible_control = c < 0;
+    if (no_feasible_control) c = 0;  // recorded, and the state held below
     const dp_real partial =
         model.transition(problem.params.data(), exo, &inter[c * ni], sinter.data(), x, &u[c * nu], x_next.data());
     const dp_real cost = dp_add_memory_penalty(partial, model.memory_penalty(problem.params.data(), x, x_next.data()));
-    if (!(cost < INFINITY) && r.feasible) {
+    if ((no_feasible_control || !(cost < INFINITY && on_grid(grid, x_next.data()))) && r.feasible) {
       r.feasible = false;
       r.first_infeasible_stage = k;
     }
@@ -148,7 +165,7 @@ ForwardResult forward_value_based(const Problem& problem, const Model& model, co
       const dp_real total = dp_add_memory_penalty(before, model.memory_penalty(problem.params.data(), x, x_next.data()));
       if (dp_is_better(total, before, c, &best)) dp_take(&best, total, before, c);
     }
-    return static_cast<long long>(best.control);
+    return best.total < INFINITY ? static_cast<long long>(best.control) : -1LL;
   });
 }
 

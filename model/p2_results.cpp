@@ -35,6 +35,7 @@ P2Run describe_p2_run(const Vehicle& vehicle, const Cycle& cycle, const P2Option
   s.alpha_grid = options.alpha_grid;
   s.total_cost_g = fwd.total_cost;
   s.feasible = fwd.feasible;
+  s.first_infeasible_step = fwd.first_infeasible_stage;
 
   int reserve_steps = 0;
   double reserve_sum = 0;

@@ -54,6 +54,7 @@ struct P2Summary {
   ModeShares mode_shares;
   double total_cost_g = 0;  // the DP objective of the forward simulation
   bool feasible = true;
+  int first_infeasible_step = -1;  // when not feasible: the step where the trajectory leaves the feasible states
   dp::UniformRange soc_grid, alpha_grid;
   double solve_seconds = 0;
   std::string backend, device, precision = "double";

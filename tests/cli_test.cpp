@@ -84,6 +84,31 @@ TEST_F(Cli, SolveWritesSummaryAndTrajectory) {
   EXPECT_EQ(rows, 16);  // header + 15 steps
 }
 
+// An infeasible node makes its whole cell infeasible (interpolation), so in
+// each stage where no control moves the soc a whole step away from an
+// infeasible grid edge, the infeasible region creeps one node inward
+// (docs/dp_engine.md). On Artemis Urban with soc steps of 0.002 it covers the
+// initial state. That is an error, not a result: the forward pass used to go
+// on with control 0 wherever every total was infinite and reported
+// "feasible" (on 0.5:0.002:0.7, a final soc of 0.19, below the grid).
+TEST_F(Cli, AnInfeasibleInitialStateIsAnErrorNotAResult) {
+  const fs::path out = dir / "out";
+  const std::string cycle = std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv";
+  const hevdp::testing::ProgramRun r = hevdp("solve --cycle " + cycle + kFast + "--out " + out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("no feasible strategy from the initial state"), std::string::npos) << r.stderr_text;
+  EXPECT_FALSE(fs::exists(out));
+  // Steps of 0.002 from 0.4 to 0.8 are not enough either; the tests' coarse
+  // grid (testing::coarse_p2_options) is.
+  const hevdp::testing::ProgramRun coarse =
+      hevdp("solve --cycle " + cycle + " --soc-grid 0.4:0.002:0.8 --alpha-grid 0:0.1:2 -q --out " + out.string());
+  EXPECT_EQ(coarse.exit_code, 1) << coarse.stderr_text;
+  const hevdp::testing::ProgramRun wide =
+      hevdp("solve --cycle " + cycle + " --soc-grid 0.4:0.00125:0.8 --alpha-grid 0:0.1:2 -q --out " + out.string());
+  ASSERT_EQ(wide.exit_code, 0) << wide.stderr_text;
+  EXPECT_GE(read_json(out / "summary.json")["soc_final"].get<double>(), 0.6);
+}
+
 TEST_F(Cli, StudyWritesFourStrategiesAndTables) {
   const fs::path out = dir / "study";
   const hevdp::testing::ProgramRun r = hevdp("study --cycle " + good_cycle() + kFast + "--out " + out.string());

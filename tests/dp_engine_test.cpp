@@ -93,6 +93,20 @@ TEST(DpEngine, NextStatesOffTheGridAreInfeasible) {
   EXPECT_LT(sol.cost_to_go_at(0)[state_index(p, -4.0, 0)], INFINITY);  // -4 + 2 + 3 = 1
 }
 
+TEST(DpEngine, ForwardPassesThatLeaveTheGridAreInfeasible) {
+  const Problem p = integrator_problem({3, 0}, 0.0);  // from x = 4 every control lands at 5..9
+  const Solution sol = solve(p);
+  const IntegratorModel model;
+  for (auto forward : {forward_value_based, forward_stored_policy}) {
+    const ForwardResult r = forward(p, model, sol, {4.0, 0.0});
+    EXPECT_FALSE(r.feasible);
+    EXPECT_EQ(r.first_infeasible_stage, 0);  // value-based: no finite total; stored policy: leaves the grid
+    EXPECT_EQ(r.state_at(2)[0], 4.0);  // held from there on
+    const ForwardResult ok = forward(p, model, sol, {-4.0, 0.0});  // -4 + 2 + 3 = 1, then stay
+    EXPECT_TRUE(ok.feasible);
+  }
+}
+
 TEST(DpEngine, DeterministicBits) {
   const Problem p = integrator_problem({1, -2, 0, 2, 1, -1, 1, 1, -2}, 0.7);
   const Solution a = solve(p);

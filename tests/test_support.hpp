@@ -28,10 +28,12 @@ struct ProgramRun {
 };
 
 // The tests' coarse p2 grid: coarse, yet fine enough that grid-edge
-// infeasibility does not creep in (docs/dp_engine.md).
+// infeasibility does not creep in (docs/dp_engine.md): on Artemis Urban a
+// soc step of 0.002 leaves no feasible state at the start, 0.00125 does
+// (tests/cli_test.cpp, AnInfeasibleInitialStateIsAnErrorNotAResult).
 inline P2Options coarse_p2_options(const Penalties& penalties = {}) {
   P2Options o;
-  o.soc_grid = {0.4, 0.002, 0.8};
+  o.soc_grid = {0.4, 0.00125, 0.8};
   o.alpha_grid = {0.0, 0.1, 2.0};
   o.penalties = penalties;
   return o;
