@@ -92,8 +92,9 @@ bool on_grid(const dp_state_grid& g, const dp_real* x) {
 
 // Drives the model from x0, choosing each stage's control with `choose`
 // (-1: no control has a finite total there). The trajectory is infeasible
-// from the first stage where no control is, whose control is infeasible, or
-// whose next state leaves the grid (where the cost-to-go is not defined).
+// from the first stage where no control has a finite total, the chosen
+// control is infeasible, or the next state leaves the grid (where the
+// cost-to-go is not defined).
 template <class Choose>
 ForwardResult simulate(const Problem& problem, const Model& model, const std::vector<dp_real>& x0, Choose choose) {
   check_initial_state(problem, x0);
