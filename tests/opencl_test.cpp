@@ -85,15 +85,17 @@ void expect_p2_identical(const P2Options& o, const std::vector<int>& local_sizes
   const ForwardResult fref = forward_value_based(p, model, ref, x0);
   const std::string what = fmt::format("penalties {}/{}/{} soc {} alpha {}", o.penalties.gear_g, o.penalties.start_g,
                                        o.penalties.reserve_g, o.soc_grid.to_string(), o.alpha_grid.to_string());
-  for (int local : local_sizes)
-  for (int lane : lanes) {
-    const Solution ocl = opencl(p, model, local, 64, structured, lane);
-    expect_same_bits(ref, ocl, what + fmt::format(" local {} structure-aware {} lanes {}", local, structured, lane));
-    const ForwardResult f = forward_value_based(p, model, ocl, x0);
-    ASSERT_EQ(f.states.size(), fref.states.size());
-    EXPECT_EQ(std::memcmp(f.states.data(), fref.states.data(), f.states.size() * sizeof(dp_real)), 0) << what;
-    EXPECT_EQ(f.controls, fref.controls) << what;
-    EXPECT_EQ(std::memcmp(&f.total_cost, &fref.total_cost, sizeof(double)), 0) << what;
+  for (int local : local_sizes) {
+    for (int lane : lanes) {
+      const std::string config = what + fmt::format(" local {} structure-aware {} lanes {}", local, structured, lane);
+      const Solution ocl = opencl(p, model, local, 64, structured, lane);
+      expect_same_bits(ref, ocl, config);
+      const ForwardResult f = forward_value_based(p, model, ocl, x0);
+      ASSERT_EQ(f.states.size(), fref.states.size()) << config;
+      EXPECT_EQ(std::memcmp(f.states.data(), fref.states.data(), f.states.size() * sizeof(dp_real)), 0) << config;
+      EXPECT_EQ(f.controls, fref.controls) << config;
+      EXPECT_EQ(std::memcmp(&f.total_cost, &fref.total_cost, sizeof(double)), 0) << config;
+    }
   }
 }
 
