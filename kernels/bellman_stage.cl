@@ -193,11 +193,6 @@ __kernel void dp_prepare_line_controls(__global const dp_real* params, __global 
   line[2 * c + 1] = (dp_real)k;
 }
 
-#if DP_LANES == 1 /* else kernels/dp_vector_lanes.h */
-#define DP_LANE_LOAD(values) ((values)[0])
-#define DP_LANE_STORE(lanes, values) ((values)[0] = (lanes))
-#endif
-
 /* The structure-aware stage for models in line form (dp_common.h), as the
  * CPU's fallback/line_lanes.hpp: one work item per DP_LANES consecutive base
  * states (lanes of dp_lanes.h), whose only non-memory dimension line_dim is

@@ -121,6 +121,8 @@ DP_INLINE dp_real dp_state_value(const dp_state_grid* g, int d, int i) {
 #define DP_LANE_INT(x) ((int)(x))
 #define DP_LANE_REAL(i) ((dp_real)(i))
 #define DP_LANE_GATHER(row, i) ((row)[i])
+#define DP_LANE_LOAD(values) ((values)[0]) /* dp_lane_real from DP_LANES consecutive values, and back */
+#define DP_LANE_STORE(lanes, values) ((values)[0] = (lanes))
 #define DP_LANE_FN DP_INLINE DP_OVERLOADABLE
 #include "dp_lanes.h"
 

@@ -14,16 +14,16 @@
 #undef DP_LANE_INT
 #undef DP_LANE_REAL
 #undef DP_LANE_GATHER
+#undef DP_LANE_LOAD
+#undef DP_LANE_STORE
 #define dp_lane_real double8
 #define dp_lane_int long8
 #define DP_LANE_INT(x) convert_long8(x)
 #define DP_LANE_REAL(i) convert_double8(i)
 #define DP_LANE_GATHER(row, i) dp_gather8(row, i)
+#define DP_LANE_LOAD(values) vload8(0, values)
+#define DP_LANE_STORE(lanes, values) vstore8(lanes, 0, values)
 
 inline double8 dp_gather8(__global const double* row, long8 i) {
   return (double8)(row[i.s0], row[i.s1], row[i.s2], row[i.s3], row[i.s4], row[i.s5], row[i.s6], row[i.s7]);
 }
-
-/* dp_lane_real from DP_LANES consecutive values, and back. */
-#define DP_LANE_LOAD(values) vload8(0, values)
-#define DP_LANE_STORE(lanes, values) vstore8(lanes, 0, values)
