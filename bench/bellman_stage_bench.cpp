@@ -18,16 +18,18 @@ using namespace hevdp;
 
 void run_stage(benchmark::State& state, const dp::Problem& problem, dp::BellmanStage& stage) {
   const long long n = problem.states.n_states();
-  std::vector<dp_real> next(problem.terminal_cost), out(n);
+  std::vector<dp_real> next(problem.terminal_cost), out(n), violation(n);
+  std::vector<dp_real> violation_next(problem.terminal_violation);
+  violation_next.resize(n, 0.0);
   std::vector<uint32_t> policy(n);
   // The first stage from mid-mission on that accelerates at speed: every
-  // control is evaluated in full there (braking stages need only alpha = 0).
+  // control is evaluated in full there.
   int k = problem.n_stages / 2;
   while (k + 1 < problem.n_stages &&
          !(problem.exo_at(k)[P2_EXO_SPEED_MPS] > 5.0 && problem.exo_at(k)[P2_EXO_ACCEL_MPS2] > 0.2))
     ++k;
   for (auto _ : state) {
-    stage.run(k, next.data(), out.data(), policy.data());
+    stage.run(k, {next.data(), violation_next.data(), out.data(), violation.data(), policy.data()});
     benchmark::DoNotOptimize(out.data());
   }
   state.counters["pairs/s"] = benchmark::Counter(static_cast<double>(n * problem.controls.n_controls()),

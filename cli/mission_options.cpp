@@ -25,6 +25,9 @@ P2Options p2_options(const MissionOptions& o, const Vehicle& vehicle) {
   if (o.initial_gear < 1 || o.initial_gear > vehicle.n_gears())
     throw InputError(fmt::format("--initial-gear {}: the vehicle has gears 1 to {}", o.initial_gear, vehicle.n_gears()));
   p.initial_gear = o.initial_gear - 1;
+  p.final_soc_penalty_g = o.final_soc_penalty_g;
+  p.brake_blending = o.brake_blending;
+  p.clip_impossible_stages = o.clip_infeasible;
   return p;
 }
 
@@ -45,6 +48,14 @@ void add_mission_options(CLI::App* cmd, MissionOptions& o) {
   cmd->add_option("--soc-final-min", o.soc_final_min, "Lowest final soc (default: --soc-init, charge-sustaining)");
   cmd->add_option("--soc-final-max", o.soc_final_max, "Highest final soc (default: top of --soc-grid)");
   cmd->add_option("--initial-gear", o.initial_gear, "Gear engaged before the first step")->capture_default_str();
+  cmd->add_option("--final-soc-penalty", o.final_soc_penalty_g,
+                  "Make the final soc window a terminal cost of G grams per unit soc outside it (default: a "
+                  "constraint, through the level-set method)");
+  cmd->add_flag("!--no-brake-blending", o.brake_blending,
+                "Braking regenerates all the e-machine can (default: alpha in [0, 1] is the friction brakes' share)");
+  cmd->add_flag("--clip-infeasible", o.clip_infeasible,
+                "Drive steps that need more than the powertrain can deliver at its limit (default: refuse the "
+                "mission, naming them)");
   cmd->add_option("--memory-limit-mib", o.memory_limit_mib, "Memory the solve may use (default: what is available)");
   cmd->add_flag("--stored-policy", o.stored_policy,
                 "Forward pass with the stored policy of the nearest grid state instead of re-evaluating controls");
@@ -68,6 +79,10 @@ Cycle load_mission(const MissionOptions& o) {
   std::string name;
   for (const auto& f : o.cycle_files) {
     parts.push_back(load_cycle_csv(f));
+    const double offset = parts.back().phases.front().time_offset_s;
+    if (offset != 0 && !o.quiet)
+      fmt::print(stderr, "hevdp: {}: time starts at {:g} s; counted from there (file_time_offset_s in the mission)\n",
+                 f, offset);
     name += (name.empty() ? "" : "+") + parts.back().name;
   }
   return concatenate(parts, name);
@@ -100,17 +115,32 @@ P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions
               const std::string& name) {
   ProgressBar bar(name, talks(o, group));
   P2Run run = solver.solve(penalties, name, [&bar](int done, int total) { bar.update(done, total); });
-  if (!run.summary.feasible) {
-    const int step = run.summary.first_infeasible_step;
-    throw std::runtime_error(fmt::format(
-        "{}: {}; widen --soc-grid or make its step finer, or widen the final soc window", name,
-        step == 0 ? std::string("no feasible strategy from the initial state (its cost-to-go is infinite on this grid)")
-                  : fmt::format("the strategy reaches a state with no feasible control at step {} of {}", step,
-                                run.steps.size())));
+  const P2Summary& sum = run.summary;
+  const P2Options& opt = solver.options();
+  const std::string window = fmt::format("[{}, {}]", opt.final_soc_min(), opt.final_soc_max());
+  if (sum.initial_violation > 0) {
+    // The level-set value says no strategy meets the constraints from here;
+    // the forward pass followed the one that comes closest.
+    const std::string closest =
+        sum.infeasibility == "leaves_soc_grid"
+            ? fmt::format("the strategy that comes closest leaves the soc grid [{}, {}] at step {} (t = {} s)",
+                          opt.soc_grid.lo, opt.soc_grid.values().back(), sum.first_infeasible_step,
+                          run.steps.at(sum.first_infeasible_step).time_s)
+            : fmt::format("the strategy that comes closest ends at soc {:.4f}", sum.soc_final);
+    throw InputError(fmt::format(
+        "{}: no strategy on this mission keeps the soc within the grid [{}, {}] and ends in the final soc window {} "
+        "from the initial soc {}: {}; lower --soc-final-min, raise --soc-init or widen --soc-grid",
+        name, opt.soc_grid.lo, opt.soc_grid.values().back(), window, opt.soc_init, closest));
   }
+  if (!sum.feasible)
+    throw std::runtime_error(fmt::format(
+        "{}: the forward pass {} at step {} of {} although the backward pass found the constraints can be met (the "
+        "grid's interpolation error); make --soc-grid finer",
+        name, sum.infeasibility == "leaves_soc_grid" ? "leaves the soc grid" : "reaches a state with no feasible control",
+        sum.first_infeasible_step, run.steps.size()));
   if (!run.summary.soc_final_in_window)
-    fmt::print(stderr, "hevdp: warning: {}: final soc {:.4f} lies outside the final window [{}, {}]\n", name,
-               run.summary.soc_final, solver.options().final_soc_min(), solver.options().final_soc_max());
+    fmt::print(stderr, "hevdp: warning: {}: final soc {:.6f} lies outside the final window {}\n", name, sum.soc_final,
+               window);
   return run;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct MissionOptions {
   double soc_final_min = -1;  // negative: charge-sustaining (soc_init)
   double soc_final_max = -1;  // negative: top of the grid
   int initial_gear = 1;
+  std::optional<double> final_soc_penalty_g;
+  bool brake_blending = true;
+  bool clip_infeasible = false;
   double memory_limit_mib = 0;
   bool stored_policy = false;
   dp::BackendChoice backend;

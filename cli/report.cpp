@@ -33,6 +33,11 @@ nlohmann::ordered_json summary_json(const P2Summary& s) {
   j["braking_share"] = m.braking;
   j["standstill_share"] = m.standstill;
   j["total_cost_g"] = s.total_cost_g;
+  j["clipped_steps"] = s.clipped_steps;
+  j["wheel_energy_missed_kJ"] = s.wheel_energy_missed_kJ;
+  j["brake_blending"] = s.brake_blending;
+  j["final_soc_window"] = s.final_soc_penalty_g ? "penalty" : "constraint";
+  j["final_soc_penalty_g"] = s.final_soc_penalty_g ? nlohmann::ordered_json(*s.final_soc_penalty_g) : nullptr;
   j["grid"] = {{"soc", s.soc_grid.to_string()},
                {"soc_points", s.soc_grid.count()},
                {"alpha", s.alpha_grid.to_string()},
@@ -70,6 +75,10 @@ P2Summary summary_from_json(const nlohmann::ordered_json& j) {
   s.mode_shares.braking = j.at("braking_share").get<double>();
   s.mode_shares.standstill = j.at("standstill_share").get<double>();
   s.total_cost_g = j.at("total_cost_g").get<double>();
+  s.clipped_steps = j.at("clipped_steps").get<int>();
+  s.wheel_energy_missed_kJ = j.at("wheel_energy_missed_kJ").get<double>();
+  s.brake_blending = j.at("brake_blending").get<bool>();
+  if (!j.at("final_soc_penalty_g").is_null()) s.final_soc_penalty_g = j.at("final_soc_penalty_g").get<double>();
   s.soc_grid = dp::parse_range(j.at("grid").at("soc").get<std::string>(), "grid.soc");
   s.alpha_grid = dp::parse_range(j.at("grid").at("alpha").get<std::string>(), "grid.alpha");
   s.solve_seconds = j.at("solve_seconds").get<double>();
@@ -254,7 +263,10 @@ nlohmann::ordered_json mission_json(const Cycle& cycle) {
   j["dt_s"] = cycle.dt_s;
   j["phases"] = nlohmann::ordered_json::array();
   for (const CyclePhase& p : cycle.phases)
-    j["phases"].push_back({{"name", p.name}, {"start_s", p.first_sample * cycle.dt_s}, {"end_s", p.last_sample * cycle.dt_s}});
+    j["phases"].push_back({{"name", p.name},
+                           {"start_s", p.first_sample * cycle.dt_s},
+                           {"end_s", p.last_sample * cycle.dt_s},
+                           {"file_time_offset_s", p.time_offset_s}});
   return j;
 }
 

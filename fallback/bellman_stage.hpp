@@ -41,7 +41,7 @@ class ReferenceBellmanStage : public BellmanStage {
   std::string backend_name() const override { return "reference"; }
   std::string device_name() const override { return "scalar full-grid reference"; }
 
-  void run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) override {
+  void run(int stage, const StageRows& rows) override {
     const dp_real* params = problem_.params.data();
     const dp_real* exo = problem_.exo_at(stage);
     controls_.prepare(params, exo);
@@ -54,14 +54,18 @@ class ReferenceBellmanStage : public BellmanStage {
       const dp_real* x = &states_[static_cast<std::size_t>(s) * DP_MAX_DIMS];
       const dp_real* sinter = &sinter_[static_cast<std::size_t>(s) * nsi];
       dp_candidate best = dp_no_candidate();
+      dp_real least_violation = INFINITY;
       for (int c = 0; c < nc; ++c) {
         const dp_real cost = Functions::transition(params, exo, controls_.inter(c), sinter, x, controls_.u(c), x_next);
-        const dp_real before = dp_total_cost(cost, &grid_, cost_to_go_next, x_next);
-        const dp_real total = dp_add_memory_penalty(before, Functions::memory_penalty(params, x, x_next));
-        if (dp_is_better(total, before, c, &best)) dp_take(&best, total, before, c);
+        dp_real violation;
+        const dp_real before =
+            dp_evaluate_pair(cost, &grid_, rows.cost_to_go_next, rows.violation_next, x_next, &violation);
+        least_violation = dp_least(least_violation, violation);
+        dp_offer_candidate(&best, violation, before, c, Functions::memory_penalty(params, x, x_next));
       }
-      cost_to_go[s] = best.total;
-      policy[s] = static_cast<uint32_t>(best.control);
+      rows.cost_to_go[s] = best.total;
+      rows.violation[s] = least_violation;
+      rows.policy[s] = static_cast<uint32_t>(best.control);
     }
   }
 

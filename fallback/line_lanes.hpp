@@ -19,6 +19,7 @@ struct Control {
   dp_real cost;         // line_cost
   const dp_real* inter;
   const dp_real* row;   // the group's cost-to-go at the next stage along the line (Stage::rows_out)
+  const dp_real* violation_row;  // the same for the violation
 };
 
 struct Stage {
@@ -34,22 +35,29 @@ struct Stage {
   const dp_real* sinter;   // intermediate i of base state b at [i * row_length + b], padded the same way
   int row_length;          // base states padded to whole blocks
   dp_real lo;              // the line dimension's grid
+  dp_real step;
   dp_real inv_step;
   int size;
   dp_real* cost_to_go;
+  dp_real* violation;
   uint32_t* policy;
-  // The cost-to-go again, one contiguous row per memory combination
-  // ([m * row_length + b]), so that the stage before loads neighbours.
+  // Cost-to-go and violation again, one contiguous row per memory
+  // combination ([m * row_length + b]), so that the stage before loads
+  // neighbours.
   dp_real* rows_out;
+  dp_real* violation_rows_out;
 };
 
-// Per thread: the best part before the memory penalty and its control, per
-// group and lane ([group * lanes + lane]).
+// Per thread: the best violation key, part before the memory penalty and
+// control per group and lane ([group * lanes + lane]).
 struct Scratch {
+  dp_real* violation_key;
   dp_real* before;
   int* control;
-  dp_real* lane_real;  // 2 x 3 x lanes: weight, value at the node, at the next node
-  int* lane_int;       // 2 x 2 x lanes: node, on the grid
+  // 2 x 6 x lanes: weight, distance past the edge, cost-to-go at the node and
+  // at the next node, violation at the node and at the next node
+  dp_real* lane_real;
+  int* lane_int;       // 2 x 2 x lanes: node, valid
   // kLanes, read at run time: GCC unrolls a loop of known short trip count
   // before it vectorizes, and the unrolled selects become branches.
   int lanes;
@@ -59,12 +67,15 @@ template <class F, int kLanes>
 __attribute__((always_inline)) inline void run_block(const Stage& s, int first, const Scratch& w) {
   const int n_groups = s.n_groups;
   for (int i = 0; i < n_groups * kLanes; ++i) {
+    w.violation_key[i] = INFINITY;
     w.before[i] = INFINITY;
     w.control[i] = 0;
   }
   const dp_real* x = s.x + first;
   const dp_real* sinter = s.sinter + first;
   const int lanes = w.lanes;
+  dp_real least_violation[kLanes];
+  for (int l = 0; l < kLanes; ++l) least_violation[l] = INFINITY;
   // The interpolation in its two halves (dp_line_node, dp_line_value) around
   // a plain loop of loads: vectorized, the loads become an emulated gather
   // that costs more than the rest of the lane. The first half of the next
@@ -72,68 +83,94 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
   // root and the division overlap the loads; buffers alternate by control.
   auto locate = [&](int a) {
     const Control& c = s.controls[a];
-    dp_real* weight = w.lane_real + (a & 1) * 3 * lanes;
+    dp_real* weight = w.lane_real + (a & 1) * 6 * lanes;
+    dp_real* outside = weight + lanes;
     int* node = w.lane_int + (a & 1) * 2 * lanes;
-    int* on = node + lanes;
+    int* valid = node + lanes;
 #pragma omp simd
     for (int l = 0; l < lanes; ++l) {
       const dp_real x_next = F::line_next(s.params, c.inter, sinter + l, s.row_length, x[l]);
-      node[l] = dp_line_node(s.lo, s.inv_step, s.size, x_next, &weight[l], &on[l]);
+      node[l] = dp_line_node(s.lo, s.step, s.inv_step, s.size, x_next, &weight[l], &outside[l], &valid[l]);
     }
   };
   if (s.n_controls > 0) locate(0);
   for (int a = 0; a < s.n_controls; ++a) {
     const Control& c = s.controls[a];
-    const dp_real* weight = w.lane_real + (a & 1) * 3 * lanes;
-    dp_real* at_node = w.lane_real + (a & 1) * 3 * lanes + lanes;
-    dp_real* at_next = at_node + lanes;
+    dp_real* weight = w.lane_real + (a & 1) * 6 * lanes;
+    const dp_real* outside = weight + lanes;
+    dp_real* at_node = weight + 2 * lanes;
+    dp_real* at_next = weight + 3 * lanes;
+    dp_real* violation_at_node = weight + 4 * lanes;
+    dp_real* violation_at_next = weight + 5 * lanes;
     const int* node = w.lane_int + (a & 1) * 2 * lanes;
-    const int* on = node + lanes;
-    for (int l = 0; l < lanes; ++l) {
-      at_node[l] = c.row[node[l]];
-      at_next[l] = c.row[node[l] + 1];
+    const int* valid = node + lanes;
+    // Neighbouring soc states mostly land on neighbouring nodes (the battery
+    // current changes little across a block): then the loads are four
+    // contiguous runs, which vectorize; otherwise one load at a time.
+    int scattered = 0;
+    for (int l = 0; l < lanes; ++l) scattered |= node[l] - l - node[0];
+    if (scattered == 0) {
+      const dp_real* row = c.row + node[0];
+      const dp_real* violation_row = c.violation_row + node[0];
+#pragma omp simd  // the rows are read-only here, the lane buffers other memory
+      for (int l = 0; l < lanes; ++l) {
+        at_node[l] = row[l];
+        at_next[l] = row[l + 1];
+        violation_at_node[l] = violation_row[l];
+        violation_at_next[l] = violation_row[l + 1];
+      }
+    } else {
+      for (int l = 0; l < lanes; ++l) {
+        at_node[l] = c.row[node[l]];
+        at_next[l] = c.row[node[l] + 1];
+        violation_at_node[l] = c.violation_row[node[l]];
+        violation_at_next[l] = c.violation_row[node[l] + 1];
+      }
     }
     if (a + 1 < s.n_controls) locate(a + 1);
+    dp_real* group_violation_key = w.violation_key + c.group * kLanes;
     dp_real* group_before = w.before + c.group * kLanes;
     int* group_control = w.control + c.group * kLanes;
-    // Controls come in index order and only a strictly better pair replaces,
-    // so each group keeps the lowest index among equals, as the reference.
+    // Controls come in index order (dp_offer_to_group).
 #pragma omp simd
     for (int l = 0; l < lanes; ++l) {
-      const dp_real before = c.cost + dp_line_value(at_node[l], at_next[l], weight[l], on[l]);
-      const bool take = before < group_before[l];
-      group_before[l] = take ? before : group_before[l];
-      group_control[l] = take ? c.index : group_control[l];
+      dp_real violation;
+      const dp_real before = c.cost + dp_line_value(at_node[l], at_next[l], violation_at_node[l], violation_at_next[l],
+                                                    weight[l], outside[l], valid[l], &violation);
+      least_violation[l] = dp_least(least_violation[l], violation);
+      dp_offer_to_group(dp_violation_key(violation), before, c.index, &group_violation_key[l], &group_before[l],
+                        &group_control[l]);
     }
   }
   const int n_valid = s.n_base - first < kLanes ? s.n_base - first : kLanes;
   for (int m = 0; m < n_groups; ++m) {
+    dp_real best_violation_key[kLanes];
     dp_real best_total[kLanes];
     dp_real best_before[kLanes];
     int best_control[kLanes];
     for (int l = 0; l < kLanes; ++l) {
+      best_violation_key[l] = INFINITY;
       best_total[l] = INFINITY;
       best_before[l] = INFINITY;
       best_control[l] = 0;
     }
     for (int k = 0; k < n_groups; ++k) {
       const dp_real penalty = s.penalty[m * n_groups + k];
+      const dp_real* group_violation_key = w.violation_key + k * kLanes;
       const dp_real* group_before = w.before + k * kLanes;
       const int* group_control = w.control + k * kLanes;
 #pragma omp simd
-      for (int l = 0; l < w.lanes; ++l) {
-        const dp_real total = dp_add_memory_penalty(group_before[l], penalty);
-        const bool take = dp_better(total, group_before[l], group_control[l], best_total[l], best_before[l], best_control[l]);
-        best_total[l] = take ? total : best_total[l];
-        best_before[l] = take ? group_before[l] : best_before[l];
-        best_control[l] = take ? group_control[l] : best_control[l];
-      }
+      for (int l = 0; l < w.lanes; ++l)
+        dp_offer(group_violation_key[l], group_before[l], group_control[l], penalty, &best_violation_key[l],
+                 &best_total[l], &best_before[l], &best_control[l]);
     }
     for (int l = 0; l < n_valid; ++l) {
       const int state = s.base_states[first + l] + s.offsets[m];
       s.cost_to_go[state] = best_total[l];
+      s.violation[state] = least_violation[l];
       s.policy[state] = static_cast<uint32_t>(best_control[l]);
       s.rows_out[m * s.row_length + first + l] = best_total[l];
+      s.violation_rows_out[m * s.row_length + first + l] = least_violation[l];
     }
   }
 }

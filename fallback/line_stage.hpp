@@ -22,10 +22,12 @@ class LineStage {
  public:
   static int line_dimension(const Problem& problem) { return dp::line_dimension(problem.states); }
 
-  // sinter: the state intermediates of every base state.
-  LineStage(const Problem& problem, const MemoryLayout& layout, const std::vector<dp_real>& sinter, int line_dim,
-            line::Isa isa)
-      : problem_(problem), grid_(problem.states.to_shared()), layout_(layout), line_dim_(line_dim), isa_(isa) {
+  // sinter: the state intermediates of every base state; penalty: the memory
+  // penalty table (MemoryLayout::penalty_table).
+  LineStage(const Problem& problem, const MemoryLayout& layout, const std::vector<dp_real>& sinter,
+            const std::vector<dp_real>& penalty, int line_dim, line::Isa isa)
+      : problem_(problem), grid_(problem.states.to_shared()), layout_(layout), line_dim_(line_dim), isa_(isa),
+        penalty_(penalty) {
     constexpr int nsi = Functions::kStateIntermediate;
     n_base_ = static_cast<int>(layout.base_states.size());
     n_blocks_ = (n_base_ + kLanes - 1) / kLanes;
@@ -39,18 +41,16 @@ class LineStage {
         sinter_[static_cast<std::size_t>(k) * row_length_ + b] = sinter[static_cast<std::size_t>(from) * nsi + k];
     }
     for (auto& rows : rows_) rows.resize(static_cast<std::size_t>(layout.n_groups) * row_length_);
-    penalty_ = layout.penalty_table(grid_, [&](const dp_real* xm, const dp_real* xk) {
-      return Functions::memory_penalty(problem.params.data(), xm, xk);
-    });
+    for (auto& rows : violation_rows_) rows.resize(static_cast<std::size_t>(layout.n_groups) * row_length_);
   }
 
   // One stage from controls prepared for it.
-  void run(const PreparedControls<Functions>& controls, const dp_real* cost_to_go_next, dp_real* cost_to_go,
-           uint32_t* policy) {
-    to_rows(cost_to_go_next, rows_[1]);
+  void run(const PreparedControls<Functions>& controls, const StageRows& rows) {
+    to_rows(rows.cost_to_go_next, rows_[1]);
+    to_rows(rows.violation_next, violation_rows_[1]);
     selected_.clear();
-    select(controls, 0, controls.size(), rows_[1].data(), selected_);
-    const line::Stage s = view(selected_, cost_to_go, policy, rows_[0].data());
+    select(controls, 0, controls.size(), 1, selected_);
+    const line::Stage s = view(selected_, rows.cost_to_go, rows.violation, rows.policy, 0);
 #pragma omp parallel
     {
       Workspace w(layout_.n_groups);
@@ -80,19 +80,19 @@ class LineStage {
     std::vector<std::vector<uint32_t>> policy_rows(2, std::vector<uint32_t>(static_cast<std::size_t>(sol.n_states)));
     const dp_real* params = problem_.params.data();
     to_rows(sol.cost_to_go_at(n_stages), rows_[n_stages & 1]);
+    to_rows(sol.violation_at(n_stages), violation_rows_[n_stages & 1]);
 #pragma omp parallel
     {
       Workspace w(layout_.n_groups);
       for (int k = n_stages - 1; k >= 0; --k) {
         StageCounters& sc = counters[k];
         const int p = k & 1;
-        const dp_real* rows_next = rows_[(k + 1) & 1].data();
         for (int j; (j = sc.prepare_claimed.fetch_add(1, std::memory_order_relaxed)) < n_chunks;) {
           const int begin = j * kPrepareChunk;
           const int end = std::min(nc, begin + kPrepareChunk);
           prepared[p].prepare(params, problem_.exo_at(k), begin, end);
           chunk_selected[p][j].clear();
-          select(prepared[p], begin, end, rows_next, chunk_selected[p][j]);
+          select(prepared[p], begin, end, (k + 1) & 1, chunk_selected[p][j]);
           if (sc.prepare_finished.fetch_add(1, std::memory_order_acq_rel) == n_chunks - 1) {
             selected[p].clear();  // in control order, as the reference's loop
             for (const auto& chunk : chunk_selected[p]) selected[p].insert(selected[p].end(), chunk.begin(), chunk.end());
@@ -101,8 +101,8 @@ class LineStage {
         }
         wait_for_flag(sc.ready);
         if (k + 1 < n_stages) wait_for_flag(counters[k + 1].done);
-        const line::Stage s =
-            view(selected[p], sol.cost_to_go.data() + k * sol.n_states, policy_rows[p].data(), rows_[p].data());
+        const line::Stage s = view(selected[p], sol.cost_to_go.data() + k * sol.n_states,
+                                   sol.violation.data() + k * sol.n_states, policy_rows[p].data(), p);
         for (int b; (b = sc.blocks_claimed.fetch_add(1, std::memory_order_relaxed)) < n_blocks_;) {
           Functions::line_blocks(isa_, s, b, b + 1, w.scratch());
           if (sc.blocks_finished.fetch_add(1, std::memory_order_acq_rel) == n_blocks_ - 1) {
@@ -121,16 +121,19 @@ class LineStage {
 
   struct Workspace {
     explicit Workspace(int n_groups)
-        : before(static_cast<std::size_t>(n_groups) * kLanes), control(before.size()), lane_real(6 * kLanes),
-          lane_int(4 * kLanes) {}
-    line::Scratch scratch() { return {before.data(), control.data(), lane_real.data(), lane_int.data(), kLanes}; }
+        : violation_key(static_cast<std::size_t>(n_groups) * kLanes), before(violation_key.size()),
+          control(violation_key.size()), lane_real(12 * kLanes), lane_int(4 * kLanes) {}
+    line::Scratch scratch() {
+      return {violation_key.data(), before.data(), control.data(), lane_real.data(), lane_int.data(), kLanes};
+    }
+    std::vector<dp_real> violation_key;
     std::vector<dp_real> before;
     std::vector<int> control;
     std::vector<dp_real> lane_real;
     std::vector<int> lane_int;
   };
 
-  // The cost-to-go as rows along the line, one per memory combination.
+  // A value function as rows along the line, one per memory combination.
   void to_rows(const dp_real* cost_to_go, std::vector<dp_real>& rows) const {
     for (int m = 0; m < layout_.n_groups; ++m)
       for (int b = 0; b < n_base_; ++b)
@@ -140,7 +143,8 @@ class LineStage {
   // Appends the controls [begin, end) that can be feasible at this stage:
   // the others, and those whose next memory values are off the grid
   // (dp_interpolate), never reach the lanes.
-  void select(const PreparedControls<Functions>& controls, int begin, int end, const dp_real* rows_next,
+  // rows_next: which of the alternating rows hold the next stage's values.
+  void select(const PreparedControls<Functions>& controls, int begin, int end, int rows_next,
               std::vector<line::Control>& out) const {
     const dp_real* params = problem_.params.data();
     dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
@@ -152,16 +156,19 @@ class LineStage {
       for (int d : layout_.dims) on_grid = on_grid && dp_is_index(x_next[d], grid_.size[d]);
       if (!on_grid) continue;
       const int group = layout_.group_of(x_next);
-      out.push_back({c, group, cost, controls.inter(c), rows_next + static_cast<std::size_t>(group) * row_length_});
+      const std::size_t row = static_cast<std::size_t>(group) * row_length_;
+      out.push_back({c, group, cost, controls.inter(c), rows_[rows_next].data() + row,
+                     violation_rows_[rows_next].data() + row});
     }
   }
 
-  line::Stage view(const std::vector<line::Control>& controls, dp_real* cost_to_go, uint32_t* policy,
-                   dp_real* rows_out) const {
+  // rows_out: which of the alternating rows the stage writes.
+  line::Stage view(const std::vector<line::Control>& controls, dp_real* cost_to_go, dp_real* violation,
+                   uint32_t* policy, int rows_out) {
     return {problem_.params.data(), controls.data(), static_cast<int>(controls.size()), layout_.n_groups,
             penalty_.data(), layout_.offsets.data(), layout_.base_states.data(), n_base_, x_.data(), sinter_.data(),
-            row_length_, grid_.lo[line_dim_], grid_.inv_step[line_dim_], grid_.size[line_dim_],
-            cost_to_go, policy, rows_out};
+            row_length_, grid_.lo[line_dim_], grid_.step[line_dim_], grid_.inv_step[line_dim_], grid_.size[line_dim_],
+            cost_to_go, violation, policy, rows_[rows_out].data(), violation_rows_[rows_out].data()};
   }
 
   const Problem& problem_;
@@ -175,7 +182,8 @@ class LineStage {
   std::vector<dp_real> x_;       // line value per base state, padded with the last to whole blocks
   std::vector<dp_real> sinter_;  // the same for each state intermediate, one after the other
   std::vector<dp_real> rows_[2];  // the cost-to-go along the line of even and odd stages
-  std::vector<dp_real> penalty_;
+  std::vector<dp_real> violation_rows_[2];  // the same for the violation
+  const std::vector<dp_real>& penalty_;
   std::vector<line::Control> selected_;
 };
 

@@ -46,9 +46,13 @@ class StructureAwareBellmanStage : public BellmanStage {
     for (size_t b = 0; b < layout_.base_states.size(); ++b)
       Functions::prepare_state(problem_.params.data(), &layout_.base_values[b * DP_MAX_DIMS],
                                &sinter_[b * Functions::kStateIntermediate]);
+    penalty_ = layout_.penalty_table(grid_, [&](const dp_real* xm, const dp_real* xk) {
+      return Functions::memory_penalty(problem_.params.data(), xm, xk);
+    });
     if constexpr (HasLineForm<Functions>::value) {
       const int line_dim = LineStage<Functions>::line_dimension(problem_);
-      if (line_dim >= 0) line_ = std::make_unique<LineStage<Functions>>(problem_, layout_, sinter_, line_dim, isa_);
+      if (line_dim >= 0)
+        line_ = std::make_unique<LineStage<Functions>>(problem_, layout_, sinter_, penalty_, line_dim, isa_);
     }
   }
 
@@ -62,49 +66,48 @@ class StructureAwareBellmanStage : public BellmanStage {
   std::string backend_name() const override { return "cpu"; }
   std::string device_name() const override { return "structure-aware CPU"; }
 
-  void run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) override {
+  void run(int stage, const StageRows& rows) override {
     const dp_real* params = problem_.params.data();
     const dp_real* exo = problem_.exo_at(stage);
     constexpr int nsi = Functions::kStateIntermediate;
     controls_.prepare(params, exo);
     if constexpr (HasLineForm<Functions>::value) {
-      if (line_) return line_->run(controls_, cost_to_go_next, cost_to_go, policy);
+      if (line_) return line_->run(controls_, rows);
     }
     const int nc = controls_.size();
+    const int n_groups = layout_.n_groups;
     const int n_base = static_cast<int>(layout_.base_states.size());
 #pragma omp parallel
     {
-      std::vector<Group> groups(layout_.n_groups);
+      std::vector<Group> groups(n_groups);
 #pragma omp for schedule(static)
       for (int b = 0; b < n_base; ++b) {
         const dp_real* x = &layout_.base_values[static_cast<std::size_t>(b) * DP_MAX_DIMS];
         const dp_real* sinter = &sinter_[static_cast<std::size_t>(b) * nsi];
         for (Group& g : groups) g = Group{};
+        dp_real least_violation = INFINITY;
         dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
         for (int c = 0; c < nc; ++c) {
           const dp_real cost = Functions::transition(params, exo, controls_.inter(c), sinter, x, controls_.u(c), x_next);
-          const dp_real before = dp_total_cost(cost, &grid_, cost_to_go_next, x_next);
-          if (!(before < INFINITY)) continue;
+          dp_real violation;
+          const dp_real before =
+              dp_evaluate_pair(cost, &grid_, rows.cost_to_go_next, rows.violation_next, x_next, &violation);
+          least_violation = dp_least(least_violation, violation);
+          if (!(before < INFINITY)) continue;  // its next memory values may be off the grid
           Group& g = groups[layout_.group_of(x_next)];
-          if (before < g.before_memory) {  // strict: the lowest index among equals
-            g.before_memory = before;
-            g.control = c;
-            for (int d = 0; d < DP_MAX_DIMS; ++d) g.x_next[d] = x_next[d];
-          }
+          dp_offer_to_group(dp_violation_key(violation), before, c, &g.violation_key, &g.before_memory, &g.control);
         }
-        dp_real xm[DP_MAX_DIMS];
-        for (int m = 0; m < layout_.n_groups; ++m) {
-          for (int d = 0; d < DP_MAX_DIMS; ++d) xm[d] = x[d];
-          layout_.set_memory_values(m, grid_, xm);
+        for (int m = 0; m < n_groups; ++m) {
           dp_candidate best = dp_no_candidate();
-          for (const Group& g : groups) {
-            if (!(g.before_memory < INFINITY)) continue;
-            const dp_real total = dp_add_memory_penalty(g.before_memory, Functions::memory_penalty(params, xm, g.x_next));
-            if (dp_is_better(total, g.before_memory, g.control, &best)) dp_take(&best, total, g.before_memory, g.control);
+          for (int k = 0; k < n_groups; ++k) {
+            const Group& g = groups[k];
+            dp_offer(g.violation_key, g.before_memory, g.control, penalty_[static_cast<std::size_t>(m) * n_groups + k],
+                     &best.violation_key, &best.total, &best.before_memory, &best.control);
           }
           const int s = layout_.base_states[b] + layout_.offsets[m];
-          cost_to_go[s] = best.total;
-          policy[s] = static_cast<uint32_t>(best.control);
+          rows.cost_to_go[s] = best.total;
+          rows.violation[s] = least_violation;
+          rows.policy[s] = static_cast<uint32_t>(best.control);
         }
       }
     }
@@ -112,9 +115,9 @@ class StructureAwareBellmanStage : public BellmanStage {
 
  private:
   struct Group {
+    dp_real violation_key = INFINITY;
     dp_real before_memory = INFINITY;
     int control = 0;
-    dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
   };
 
   const Problem& problem_;
@@ -122,6 +125,7 @@ class StructureAwareBellmanStage : public BellmanStage {
   PreparedControls<Functions> controls_;
   MemoryLayout layout_;
   std::vector<dp_real> sinter_;  // per base state
+  std::vector<dp_real> penalty_;  // MemoryLayout::penalty_table
   line::Isa isa_;
   std::unique_ptr<LineStage<Functions>> line_;  // when the model and the grid have the line form
 };

@@ -15,6 +15,9 @@ void Problem::check() const {
     throw InputError(fmt::format("DP problem: {} exogenous values for {} stages x {} inputs", exo.size(), n_stages, n_exo));
   if (terminal_cost.size() != static_cast<size_t>(states.n_states()))
     throw InputError(fmt::format("DP problem: terminal cost has {} values for {} states", terminal_cost.size(), states.n_states()));
+  if (!terminal_violation.empty() && terminal_violation.size() != static_cast<size_t>(states.n_states()))
+    throw InputError(fmt::format("DP problem: terminal violation has {} values for {} states", terminal_violation.size(),
+                                 states.n_states()));
 }
 
 }  // namespace hevdp::dp

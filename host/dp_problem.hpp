@@ -16,7 +16,12 @@ struct Problem {
   int n_exo = 0;
   std::vector<dp_real> exo;            // n_stages x n_exo, row-major
   std::vector<dp_real> params;         // the model's parameter array
-  std::vector<dp_real> terminal_cost;  // one per state; INFINITY outside the final-state window
+  std::vector<dp_real> terminal_cost;  // one per state
+  // One per state, or empty for none: the terminal constraint as a level-set
+  // function (<= 0 where it holds, > 0 outside, best a signed distance in the
+  // units of the continuous state dimensions, as the grid edges count;
+  // docs/dp_engine.md).
+  std::vector<dp_real> terminal_violation;
 
   const dp_real* exo_at(int stage) const { return exo.data() + static_cast<size_t>(stage) * n_exo; }
   // Throws InputError when sizes disagree.

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "host/dp_memory_layout.hpp"
 #include "model/errors.hpp"
 
 namespace hevdp::dp {
@@ -17,6 +18,7 @@ MemoryEstimate estimate_memory(const Problem& problem, const Model& model) {
   const std::size_t controls = static_cast<std::size_t>(problem.controls.n_controls());
   MemoryEstimate m;
   m.cost_to_go_bytes = (static_cast<std::size_t>(problem.n_stages) + 1) * states * sizeof(dp_real);
+  m.violation_bytes = m.cost_to_go_bytes;
   m.policy_bytes = static_cast<std::size_t>(problem.n_stages) * states * PolicyStore::bytes_per_entry(controls);
   m.working_bytes = states * sizeof(uint32_t) + controls * (model.n_intermediate() + problem.controls.n_dims()) * sizeof(dp_real);
   return m;
@@ -36,9 +38,11 @@ void check_memory(const MemoryEstimate& e, std::size_t limit_bytes) {
   if (e.total() <= limit_bytes) return;
   constexpr double MiB = 1024.0 * 1024.0;
   throw InputError(fmt::format(
-      "grid too large: the solve needs an estimated {:.1f} MiB (cost-to-go {:.1f} MiB, policy {:.1f} MiB, "
-      "working {:.1f} MiB) but only {:.1f} MiB are available; coarsen --soc-grid or --alpha-grid, or shorten the cycle",
-      e.total() / MiB, e.cost_to_go_bytes / MiB, e.policy_bytes / MiB, e.working_bytes / MiB, limit_bytes / MiB));
+      "grid too large: the solve needs an estimated {:.1f} MiB (cost-to-go {:.1f} MiB, violation {:.1f} MiB, policy "
+      "{:.1f} MiB, working {:.1f} MiB) but only {:.1f} MiB are available; coarsen --soc-grid or --alpha-grid, or "
+      "shorten the cycle",
+      e.total() / MiB, e.cost_to_go_bytes / MiB, e.violation_bytes / MiB, e.policy_bytes / MiB, e.working_bytes / MiB,
+      limit_bytes / MiB));
 }
 
 Solution solve_backward(const Problem& problem, const Model& model, BellmanStage& stage,
@@ -48,10 +52,14 @@ Solution solve_backward(const Problem& problem, const Model& model, BellmanStage
   Solution sol;
   sol.n_stages = problem.n_stages;
   sol.n_states = problem.states.n_states();
-  sol.cost_to_go.resize((static_cast<std::size_t>(sol.n_stages) + 1) * sol.n_states);
+  const std::size_t values = (static_cast<std::size_t>(sol.n_stages) + 1) * sol.n_states;
+  const auto terminal_row = static_cast<std::ptrdiff_t>(sol.n_stages * sol.n_states);
+  sol.cost_to_go.resize(values);
+  sol.violation.resize(values);
   sol.policy = PolicyStore(sol.n_stages, sol.n_states, problem.controls.n_controls());
-  std::copy(problem.terminal_cost.begin(), problem.terminal_cost.end(),
-            sol.cost_to_go.begin() + static_cast<std::ptrdiff_t>(sol.n_stages * sol.n_states));
+  std::copy(problem.terminal_cost.begin(), problem.terminal_cost.end(), sol.cost_to_go.begin() + terminal_row);
+  if (!problem.terminal_violation.empty())
+    std::copy(problem.terminal_violation.begin(), problem.terminal_violation.end(), sol.violation.begin() + terminal_row);
   stage.run_backward(sol, progress);
   return sol;
 }
@@ -59,7 +67,7 @@ Solution solve_backward(const Problem& problem, const Model& model, BellmanStage
 void BellmanStage::run_backward(Solution& sol, const Progress& progress) {
   std::vector<uint32_t> policy_row(static_cast<std::size_t>(sol.n_states));
   for (int k = sol.n_stages - 1; k >= 0; --k) {
-    run(k, sol.cost_to_go_at(k + 1), sol.cost_to_go.data() + k * sol.n_states, policy_row.data());
+    run(k, sol.rows(k, policy_row.data()));
     sol.policy.set_stage(k, policy_row.data());
     if (progress) progress(sol.n_stages - k, sol.n_stages);
   }
@@ -93,10 +101,12 @@ bool on_grid(const dp_state_grid& g, const dp_real* x) {
 // Drives the model from x0, choosing each stage's control with `choose`
 // (-1: no control has a finite total there). The trajectory is infeasible
 // from the first stage where no control has a finite total, the chosen
-// control is infeasible, or the next state leaves the grid (where the
-// cost-to-go is not defined).
+// control is infeasible, or the next state leaves the grid (where the value
+// functions are not defined). Whether its final state meets the terminal
+// constraint is final_violation's to say.
 template <class Choose>
-ForwardResult simulate(const Problem& problem, const Model& model, const std::vector<dp_real>& x0, Choose choose) {
+ForwardResult simulate(const Problem& problem, const Model& model, const Solution& solution,
+                       const std::vector<dp_real>& x0, Choose choose) {
   check_initial_state(problem, x0);
   const int nd = problem.states.n_dims();
   const int nu = problem.controls.n_dims();
@@ -114,6 +124,7 @@ ForwardResult simulate(const Problem& problem, const Model& model, const std::ve
   r.states.resize((static_cast<std::size_t>(problem.n_stages) + 1) * nd);
   std::vector<dp_real> x_next(nd);
   const dp_state_grid grid = problem.states.to_shared();
+  r.initial_violation = dp_interpolate(&grid, solution.violation_at(0), x0.data());
   for (int k = 0; k < problem.n_stages; ++k) {
     const dp_real* exo = problem.exo_at(k);
     if (k % kBlockStages == 0) {
@@ -132,15 +143,18 @@ ForwardResult simulate(const Problem& problem, const Model& model, const std::ve
     const dp_real partial =
         model.transition(problem.params.data(), exo, &inter[c * ni], sinter.data(), x, &u[c * nu], x_next.data());
     const dp_real cost = dp_add_memory_penalty(partial, model.memory_penalty(problem.params.data(), x, x_next.data()));
-    if ((no_feasible_control || !(cost < INFINITY && on_grid(grid, x_next.data()))) && r.feasible) {
+    const bool infeasible = no_feasible_control || !(cost < INFINITY);
+    if ((infeasible || !on_grid(grid, x_next.data())) && r.feasible) {
       r.feasible = false;
       r.first_infeasible_stage = k;
+      r.infeasibility = infeasible ? Infeasibility::kNoFeasibleControl : Infeasibility::kLeavesGrid;
     }
     if (!r.feasible) std::copy(x, x + nd, x_next.begin());  // hold the state: nothing after is meaningful
     r.controls.push_back(c);
     r.stage_costs.push_back(cost);
     std::copy(x_next.begin(), x_next.end(), r.states.begin() + static_cast<std::ptrdiff_t>((k + 1) * nd));
   }
+  r.final_violation = dp_interpolate(&grid, solution.violation_at(problem.n_stages), r.state_at(problem.n_stages));
   double total = 0;
   for (dp_real c : r.stage_costs) total += c;
   r.total_cost = total;
@@ -156,15 +170,16 @@ ForwardResult forward_value_based(const Problem& problem, const Model& model, co
   const int nc = static_cast<int>(problem.controls.n_controls());
   const int ni = model.n_intermediate();
   std::vector<dp_real> x_next(problem.states.n_dims());
-  return simulate(problem, model, x0, [&](int k, const dp_real* x, const dp_real* sinter, const dp_real* u,
-                                          const dp_real* inter) {
+  return simulate(problem, model, solution, x0, [&](int k, const dp_real* x, const dp_real* sinter, const dp_real* u,
+                                                    const dp_real* inter) {
     dp_candidate best = dp_no_candidate();
     for (int c = 0; c < nc; ++c) {
       const dp_real cost =
           model.transition(problem.params.data(), problem.exo_at(k), inter + c * ni, sinter, x, u + c * nu, x_next.data());
-      const dp_real before = dp_total_cost(cost, &grid, solution.cost_to_go_at(k + 1), x_next.data());
-      const dp_real total = dp_add_memory_penalty(before, model.memory_penalty(problem.params.data(), x, x_next.data()));
-      if (dp_is_better(total, before, c, &best)) dp_take(&best, total, before, c);
+      dp_real violation;
+      const dp_real before = dp_evaluate_pair(cost, &grid, solution.cost_to_go_at(k + 1), solution.violation_at(k + 1),
+                                              x_next.data(), &violation);
+      dp_offer_candidate(&best, violation, before, c, model.memory_penalty(problem.params.data(), x, x_next.data()));
     }
     return best.total < INFINITY ? static_cast<long long>(best.control) : -1LL;
   });
@@ -173,7 +188,8 @@ ForwardResult forward_value_based(const Problem& problem, const Model& model, co
 ForwardResult forward_stored_policy(const Problem& problem, const Model& model, const Solution& solution,
                                     const std::vector<dp_real>& x0) {
   const dp_state_grid grid = problem.states.to_shared();
-  return simulate(problem, model, x0, [&](int k, const dp_real* x, const dp_real*, const dp_real*, const dp_real*) {
+  return simulate(problem, model, solution, x0,
+                  [&](int k, const dp_real* x, const dp_real*, const dp_real*, const dp_real*) {
     long long flat = 0;
     for (int d = 0; d < grid.n_dims; ++d) {
       long long i = static_cast<long long>(x[d]);
@@ -185,6 +201,47 @@ ForwardResult forward_stored_policy(const Problem& problem, const Model& model, 
     }
     return static_cast<long long>(solution.policy.get(k, flat));
   });
+}
+
+FeasibilityCheck::FeasibilityCheck(const Problem& problem, const Model& model)
+    : problem_(problem), model_(model), u_(problem.controls.flat_values()) {
+  // The transition does not read the memory dimensions, so base states stand
+  // for all; their intermediates once.
+  const MemoryLayout layout(problem.states);
+  base_values_ = layout.base_values;
+  const int nsi = model.n_state_intermediate();
+  const std::size_t n_base = layout.base_states.size();
+  sinter_.resize(n_base * nsi);
+  for (std::size_t b = 0; b < n_base; ++b)
+    model.prepare_state(problem.params.data(), &base_values_[b * DP_MAX_DIMS], &sinter_[b * nsi]);
+}
+
+bool FeasibilityCheck::stage_has_feasible_control(int k) const {
+  const int nu = problem_.controls.n_dims();
+  const long long nc = problem_.controls.n_controls();
+  const int nsi = model_.n_state_intermediate();
+  const std::size_t n_base = base_values_.size() / DP_MAX_DIMS;
+  std::vector<dp_real> inter(static_cast<std::size_t>(model_.n_intermediate()));
+  dp_real x_next[DP_MAX_DIMS];
+  // Most stages stop at their first few pairs.
+  for (long long c = 0; c < nc; ++c) {
+    model_.prepare_control(problem_.params.data(), problem_.exo_at(k), &u_[c * nu], inter.data());
+    for (std::size_t b = 0; b < n_base; ++b)
+      if (model_.transition(problem_.params.data(), problem_.exo_at(k), inter.data(), &sinter_[b * nsi],
+                            &base_values_[b * DP_MAX_DIMS], &u_[c * nu], x_next) < INFINITY)
+        return true;
+  }
+  return false;
+}
+
+std::vector<int> FeasibilityCheck::stages_without_feasible_control() const {
+  std::vector<char> impossible(static_cast<std::size_t>(problem_.n_stages), 0);
+#pragma omp parallel for schedule(dynamic, 16)
+  for (int k = 0; k < problem_.n_stages; ++k) impossible[k] = !stage_has_feasible_control(k);
+  std::vector<int> stages;
+  for (int k = 0; k < problem_.n_stages; ++k)
+    if (impossible[k]) stages.push_back(k);
+  return stages;
 }
 
 }  // namespace hevdp::dp

@@ -13,17 +13,27 @@
 
 namespace hevdp::dp {
 
-// One stage of the backward pass: cost-to-go of `stage` from that of
-// stage+1, and the argmin control of every state (ties: lowest flat index).
 struct Solution;
 using Progress = std::function<void(int stages_done, int stages_total)>;
 
+// The two value functions of the level-set method (dp_common.h), one value
+// per state each: the stage's, written, from the next stage's, read.
+struct StageRows {
+  const dp_real* cost_to_go_next;
+  const dp_real* violation_next;
+  dp_real* cost_to_go;
+  dp_real* violation;
+  uint32_t* policy;
+};
+
+// One stage of the backward pass: cost-to-go and violation of `stage` from
+// those of stage+1, and the argmin control of every state (dp_better).
 class BellmanStage {
  public:
   virtual ~BellmanStage() = default;
   virtual std::string backend_name() const = 0;  // "reference", "cpu", "opencl"
   virtual std::string device_name() const = 0;
-  virtual void run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) = 0;
+  virtual void run(int stage, const StageRows& rows) = 0;
   // The problem's params were changed in place (a sweep's next point): re-derive
   // everything prepared from them, so that a stage serves many solves.
   virtual void params_changed() = 0;
@@ -34,9 +44,10 @@ class BellmanStage {
 
 struct MemoryEstimate {
   std::size_t cost_to_go_bytes = 0;  // every stage, kept for the value-based forward pass
+  std::size_t violation_bytes = 0;   // the same for the level-set value
   std::size_t policy_bytes = 0;
   std::size_t working_bytes = 0;
-  std::size_t total() const { return cost_to_go_bytes + policy_bytes + working_bytes; }
+  std::size_t total() const { return cost_to_go_bytes + violation_bytes + policy_bytes + working_bytes; }
 };
 MemoryEstimate estimate_memory(const Problem& problem, const Model& model);
 // Bytes the solver may use: MemAvailable of /proc/meminfo, or physical memory.
@@ -48,13 +59,26 @@ struct Solution {
   int n_stages = 0;
   long long n_states = 0;
   std::vector<dp_real> cost_to_go;  // (n_stages + 1) x n_states; the last row is the terminal cost
+  std::vector<dp_real> violation;   // the same for the level-set value; the last row is the terminal violation
   PolicyStore policy;
   const dp_real* cost_to_go_at(int stage) const { return cost_to_go.data() + stage * n_states; }
+  const dp_real* violation_at(int stage) const { return violation.data() + stage * n_states; }
+  StageRows rows(int stage, uint32_t* policy_row) {
+    return {cost_to_go_at(stage + 1), violation_at(stage + 1), cost_to_go.data() + stage * n_states,
+            violation.data() + stage * n_states, policy_row};
+  }
 };
 
 // Estimates memory, refuses what will not fit, then runs the stages from last to first.
 Solution solve_backward(const Problem& problem, const Model& model, BellmanStage& stage,
                         std::size_t memory_limit_bytes, const Progress& progress = {});
+
+// Why a forward trajectory is infeasible, from its first infeasible stage.
+enum class Infeasibility {
+  kNone,
+  kNoFeasibleControl,  // every control is infeasible at the state reached
+  kLeavesGrid,         // the next state lies past an edge of the state grid
+};
 
 struct ForwardResult {
   int n_dims = 0;
@@ -62,9 +86,35 @@ struct ForwardResult {
   std::vector<long long> controls;   // flat control index per stage
   std::vector<dp_real> stage_costs;  // per stage
   double total_cost = 0;             // sum of stage_costs, in stage order
+  // The level-set value at the true initial state (interpolated): <= 0 when
+  // the backward pass found that the constraints can be met from it.
+  dp_real initial_violation = 0;
+  // The terminal violation at the true final state: > 0 when it misses the
+  // terminal constraint (by the grid's approximation error, when the
+  // initial violation is <= 0).
+  dp_real final_violation = 0;
   bool feasible = true;
   int first_infeasible_stage = -1;
+  Infeasibility infeasibility = Infeasibility::kNone;
   const dp_real* state_at(int k) const { return states.data() + static_cast<size_t>(k) * n_dims; }
+};
+
+// Whether any control is feasible from any grid state at a stage (some
+// transition finite). A stage where none is makes the problem unsolvable on
+// any grid, however fine, so it is worth knowing before the backward pass.
+// Reads the problem's exogenous inputs at each call.
+class FeasibilityCheck {
+ public:
+  FeasibilityCheck(const Problem& problem, const Model& model);
+  bool stage_has_feasible_control(int stage) const;
+  std::vector<int> stages_without_feasible_control() const;  // on all cores
+
+ private:
+  const Problem& problem_;
+  const Model& model_;
+  std::vector<dp_real> u_;
+  std::vector<dp_real> base_values_;  // the base states (memory dimensions at 0) stand for all
+  std::vector<dp_real> sinter_;
 };
 
 // Re-evaluates every control at the true continuous state against the stored

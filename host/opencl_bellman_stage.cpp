@@ -23,13 +23,21 @@ std::vector<dp_real> memory_penalty_table(const Problem& problem, const Model& m
   });
 }
 
+// Binds args to consecutive kernel arguments from `first` on.
+template <class... Args>
+void bind(cl::Kernel& kernel, cl_uint first, const Args&... args) {
+  cl_uint i = first;
+  (kernel.setArg(i++, args), ...);
+}
+
 }  // namespace
 
 std::size_t OpenClBellmanStage::device_bytes(const Problem& p, const Model& model, int batch) {
   const std::size_t s = static_cast<std::size_t>(p.states.n_states());
   const std::size_t c = static_cast<std::size_t>(p.controls.n_controls());
+  // Two rings (cost-to-go and violation) of batch + 1 rows.
   return sizeof(dp_real) * (p.params.size() + p.exo.size() + c * (p.controls.n_dims() + model.n_intermediate()) +
-                            s * (DP_MAX_DIMS + model.n_state_intermediate()) + (batch + 1) * s) +
+                            s * (DP_MAX_DIMS + model.n_state_intermediate()) + 2 * (batch + 1) * s) +
          sizeof(cl_uint) * batch * s + sizeof(dp_state_grid);
 }
 
@@ -66,8 +74,8 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
       for (const auto& [dev, text] : e.getBuildLog()) log += text;
       throw OpenClUnavailable(fmt::format("OpenCL program build failed on '{}':\n{}", device.name, log));
     }
-    prepare_controls_ = cl::Kernel(program_, line_dim >= 0 ? "dp_prepare_line_controls" : "dp_prepare_controls");
-    bellman_ = cl::Kernel(program_, line_dim >= 0              ? "dp_bellman_stage_line"
+    prepare_controls_ = cl::Kernel(program_, line_form_ ? "dp_prepare_line_controls" : "dp_prepare_controls");
+    bellman_ = cl::Kernel(program_, line_form_                ? "dp_bellman_stage_line"
                                     : options.structure_aware ? "dp_bellman_stage_structured"
                                                               : "dp_bellman_stage");
     prepare_states_ = cl::Kernel(program_, "dp_prepare_states");
@@ -76,62 +84,48 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
     params_ = upload(context_, problem.params);
     grid_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(grid), const_cast<dp_state_grid*>(&grid));
     exo_ = upload(context_, problem.exo);
+    stage_exo_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(dp_real) * std::max(1, problem.n_exo));
     controls_ = upload(context_, problem.controls.flat_values());
     inter_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(dp_real) * std::max(1LL, n_controls_ * model.n_intermediate()));
     states_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(dp_real) * n_states_ * DP_MAX_DIMS);
     sinter_ = cl::Buffer(context_, CL_MEM_READ_WRITE,
                          sizeof(dp_real) * std::max(1LL, n_states_ * model.n_state_intermediate()));
     cost_to_go_ring_ = cl::Buffer(context_, CL_MEM_READ_WRITE, ring);
+    violation_ring_ = cl::Buffer(context_, CL_MEM_READ_WRITE, ring);
     policy_ring_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(cl_uint) * batch_ * n_states_);
 
-    prepare_states_.setArg(0, params_);
-    prepare_states_.setArg(1, grid_);
-    prepare_states_.setArg(2, states_);
-    prepare_states_.setArg(3, sinter_);
+    bind(prepare_states_, 0, params_, grid_, states_, sinter_);
     queue_.enqueueNDRangeKernel(prepare_states_, cl::NullRange, global_range(n_states_), cl::NullRange);
 
-    prepare_controls_.setArg(0, params_);
-    prepare_controls_.setArg(1, exo_);
-    prepare_controls_.setArg(2, static_cast<cl_int>(problem.n_exo));
-    prepare_controls_.setArg(4, controls_);
-    prepare_controls_.setArg(5, static_cast<cl_int>(problem.controls.n_dims()));
-    prepare_controls_.setArg(6, static_cast<cl_int>(n_controls_));
-    prepare_controls_.setArg(7, inter_);
-
-    int arg = 0;
-    bellman_.setArg(arg++, params_);
-    bellman_.setArg(arg++, grid_);
-    bellman_.setArg(arg++, exo_);
-    bellman_.setArg(arg++, static_cast<cl_int>(problem.n_exo));
-    stage_arg_ = arg++;
-    bellman_.setArg(arg++, controls_);
-    bellman_.setArg(arg++, static_cast<cl_int>(problem.controls.n_dims()));
-    bellman_.setArg(arg++, static_cast<cl_int>(n_controls_));
-    bellman_.setArg(arg++, inter_);
-    bellman_.setArg(arg++, states_);
-    bellman_.setArg(arg++, sinter_);
+    // Argument 0 of the prepare kernels is the stage, 0-2 of the Bellman
+    // kernels the ring offsets (enqueue_stage); kernels/bellman_stage.cl.
+    const auto n_exo = static_cast<cl_int>(problem.n_exo);
+    const auto n_u = static_cast<cl_int>(problem.controls.n_dims());
+    const auto n_controls = static_cast<cl_int>(n_controls_);
     work_items_ = n_states_;
     if (options.structure_aware) {
       base_states_ = upload(context_, layout.base_states);
       memory_layout_ = upload(context_, layout.packed());
+      memory_penalty_ = upload(context_, memory_penalty_table(problem, model, layout));
       const auto n_base = static_cast<long long>(layout.base_states.size());
       work_items_ = (n_base + lanes_ - 1) / lanes_;
-      bellman_.setArg(arg++, base_states_);
-      bellman_.setArg(arg++, static_cast<cl_int>(n_base));
-      bellman_.setArg(arg++, memory_layout_);
-    }
-    bellman_.setArg(arg++, cost_to_go_ring_);
-    offsets_arg_ = arg;  // next row, out row, policy ring, policy row
-    bellman_.setArg(arg + 2, policy_ring_);
-    if (line_form_) {
-      memory_penalty_ = upload(context_, memory_penalty_table(problem, model, layout));
-      line_controls_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(dp_real) * 2 * std::max(1LL, n_controls_));
-      prepare_controls_.setArg(8, grid_);
-      prepare_controls_.setArg(9, memory_layout_);
-      prepare_controls_.setArg(10, line_controls_);
-      bellman_.setArg(arg + 4, static_cast<cl_int>(line_dim));
-      bellman_.setArg(arg + 5, memory_penalty_);
-      bellman_.setArg(arg + 6, line_controls_);
+      if (line_form_) {
+        line_controls_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(dp_real) * 2 * std::max(1LL, n_controls_));
+        bind(prepare_controls_, 1, params_, exo_, n_exo, controls_, n_u, n_controls, inter_, grid_, memory_layout_,
+             line_controls_);
+        bind(bellman_, 3, params_, grid_, n_controls, inter_, states_, sinter_, base_states_,
+             static_cast<cl_int>(n_base), memory_layout_, memory_penalty_, cost_to_go_ring_, violation_ring_,
+             policy_ring_, static_cast<cl_int>(line_dim), line_controls_);
+      } else {
+        bind(prepare_controls_, 1, params_, exo_, n_exo, controls_, n_u, n_controls, inter_, stage_exo_);
+        bind(bellman_, 3, params_, grid_, stage_exo_, n_exo, controls_, n_u, n_controls, inter_, states_, sinter_,
+             base_states_, static_cast<cl_int>(n_base), memory_layout_, memory_penalty_, cost_to_go_ring_,
+             violation_ring_, policy_ring_);
+      }
+    } else {
+      bind(prepare_controls_, 1, params_, exo_, n_exo, controls_, n_u, n_controls, inter_, stage_exo_);
+      bind(bellman_, 3, params_, grid_, stage_exo_, n_exo, controls_, n_u, n_controls, inter_, states_, sinter_,
+           cost_to_go_ring_, violation_ring_, policy_ring_);
     }
     queue_.finish();
   } catch (const cl::Error& e) {
@@ -147,12 +141,10 @@ cl::NDRange OpenClBellmanStage::global_range(long long items) const {
 
 void OpenClBellmanStage::enqueue_stage(int stage, int next_row, int out_row, int policy_row) {
   const cl::NDRange local = options_.local_size > 0 ? cl::NDRange(options_.local_size) : cl::NullRange;
-  prepare_controls_.setArg(3, static_cast<cl_int>(stage));
+  prepare_controls_.setArg(0, static_cast<cl_int>(stage));
   queue_.enqueueNDRangeKernel(prepare_controls_, cl::NullRange, cl::NDRange(n_controls_), cl::NullRange);
-  bellman_.setArg(stage_arg_, static_cast<cl_int>(stage));
-  bellman_.setArg(offsets_arg_, static_cast<cl_int>(next_row * n_states_));
-  bellman_.setArg(offsets_arg_ + 1, static_cast<cl_int>(out_row * n_states_));
-  bellman_.setArg(offsets_arg_ + 3, static_cast<cl_int>(policy_row * n_states_));
+  bind(bellman_, 0, static_cast<cl_int>(next_row * n_states_), static_cast<cl_int>(out_row * n_states_),
+       static_cast<cl_int>(policy_row * n_states_));
   queue_.enqueueNDRangeKernel(bellman_, cl::NullRange, global_range(work_items_), local);
 }
 
@@ -160,7 +152,7 @@ void OpenClBellmanStage::params_changed() {
   try {
     queue_.enqueueWriteBuffer(params_, CL_TRUE, 0, sizeof(dp_real) * problem_.params.size(), problem_.params.data());
     queue_.enqueueNDRangeKernel(prepare_states_, cl::NullRange, global_range(n_states_), cl::NullRange);
-    if (line_form_) {
+    if (options_.structure_aware) {
       const std::vector<dp_real> table = memory_penalty_table(problem_, model_, layout_);
       queue_.enqueueWriteBuffer(memory_penalty_, CL_TRUE, 0, sizeof(dp_real) * table.size(), table.data());
     }
@@ -170,13 +162,15 @@ void OpenClBellmanStage::params_changed() {
   }
 }
 
-void OpenClBellmanStage::run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) {
+void OpenClBellmanStage::run(int stage, const StageRows& rows) {
   try {
     const std::size_t row = sizeof(dp_real) * n_states_;
-    queue_.enqueueWriteBuffer(cost_to_go_ring_, CL_FALSE, row, row, cost_to_go_next);
+    queue_.enqueueWriteBuffer(cost_to_go_ring_, CL_FALSE, row, row, rows.cost_to_go_next);
+    queue_.enqueueWriteBuffer(violation_ring_, CL_FALSE, row, row, rows.violation_next);
     enqueue_stage(stage, 1, 0, 0);
-    queue_.enqueueReadBuffer(cost_to_go_ring_, CL_FALSE, 0, row, cost_to_go);
-    queue_.enqueueReadBuffer(policy_ring_, CL_TRUE, 0, sizeof(cl_uint) * n_states_, policy);
+    queue_.enqueueReadBuffer(cost_to_go_ring_, CL_FALSE, 0, row, rows.cost_to_go);
+    queue_.enqueueReadBuffer(violation_ring_, CL_FALSE, 0, row, rows.violation);
+    queue_.enqueueReadBuffer(policy_ring_, CL_TRUE, 0, sizeof(cl_uint) * n_states_, rows.policy);
   } catch (const cl::Error& e) {
     throw std::runtime_error(describe_cl_error(e));
   }
@@ -190,16 +184,21 @@ void OpenClBellmanStage::run_backward(Solution& sol, const Progress& progress) {
     int top = sol.n_stages - 1;  // highest stage of the next batch
     int n = std::min(batch_, top + 1);
     queue_.enqueueWriteBuffer(cost_to_go_ring_, CL_FALSE, n * row, row, sol.cost_to_go_at(sol.n_stages));
+    queue_.enqueueWriteBuffer(violation_ring_, CL_FALSE, n * row, row, sol.violation_at(sol.n_stages));
     while (top >= 0) {
       const int low = top - n + 1;
       for (int k = top; k >= low; --k) enqueue_stage(k, k - low + 1, k - low, k - low);
       queue_.enqueueReadBuffer(cost_to_go_ring_, CL_FALSE, 0, n * row, sol.cost_to_go.data() + low * n_states_);
+      queue_.enqueueReadBuffer(violation_ring_, CL_FALSE, 0, n * row, sol.violation.data() + low * n_states_);
       queue_.enqueueReadBuffer(policy_ring_, CL_TRUE, 0, sizeof(cl_uint) * n * n_states_, policy.data());
       for (int k = low; k <= top; ++k) sol.policy.set_stage(k, policy.data() + (k - low) * n_states_);
       if (progress) progress(sol.n_stages - low, sol.n_stages);
       top = low - 1;
       const int next_n = std::min(batch_, top + 1);
-      if (next_n > 0) queue_.enqueueCopyBuffer(cost_to_go_ring_, cost_to_go_ring_, 0, next_n * row, row);
+      if (next_n > 0) {
+        queue_.enqueueCopyBuffer(cost_to_go_ring_, cost_to_go_ring_, 0, next_n * row, row);
+        queue_.enqueueCopyBuffer(violation_ring_, violation_ring_, 0, next_n * row, row);
+      }
       n = next_n;
     }
   } catch (const cl::Error& e) {

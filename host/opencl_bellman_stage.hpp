@@ -42,7 +42,7 @@ class OpenClBellmanStage : public BellmanStage {
 
   std::string backend_name() const override { return "opencl"; }
   std::string device_name() const override { return device_.name; }
-  void run(int stage, const dp_real* cost_to_go_next, dp_real* cost_to_go, uint32_t* policy) override;
+  void run(int stage, const StageRows& rows) override;
   void run_backward(Solution& solution, const Progress& progress) override;
   void params_changed() override;  // uploads the params (and the memory penalty table) and prepares the states again
 
@@ -56,7 +56,7 @@ class OpenClBellmanStage : public BellmanStage {
   const Problem& problem_;
   const Model& model_;
   MemoryLayout layout_;
-  bool line_form_ = false;  // the line-form kernels, with their memory penalty table
+  bool line_form_ = false;  // the line-form kernels
   int lanes_ = 1;           // states per work item of the line-form kernel
   OpenClDevice device_;
   OpenClOptions options_;
@@ -70,8 +70,8 @@ class OpenClBellmanStage : public BellmanStage {
   cl::Kernel prepare_states_;
   cl::Kernel bellman_;
   long long work_items_ = 0;  // states, or base states when structure-aware
-  int stage_arg_ = 0, offsets_arg_ = 0;  // positions of the per-stage kernel arguments
-  cl::Buffer params_, grid_, exo_, controls_, inter_, states_, sinter_, cost_to_go_ring_, policy_ring_;
+  cl::Buffer params_, grid_, exo_, stage_exo_, controls_, inter_, states_, sinter_;
+  cl::Buffer cost_to_go_ring_, violation_ring_, policy_ring_;
   cl::Buffer base_states_, memory_layout_, memory_penalty_, line_controls_;
 };
 

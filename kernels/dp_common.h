@@ -27,11 +27,16 @@
  *             only the memory dimensions of x and x_next.
  *
  * The total of a pair is ((stage cost + cost-to-go at x_next) + memory
- * penalty). Candidates are ordered by total, then by the part before the
- * memory penalty, then by flat control index. This order lets a
- * structure-aware stage evaluate each pair once per non-memory state, keep
- * the best per next memory value, and add the penalties per state, with the
- * same bits as the full grid.
+ * penalty). Constraints are handled by the level-set method (Elbert,
+ * Ebbesen, Guzzella, IEEE TCST 2013; docs/dp_engine.md): a second value
+ * function, the violation, is propagated and interpolated like the
+ * cost-to-go; a pair's violation is the next state's (or its distance past a
+ * grid edge), and a state's is the least over its pairs. Candidates are
+ * ordered by violation key (0 for every pair that keeps the constraints),
+ * then by total, then by the part before the memory penalty, then by flat
+ * control index. This order lets a structure-aware stage evaluate each pair
+ * once per non-memory state, keep the best per next memory value, and add
+ * the penalties per state, with the same bits as the full grid.
  *
  * Line form (optional, used by the vectorized CPU stage and the line-form
  * OpenCL kernel). A model whose only state dimension besides the memory
@@ -131,59 +136,101 @@ DP_INLINE int dp_is_index(dp_real x, int size) {
   return x >= (dp_real)0 && x <= (dp_real)(size - 1) && (dp_real)(int)x == x;
 }
 
-/* Cost-to-go at an arbitrary next state: multilinear in the continuous
- * dimensions, exact index in the discrete ones. A next state off the grid
- * (or a discrete value that is not an exact index) costs INFINITY.
- * Corners are reduced along the continuous dimensions in increasing order. */
-DP_INLINE dp_real dp_interpolate(const dp_state_grid* g, DP_GLOBAL const dp_real* cost_to_go,
-                                 const dp_real* x) {
-  int base = 0;
-  int n_cont = 0;
+/* Where a next state lies on the grid: the flat index of its lowest corner,
+ * the continuous dimensions' strides and weights, and how far it lies past
+ * the grid's edges (the largest distance over the continuous dimensions,
+ * each located at its edge; -INFINITY on the grid; dp_line_node). Not valid: a discrete value that
+ * is not an exact index, or a continuous one that is not a number (an
+ * infeasible pair). */
+typedef struct {
+  int valid;
+  int base;
+  int n_cont;
   int cont_stride[DP_MAX_DIMS];
   dp_real cont_weight[DP_MAX_DIMS];
+  dp_real outside;
+} dp_location;
+
+DP_INLINE void dp_locate(const dp_state_grid* g, const dp_real* x, dp_location* loc) {
+  loc->valid = 1;
+  loc->base = 0;
+  loc->n_cont = 0;
+  loc->outside = -INFINITY; /* on the grid (dp_line_node) */
   for (int d = 0; d < g->n_dims; ++d) {
     if (g->kind[d] == DP_DISCRETE) {
-      if (!dp_is_index(x[d], g->size[d])) return INFINITY;
-      base += (int)x[d] * g->stride[d];
+      if (!dp_is_index(x[d], g->size[d])) {
+        loc->valid = 0;
+        return;
+      }
+      loc->base += (int)x[d] * g->stride[d];
     } else {
-      dp_real t = (x[d] - g->lo[d]) * g->inv_step[d];
-      if (!dp_on_dimension(t, g->size[d])) return INFINITY;
-      t = dp_snap_to_node(t);
-      int i0 = dp_lower_node(t, g->size[d]);
-      base += i0 * g->stride[d];
-      cont_stride[n_cont] = g->stride[d];
-      cont_weight[n_cont] = t - (dp_real)i0;
-      ++n_cont;
+      dp_real weight;
+      dp_real outside;
+      int valid;
+      int i0 = dp_line_node(g->lo[d], g->step[d], g->inv_step[d], g->size[d], x[d], &weight, &outside, &valid);
+      if (!valid) {
+        loc->valid = 0;
+        return;
+      }
+      loc->base += i0 * g->stride[d];
+      loc->cont_stride[loc->n_cont] = g->stride[d];
+      loc->cont_weight[loc->n_cont] = weight;
+      loc->n_cont += 1;
+      if (outside > loc->outside) loc->outside = outside;
     }
   }
+}
+
+/* A value function (one value per state) at a located state: multilinear in
+ * the continuous dimensions, corners reduced along them in increasing order. */
+DP_INLINE dp_real dp_blend(const dp_location* loc, DP_GLOBAL const dp_real* values) {
+  int base = loc->base;
+  int n_cont = loc->n_cont;
   /* Shortcuts with the same arithmetic as the general reduction below. */
-  if (n_cont == 0) return cost_to_go[base];
-  if (n_cont == 1) return dp_lerp(cost_to_go[base], cost_to_go[base + cont_stride[0]], cont_weight[0]);
+  if (n_cont == 0) return values[base];
+  if (n_cont == 1) return dp_lerp(values[base], values[base + loc->cont_stride[0]], loc->cont_weight[0]);
   dp_real corner[DP_MAX_CORNERS];
   int n_corners = 1 << n_cont;
   for (int c = 0; c < n_corners; ++c) {
     int offset = base;
     for (int j = 0; j < n_cont; ++j)
-      if ((c >> j) & 1) offset += cont_stride[j];
-    corner[c] = cost_to_go[offset];
+      if ((c >> j) & 1) offset += loc->cont_stride[j];
+    corner[c] = values[offset];
   }
   for (int j = 0; j < n_cont; ++j) {
     int n_pairs = n_corners >> (j + 1); /* not "half": a type in OpenCL C */
-    for (int c = 0; c < n_pairs; ++c) corner[c] = dp_lerp(corner[2 * c], corner[2 * c + 1], cont_weight[j]);
+    for (int c = 0; c < n_pairs; ++c) corner[c] = dp_lerp(corner[2 * c], corner[2 * c + 1], loc->cont_weight[j]);
   }
   return corner[0];
 }
 
-/* Stage cost plus cost-to-go; INFINITY when either is. */
-DP_INLINE dp_real dp_total_cost(dp_real stage_cost, const dp_state_grid* g,
-                                DP_GLOBAL const dp_real* cost_to_go_next, const dp_real* x_next) {
-  if (!(stage_cost < INFINITY)) return INFINITY;
-  return stage_cost + dp_interpolate(g, cost_to_go_next, x_next);
+/* A value function at an arbitrary state; a state past the grid's edges
+ * takes the value at the nearest edge, an invalid one (dp_locate) INFINITY. */
+DP_INLINE dp_real dp_interpolate(const dp_state_grid* g, DP_GLOBAL const dp_real* values, const dp_real* x) {
+  dp_location loc;
+  dp_locate(g, x, &loc);
+  return loc.valid ? dp_blend(&loc, values) : INFINITY;
 }
 
-/* The argmin's order (see the top of this file). Infinite or NaN totals never
- * win; the initial best is {INFINITY, INFINITY, 0}. */
+/* A pair's part before the memory penalty: stage cost plus the cost-to-go
+ * at x_next, INFINITY when either is or x_next is invalid. *violation gets
+ * its level-set value (dp_past_edge), INFINITY where the cost-to-go is. */
+DP_INLINE dp_real dp_evaluate_pair(dp_real stage_cost, const dp_state_grid* g, DP_GLOBAL const dp_real* cost_to_go_next,
+                                   DP_GLOBAL const dp_real* violation_next, const dp_real* x_next,
+                                   dp_real* violation) {
+  *violation = INFINITY;
+  if (!(stage_cost < INFINITY)) return INFINITY;
+  dp_location loc;
+  dp_locate(g, x_next, &loc);
+  if (!loc.valid) return INFINITY;
+  dp_real value = dp_blend(&loc, cost_to_go_next);
+  *violation = value < INFINITY ? dp_past_edge(dp_blend(&loc, violation_next), loc.outside) : INFINITY;
+  return stage_cost + value;
+}
+
+/* The state's best candidate in the argmin's order (dp_better). */
 typedef struct {
+  dp_real violation_key;
   dp_real total;
   dp_real before_memory;
   int control;
@@ -191,20 +238,17 @@ typedef struct {
 
 DP_INLINE dp_candidate dp_no_candidate(void) {
   dp_candidate c;
+  c.violation_key = INFINITY;
   c.total = INFINITY;
   c.before_memory = INFINITY;
   c.control = 0;
   return c;
 }
 
-DP_INLINE int dp_is_better(dp_real total, dp_real before_memory, int control, const dp_candidate* best) {
-  return dp_better(total, before_memory, control, best->total, best->before_memory, best->control);
-}
-
-DP_INLINE void dp_take(dp_candidate* best, dp_real total, dp_real before_memory, int control) {
-  best->total = total;
-  best->before_memory = before_memory;
-  best->control = control;
+DP_INLINE void dp_offer_candidate(dp_candidate* best, dp_real violation, dp_real before_memory, int control,
+                                  dp_real memory_penalty) {
+  dp_offer(dp_violation_key(violation), before_memory, control, memory_penalty, &best->violation_key, &best->total,
+           &best->before_memory, &best->control);
 }
 
 #endif

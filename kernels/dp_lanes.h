@@ -31,13 +31,12 @@ DP_LANE_FN dp_lane_real dp_lerp(dp_lane_real a, dp_lane_real b, dp_lane_real w) 
 }
 
 /* The steps of locating a continuous value t (in grid steps from lo) on a
- * dimension of `size` nodes, shared by dp_interpolate and
- * dp_interpolate_line. Loops over them vectorize only without branches, and
- * the compiler may not evaluate a comparison or an operation the source does
- * not (it could raise a floating-point flag): hence selects of values
- * computed up front and & | instead of && ||, here and in the model's line
- * form. Converting t + 0.5 truncates toward zero, which is rounding for
- * t > -0.5. */
+ * dimension of `size` nodes, shared by dp_locate and the line form. Loops
+ * over them vectorize only without branches, and the compiler may not
+ * evaluate a comparison or an operation the source does not (it could raise
+ * a floating-point flag): hence selects of values computed up front and & |
+ * instead of && ||, here and in the model's line form. Converting t + 0.5
+ * truncates toward zero, which is rounding for t > -0.5. */
 DP_LANE_FN dp_lane_int dp_on_dimension(dp_lane_real t, int size) {
   return (t >= (dp_real)(-DP_SNAP_STEPS)) & (t <= (dp_real)(size - 1) + (dp_real)DP_SNAP_STEPS);
 }
@@ -51,34 +50,51 @@ DP_LANE_FN dp_lane_int dp_lower_node(dp_lane_real t, int size) {
   return i0 > size - 2 ? (dp_lane_int)(size - 2) : i0;
 }
 
-/* dp_interpolate on a grid with one continuous dimension (of `size` nodes
- * from lo, flat stride `stride`), at its value x, where `row` is the cost-to-go
- * shifted by the discrete dimensions' part of the flat index: the same bits.
- * In two halves around its two loads, for callers that gather them
- * separately: dp_line_node gives the lower node and the weight, and whether x
- * lies on the grid; dp_line_value blends the two loaded values. Branch-free
- * for loops over x: off the grid the index arithmetic runs on the stand-in
- * coordinate 0, so that every load stays inside the row. */
-DP_LANE_FN dp_lane_int dp_line_node(dp_real lo, dp_real inv_step, int size, dp_lane_real x, dp_lane_real* weight,
-                                    dp_lane_int* on) {
+/* Where a continuous value x lies on a dimension of `size` nodes from lo:
+ * the lower node of its interval and the weight of the upper one. A value
+ * past an edge is located at that edge, and *outside is how far past it lies
+ * (in the dimension's own units; -INFINITY on the grid, so that
+ * dp_past_edge is one maximum): the level-set method counts
+ * that distance as a constraint violation instead of making the cost-to-go
+ * infinite there (docs/dp_engine.md). *valid is false for INFINITY or NaN
+ * (an infeasible pair); the index arithmetic then runs on the stand-in
+ * coordinate 0, so that every load stays inside the row. Branch-free for
+ * loops over x. */
+DP_LANE_FN dp_lane_int dp_line_node(dp_real lo, dp_real step, dp_real inv_step, int size, dp_lane_real x,
+                                    dp_lane_real* weight, dp_lane_real* outside, dp_lane_int* valid) {
   dp_lane_real t = (x - lo) * inv_step;
-  *on = dp_on_dimension(t, size);
-  t = dp_snap_to_node(*on ? t : (dp_lane_real)0);
+  *valid = (t > -INFINITY) & (t < INFINITY);
+  t = dp_snap_to_node(*valid ? t : (dp_lane_real)0);
+  dp_real top = (dp_real)(size - 1);
+  dp_lane_int below = t < (dp_real)0;
+  dp_lane_int above = t > top;
+  dp_lane_real past = below ? -t : t - top;
+  *outside = (below | above) ? past * step : (dp_lane_real)(-INFINITY);
+  t = below ? (dp_lane_real)0 : (above ? (dp_lane_real)top : t);
   dp_lane_int i0 = dp_lower_node(t, size);
   *weight = t - DP_LANE_REAL(i0);
   return i0;
 }
-DP_LANE_FN dp_lane_real dp_line_value(dp_lane_real at_node, dp_lane_real at_next_node, dp_lane_real weight,
-                                      dp_lane_int on) {
-  dp_lane_real value = dp_lerp(at_node, at_next_node, weight);
-  return on ? value : (dp_lane_real)INFINITY;
+
+/* The level-set value of a pair (Elbert, Ebbesen, Guzzella 2013): the next
+ * stage's violation interpolated at the next state, or, past a grid edge,
+ * the larger of that and the distance past the edge. <= 0: the constraints
+ * can still be met from the next state. */
+DP_LANE_FN dp_lane_real dp_past_edge(dp_lane_real violation, dp_lane_real outside) {
+  return outside > violation ? outside : violation;
 }
-DP_LANE_FN dp_lane_real dp_interpolate_line(DP_GLOBAL const dp_real* row, int stride, dp_real lo, dp_real inv_step,
-                                            int size, dp_lane_real x) {
-  dp_lane_real weight;
-  dp_lane_int on;
-  dp_lane_int i0 = dp_line_node(lo, inv_step, size, x, &weight, &on);
-  return dp_line_value(DP_LANE_GATHER(row, i0 * stride), DP_LANE_GATHER(row, (i0 + 1) * stride), weight, on);
+
+/* The second half of the line form's interpolation, after the two loads of
+ * each value function at the nodes dp_line_node found: the cost-to-go
+ * (INFINITY for an infeasible pair) and, in *violation, the level-set value
+ * (INFINITY where the cost-to-go is), as dp_evaluate_pair. */
+DP_LANE_FN dp_lane_real dp_line_value(dp_lane_real at_node, dp_lane_real at_next_node, dp_lane_real violation_at_node,
+                                      dp_lane_real violation_at_next_node, dp_lane_real weight, dp_lane_real outside,
+                                      dp_lane_int valid, dp_lane_real* violation) {
+  dp_lane_real value = valid ? dp_lerp(at_node, at_next_node, weight) : (dp_lane_real)INFINITY;
+  dp_lane_real h = dp_past_edge(dp_lerp(violation_at_node, violation_at_next_node, weight), outside);
+  *violation = value < INFINITY ? h : (dp_lane_real)INFINITY;
+  return value;
 }
 
 /* Total of a pair from the part before the memory penalty. */
@@ -88,16 +104,66 @@ DP_LANE_FN dp_lane_real dp_add_memory_penalty(dp_lane_real before_memory, dp_rea
 }
 
 /* The argmin's order (see the top of dp_common.h): whether a candidate beats
- * the best so far. Infinite or NaN totals never win. Every comparison up
- * front, so that loops over candidates vectorize. */
-DP_LANE_FN dp_lane_int dp_better(dp_lane_real total, dp_lane_real before_memory, dp_lane_int control,
-                                 dp_lane_real best_total, dp_lane_real best_before_memory, dp_lane_int best_control) {
+ * the best so far. Keys in turn: the violation key (0 for every candidate
+ * that keeps the constraints, dp_violation_key), the total, the part before
+ * the memory penalty, the flat control index. Infinite or NaN totals never
+ * win. Every comparison up front, so that loops over candidates vectorize. */
+DP_LANE_FN dp_lane_int dp_better(dp_lane_real violation_key, dp_lane_real total, dp_lane_real before_memory,
+                                 dp_lane_int control, dp_lane_real best_violation_key, dp_lane_real best_total,
+                                 dp_lane_real best_before_memory, dp_lane_int best_control) {
   dp_lane_int finite = total < INFINITY;
+  dp_lane_int violation_differs = violation_key != best_violation_key;
+  dp_lane_int violation_less = violation_key < best_violation_key;
   dp_lane_int total_differs = total != best_total;
   dp_lane_int total_less = total < best_total;
   dp_lane_int before_differs = before_memory != best_before_memory;
   dp_lane_int before_less = before_memory < best_before_memory;
   dp_lane_int control_less = control < best_control;
   dp_lane_int later_keys = before_differs ? before_less : control_less;
-  return finite & (total_differs ? total_less : later_keys);
+  dp_lane_int cost_keys = total_differs ? total_less : later_keys;
+  return finite & (violation_differs ? violation_less : cost_keys);
 }
+
+/* A pair's violation key: among pairs that keep the constraints (level-set
+ * value <= 0) only the cost counts; otherwise the least violation wins. */
+DP_LANE_FN dp_lane_real dp_violation_key(dp_lane_real violation) {
+  return violation > (dp_real)0 ? violation : (dp_lane_real)0;
+}
+
+/* The per-state reduction of every Bellman stage, in two steps written once
+ * here; the loops around them differ between backends, their arithmetic does
+ * not.
+ * 1. dp_offer_to_group: a pair (in flat control order) against the best so
+ *    far among the pairs with its next memory values (its group), by
+ *    violation key and then the part before the memory penalty; strict, so
+ *    the lowest index stays among equals. Within a group the memory penalty
+ *    is one constant and x -> fl(x + p) is monotone, so the group's winner
+ *    is also its winner in the full order of dp_better.
+ * 2. dp_offer: a candidate (a group's best, or one pair in the full-grid
+ *    reference), with the memory penalty into it, against the state's best
+ *    in the full order. */
+DP_LANE_FN void dp_offer_to_group(dp_lane_real violation_key, dp_lane_real before_memory, dp_lane_int control,
+                                  dp_lane_real* group_violation_key, dp_lane_real* group_before_memory,
+                                  dp_lane_int* group_control) {
+  /* An infinite part before the memory penalty has an infinite violation
+   * key (dp_line_value, dp_evaluate_pair), so it never replaces: no check. */
+  dp_lane_int violation_differs = violation_key != *group_violation_key;
+  dp_lane_int take = violation_differs ? violation_key < *group_violation_key : before_memory < *group_before_memory;
+  *group_violation_key = take ? violation_key : *group_violation_key;
+  *group_before_memory = take ? before_memory : *group_before_memory;
+  *group_control = take ? control : *group_control;
+}
+DP_LANE_FN void dp_offer(dp_lane_real violation_key, dp_lane_real before_memory, dp_lane_int control,
+                         dp_real memory_penalty, dp_lane_real* best_violation_key, dp_lane_real* best_total,
+                         dp_lane_real* best_before_memory, dp_lane_int* best_control) {
+  dp_lane_real total = dp_add_memory_penalty(before_memory, memory_penalty);
+  dp_lane_int take = dp_better(violation_key, total, before_memory, control, *best_violation_key, *best_total,
+                               *best_before_memory, *best_control);
+  *best_violation_key = take ? violation_key : *best_violation_key;
+  *best_total = take ? total : *best_total;
+  *best_before_memory = take ? before_memory : *best_before_memory;
+  *best_control = take ? control : *best_control;
+}
+
+/* The state's level-set value: the least violation over all its pairs. */
+DP_LANE_FN dp_lane_real dp_least(dp_lane_real a, dp_lane_real b) { return b < a ? b : a; }

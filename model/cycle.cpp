@@ -133,7 +133,6 @@ Cycle load_cycle_csv(const std::string& path) {
       const unsigned line = csv->get_file_line();
       const double ti = parse_number(time_field, "time_s", path, line);
       const double vi = parse_number(speed_field, "speed_kmh", path, line);
-      if (t.empty() && ti != 0) throw error_at(path, line, "time must start at 0 s, not " + num(ti) + " s");
       if (!t.empty() && ti <= t.back())
         throw error_at(path, line,
                        "time " + num(ti) + " s does not increase (previous " + num(t.back()) + " s)");
@@ -150,6 +149,9 @@ Cycle load_cycle_csv(const std::string& path) {
   if (n < 2)
     throw error_at(path, n ? lines.back() : std::max(1u, csv->get_file_line()),
                    "only " + std::to_string(n) + " sample(s); a cycle needs at least 2");
+  // Many published cycle files start at t = 1 s: the times count from the first sample.
+  const double offset = t.front();
+  for (double& ti : t) ti -= offset;
   const double step = t[1] - t[0];
   for (std::size_t k = 2; k < n; ++k)
     if (std::abs((t[k] - t[k - 1]) - step) > kStepTol * step)
@@ -170,7 +172,7 @@ Cycle load_cycle_csv(const std::string& path) {
                          num(step) + " s steps cannot be resampled to 1 s");
     c.speed_mps = resample_to_1s(v, static_cast<int>(whole));
   }
-  c.phases = {{c.name, 0, c.n_intervals()}};
+  c.phases = {{c.name, 0, c.n_intervals(), offset}};
   return c;
 }
 
@@ -205,7 +207,7 @@ Cycle concatenate(const std::vector<Cycle>& parts, const std::string& name) {
     }
     const int first = out.speed_mps.empty() ? 0 : out.n_intervals();
     out.speed_mps.insert(out.speed_mps.end(), p.speed_mps.begin() + skip, p.speed_mps.end());
-    out.phases.push_back({p.name, first, out.n_intervals()});
+    out.phases.push_back({p.name, first, out.n_intervals(), p.phases.front().time_offset_s});
   }
   return out;
 }

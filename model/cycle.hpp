@@ -11,6 +11,7 @@ struct CyclePhase {
   std::string name;
   int first_sample = 0;  // index into Cycle::speed_mps
   int last_sample = 0;   // inclusive
+  double time_offset_s = 0;  // its file's first time stamp, subtracted so that its samples start at t = 0
 };
 
 struct Cycle {
@@ -24,8 +25,9 @@ struct Cycle {
   double distance_m() const;  // trapezoidal rule, the same as the stage discretization
 };
 
-// Reads `time_s,speed_kmh` (header required, extra columns ignored). Time must
-// start at 0 and increase strictly; steps other than 1 s are resampled to 1 s by
+// Reads `time_s,speed_kmh` (header required, extra columns ignored). Time
+// must increase strictly; a first time stamp other than 0 is subtracted from
+// all (CyclePhase::time_offset_s); steps other than 1 s are resampled to 1 s by
 // linear interpolation when the times are integral multiples of a constant
 // step, refused otherwise. Throws InputError naming the file and line.
 Cycle load_cycle_csv(const std::string& path);

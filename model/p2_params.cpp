@@ -38,7 +38,7 @@ void set_p2_penalties(std::vector<dp_real>& p, const Penalties& penalties) {
   p.at(P2_PHI_RESERVE_G) = penalties.reserve_g;
 }
 
-std::vector<dp_real> pack_p2_params(const Vehicle& v, const Penalties& penalties, double dt_s) {
+std::vector<dp_real> pack_p2_params(const Vehicle& v, const Penalties& penalties, double dt_s, bool brake_blending) {
   if (v.n_gears() < 1 || v.n_gears() > P2_MAX_GEARS)
     throw InputError(fmt::format("vehicle '{}': {} gears, the model supports 1 to {}", v.name, v.n_gears(), P2_MAX_GEARS));
   std::vector<dp_real> p(P2_HEADER_SIZE, 0.0);
@@ -64,6 +64,7 @@ std::vector<dp_real> pack_p2_params(const Vehicle& v, const Penalties& penalties
   p[P2_BATT_CURRENT_MAX_A] = v.battery.current_max_A;
   p[P2_BATT_CURRENT_MIN_A] = v.battery.current_min_A;
   p[P2_ACCESSORY_POWER_W] = v.battery.accessory_power_W;
+  p[P2_BRAKE_BLENDING] = brake_blending ? 1.0 : 0.0;
   append_curve(p, P2_TAB_ENG_TORQUE_MAX, v.engine.torque_max_Nm);
   append_map(p, P2_TAB_ENG_FUEL_RATE, v.engine.fuel_rate_g_s);
   append_curve(p, P2_TAB_EM_TORQUE_MAX, v.e_machine.torque_max_Nm);

@@ -15,7 +15,10 @@ struct Penalties {
   double reserve_g = 0;  // phi_reserve: grams per step at full torque use
 };
 
-std::vector<dp_real> pack_p2_params(const Vehicle& vehicle, const Penalties& penalties, double dt_s);
+// brake_blending: alpha in [0, 1] is the friction brakes' share of braking
+// (model/p2_physics.h, docs/model.md); off, braking regenerates all it can.
+std::vector<dp_real> pack_p2_params(const Vehicle& vehicle, const Penalties& penalties, double dt_s,
+                                    bool brake_blending = true);
 // Writes the penalty slots only (a sweep's next point); InputError unless each
 // factor is finite and >= 0.
 void set_p2_penalties(std::vector<dp_real>& params, const Penalties& penalties);

@@ -48,7 +48,8 @@
 #define P2_TAB_BATT_OCV 24
 #define P2_TAB_BATT_R0 25
 #define P2_SOC_PER_AMPERE_STEP 26 /* dt / (3600 Q): soc change per ampere over one stage */
-#define P2_GEAR_RATIO_0 27
+#define P2_BRAKE_BLENDING 27 /* 1: alpha = 1 brakes on friction alone; 0: braking always regenerates */
+#define P2_GEAR_RATIO_0 28
 #define P2_GEAR_EFFICIENCY_0 (P2_GEAR_RATIO_0 + P2_MAX_GEARS)
 #define P2_HEADER_SIZE (P2_GEAR_EFFICIENCY_0 + P2_MAX_GEARS)
 
@@ -73,16 +74,17 @@
 #define P2_MODE_BRAKING 4
 #define P2_MODE_STANDSTILL 5
 
-/* Reasons an operating point is infeasible (bit flags). When braking or at
- * standstill the split is undefined (the engine is off), so only alpha = 0
- * stands for it; other values would repeat the same point. */
+/* Reasons an operating point is infeasible (bit flags). At standstill (no
+ * torque demand) the split is undefined, so only alpha = 0 stands for it;
+ * other values would repeat the same point. When braking, alpha is the
+ * friction brakes' share: 0 or, with brake blending, 1. */
 #define P2_INFEASIBLE_ENGINE_SPEED 1
 #define P2_INFEASIBLE_ENGINE_TORQUE 2
 #define P2_INFEASIBLE_EM_SPEED 4
 #define P2_INFEASIBLE_EM_TORQUE 8
 #define P2_INFEASIBLE_BATTERY_POWER 16
 #define P2_INFEASIBLE_BATTERY_CURRENT 32
-#define P2_INFEASIBLE_SPLIT_WHILE_BRAKING 64
+#define P2_INFEASIBLE_SPLIT_WHILE_BRAKING 64 /* alpha outside what braking or standstill allows */
 
 typedef struct {
   dp_real gearbox_speed_rad_s;
@@ -223,11 +225,16 @@ DP_INLINE void p2_operating_point_at(DP_GLOBAL const dp_real* p, dp_real speed_m
     op->em_torque_Nm = (demand - engine_torque) / tc;
     if (op->em_torque_Nm > em_max || op->em_torque_Nm < em_min) op->infeasible |= P2_INFEASIBLE_EM_TORQUE;
   } else {
-    /* Braking or standstill: engine off, the e-machine recovers what its
-     * generator limit allows, the friction brakes take the rest. */
-    if (alpha != (dp_real)0) op->infeasible |= P2_INFEASIBLE_SPLIT_WHILE_BRAKING;
+    /* Braking or standstill: engine off. The e-machine recovers what its
+     * generator limit allows, the friction brakes take the rest; with brake
+     * blending alpha = 1 brakes on friction alone, so that a full battery
+     * can always stop the car (docs/model.md: why two levels). */
+    int blends = p[P2_BRAKE_BLENDING] != (dp_real)0 && demand < (dp_real)0;
+    int allowed = alpha == (dp_real)0 || (blends && alpha == (dp_real)1);
+    if (!allowed) op->infeasible |= P2_INFEASIBLE_SPLIT_WHILE_BRAKING;
     dp_real em_request = demand / tc;
-    op->em_torque_Nm = em_request < em_min ? em_min : em_request;
+    dp_real em_regeneration = em_request < em_min ? em_min : em_request;
+    op->em_torque_Nm = alpha == (dp_real)0 ? em_regeneration : (dp_real)0;
     op->friction_brake_torque_Nm = (em_request - op->em_torque_Nm) * tc;
   }
 

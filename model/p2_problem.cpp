@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "errors.hpp"
 #include "p2_physics.h"
 
@@ -50,21 +53,26 @@ dp::Problem build_p2_problem(const Vehicle& vehicle, const Cycle& cycle, const P
   p.n_stages = cycle.n_intervals();
   p.n_exo = P2_N_EXO;
   p.exo = p2_stage_inputs(cycle);
-  p.params = pack_p2_params(vehicle, o.penalties, cycle.dt_s);
+  p.params = pack_p2_params(vehicle, o.penalties, cycle.dt_s, o.brake_blending);
 
   // Final-state window on soc; a node counts as inside when within a
   // billionth of a step, so a window edge on a node is not lost to rounding.
+  // As a constraint: its signed distance in soc, the level-set function
+  // (<= 0 inside), zero terminal cost. As a penalty: the distance outside
+  // times the factor, no terminal constraint.
   const dp_state_grid g = p.states.to_shared();
   const double tol = 1e-9 * o.soc_grid.step;
   const double final_min = o.final_soc_min() - tol;
   const double final_max = o.final_soc_max() + tol;
-  if (!(o.final_soc_penalty_g > 0))
-    throw InputError(fmt::format("final soc penalty must be > 0, got {}", o.final_soc_penalty_g));
+  if (o.final_soc_penalty_g && !(*o.final_soc_penalty_g > 0 && std::isfinite(*o.final_soc_penalty_g)))
+    throw InputError(fmt::format("--final-soc-penalty {}: must be finite and > 0", *o.final_soc_penalty_g));
   p.terminal_cost.resize(static_cast<size_t>(g.n_states));
+  p.terminal_violation.resize(static_cast<size_t>(g.n_states));
   for (int s = 0; s < g.n_states; ++s) {
     const double soc = dp_state_value(&g, P2_X_SOC, dp_state_index(&g, s, P2_X_SOC));
-    const double outside = soc < final_min ? final_min - soc : (soc > final_max ? soc - final_max : 0.0);
-    p.terminal_cost[s] = outside > 0 ? o.final_soc_penalty_g * outside : 0.0;
+    const double distance = std::max(final_min - soc, soc - final_max);
+    p.terminal_cost[s] = o.final_soc_penalty_g ? *o.final_soc_penalty_g * std::max(distance, 0.0) : 0.0;
+    p.terminal_violation[s] = o.final_soc_penalty_g ? 0.0 : distance;
   }
   p.check();
   return p;

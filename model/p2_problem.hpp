@@ -20,13 +20,15 @@ struct P2Options {
   double soc_init = 0.6;
   std::optional<double> soc_final_min;  // default soc_init: charge-sustaining
   std::optional<double> soc_final_max;  // default: top of the soc grid
-  // Terminal cost per unit of soc outside the final window. A finite, steep
-  // exterior penalty rather than infinity: with infinity, linear
-  // interpolation between an infeasible and a feasible node is infinite, so on
-  // grids whose step exceeds one stage's soc change the feasible region can
-  // never grow downward from the window and every state becomes infeasible.
-  // 1e6 g per unit soc is about 2500 times the fuel needed to recharge it.
-  double final_soc_penalty_g = 1e6;
+  // Unset (the default): the final soc window is a constraint, handled with
+  // the grid bounds by the level-set method of the DP engine
+  // (docs/dp_engine.md). Set: the window is instead a terminal cost of this
+  // many grams per unit of soc outside it (the form hevdp used before).
+  std::optional<double> final_soc_penalty_g;
+  bool brake_blending = true;  // pack_p2_params
+  // Stages that no control can drive at any soc are refused (InputError,
+  // model/p2_impossible_stages.hpp) unless this clips them to the powertrain's limit.
+  bool clip_impossible_stages = false;
   int initial_gear = 0;                 // gear index (0 = 1st)
   bool initial_engine_on = false;
 

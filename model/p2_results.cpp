@@ -31,11 +31,16 @@ P2Run describe_p2_run(const Vehicle& vehicle, const Cycle& cycle, const P2Option
   s.soc_final = fwd.state_at(problem.n_stages)[P2_X_SOC];
   const double tol = 1e-9 * options.soc_grid.step;
   s.soc_final_in_window = s.soc_final >= options.final_soc_min() - tol && s.soc_final <= options.final_soc_max() + tol;
+  s.brake_blending = options.brake_blending;
+  s.final_soc_penalty_g = options.final_soc_penalty_g;
   s.soc_grid = options.soc_grid;
   s.alpha_grid = options.alpha_grid;
   s.total_cost_g = fwd.total_cost;
   s.feasible = fwd.feasible;
   s.first_infeasible_step = fwd.first_infeasible_stage;
+  if (fwd.infeasibility == dp::Infeasibility::kNoFeasibleControl) s.infeasibility = "no_feasible_control";
+  if (fwd.infeasibility == dp::Infeasibility::kLeavesGrid) s.infeasibility = "leaves_soc_grid";
+  s.initial_violation = fwd.initial_violation;
 
   int reserve_steps = 0;
   double reserve_sum = 0;

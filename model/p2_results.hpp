@@ -2,6 +2,7 @@
 // the paper's Tables 2 and 3.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,8 +54,20 @@ struct P2Summary {
   double torque_reserve_mean = 0;  // mean of 1 - T_pwt/T_pwt,max where the reserve penalty applies
   ModeShares mode_shares;
   double total_cost_g = 0;  // the DP objective of the forward simulation
+  // Steps clipped to the powertrain's limit (P2Options::clip_impossible_stages)
+  // and the wheel energy they did not deliver.
+  int clipped_steps = 0;
+  double wheel_energy_missed_kJ = 0;
+  bool brake_blending = true;                 // P2Options
+  std::optional<double> final_soc_penalty_g;  // P2Options: unset, the final window is a constraint
   bool feasible = true;
   int first_infeasible_step = -1;  // when not feasible: the step where the trajectory leaves the feasible states
+  // Why (dp::Infeasibility): "no_feasible_control" or "leaves_soc_grid"; empty when feasible.
+  std::string infeasibility;
+  // The DP's level-set value at the initial state (soc units): > 0 when the
+  // backward pass found no strategy that keeps the soc grid and ends in the
+  // final window (not written to summary.json: a solve refuses it).
+  double initial_violation = 0;
   dp::UniformRange soc_grid, alpha_grid;
   double solve_seconds = 0;
   std::string backend, device, precision = "double";

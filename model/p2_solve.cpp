@@ -1,6 +1,11 @@
 #include "p2_solve.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
+
+#include "errors.hpp"
+#include "p2_impossible_stages.hpp"
 
 namespace hevdp {
 namespace {
@@ -15,6 +20,16 @@ P2Solver::P2Solver(const Vehicle& vehicle, const Cycle& cycle, const P2Options& 
     : vehicle_(vehicle), cycle_(cycle), options_(options), settings_(std::move(settings)) {
   const auto start = std::chrono::steady_clock::now();
   problem_ = build_p2_problem(vehicle_, cycle_, options_);
+  const std::vector<ImpossibleStage> impossible = find_impossible_stages(problem_, model_);
+  if (!impossible.empty() && !options_.clip_impossible_stages)
+    throw InputError(fmt::format(
+        "mission {}: {} step(s) ask for more than the powertrain can deliver, at any soc (no control is feasible "
+        "there, so no grid can solve the mission):{}\n--clip-infeasible drives them at the powertrain's limit instead",
+        cycle_.name, impossible.size(), describe_impossible_stages(impossible)));
+  if (!impossible.empty()) {
+    wheel_energy_missed_J_ = clip_impossible_stages(problem_, model_, impossible);
+    clipped_stages_ = static_cast<int>(impossible.size());
+  }
   stage_ = dp::make_bellman_stage(problem_, model_, settings_.backend, settings_.notice);
   setup_seconds_ = seconds_since(start);
 }
@@ -34,6 +49,8 @@ P2Run P2Solver::solve(const Penalties& penalties, const std::string& name, const
   run.summary.name = name;
   run.summary.backend = stage_->backend_name();
   run.summary.device = stage_->device_name();
+  run.summary.clipped_steps = clipped_stages_;
+  run.summary.wheel_energy_missed_kJ = wheel_energy_missed_J_ / 1000.0;
   run.summary.solve_seconds = seconds_since(start);
   return run;
 }

@@ -27,6 +27,8 @@ struct SolveSettings {
 // solver would (tests/p2_solve_test.cpp).
 class P2Solver {
  public:
+  // Throws InputError when some stage cannot be driven at any soc, unless
+  // options.clip_impossible_stages.
   P2Solver(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options, SolveSettings settings);
   P2Solver(const P2Solver&) = delete;  // the stage refers to problem_
   P2Solver& operator=(const P2Solver&) = delete;
@@ -45,6 +47,8 @@ class P2Solver {
   P2Model model_;
   std::unique_ptr<dp::BellmanStage> stage_;
   double setup_seconds_ = 0;
+  int clipped_stages_ = 0;
+  double wheel_energy_missed_J_ = 0;
 };
 
 // One solve at options.penalties; its solve_seconds include the setup.

@@ -6,7 +6,8 @@ set(HEVDP_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Folder wi
 
 # The tests' own model, embedded for the OpenCL build like the real ones.
 hevdp_embed_sources(${CMAKE_CURRENT_BINARY_DIR}/embedded_test_models.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/integrator_model.h)
+  ${CMAKE_CURRENT_SOURCE_DIR}/integrator_model.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/min_energy_model.h)
 add_library(hevdp_test_models STATIC ${CMAKE_CURRENT_BINARY_DIR}/embedded_test_models.cpp)
 
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)

@@ -43,6 +43,14 @@ class Cli : public ::testing::Test {
     for (int t = 0; t < 16; ++t) csv += std::to_string(t) + "," + std::to_string(v[t]) + "\n";
     return write("good.csv", csv);
   }
+  // The same three times over: enough starts and shifts that every penalty
+  // has a target the fuel-optimal run misses.
+  std::string repeated_cycle() {
+    std::string csv = "time_s,speed_kmh\n";
+    const double v[] = {0, 5, 12, 20, 28, 35, 40, 40, 40, 38, 30, 20, 10, 3, 0};
+    for (int t = 0; t < 46; ++t) csv += std::to_string(t) + "," + std::to_string(t < 45 ? v[t % 15] : 0.0) + "\n";
+    return write("repeated.csv", csv);
+  }
   static nlohmann::json read_json(const fs::path& path) {
     std::ifstream in(path);
     return nlohmann::json::parse(in);
@@ -84,29 +92,37 @@ TEST_F(Cli, SolveWritesSummaryAndTrajectory) {
   EXPECT_EQ(rows, 16);  // header + 15 steps
 }
 
-// An infeasible node makes its whole cell infeasible (interpolation), so in
-// each stage where no control moves the soc a whole step away from an
-// infeasible grid edge, the infeasible region creeps one node inward
-// (docs/dp_engine.md). On Artemis Urban with soc steps of 0.002 it covers the
-// initial state. That is an error, not a result: the forward pass used to go
-// on with control 0 wherever every total was infinite and reported
-// "feasible" (on 0.5:0.002:0.7, a final soc of 0.19, below the grid).
-TEST_F(Cli, AnInfeasibleInitialStateIsAnErrorNotAResult) {
-  const fs::path out = dir / "out";
+// Before the level-set method, infeasible grid edges crept inward through
+// the interpolation (docs/dp_engine.md): Artemis Urban had no feasible
+// strategy at soc steps of 0.002 or coarser. Now coarse grids solve and end
+// in the final window.
+TEST_F(Cli, CoarseGridsSolveArtemisUrbanInsideTheFinalWindow) {
   const std::string cycle = std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv";
-  const hevdp::testing::ProgramRun r = hevdp("solve --cycle " + cycle + kFast + "--out " + out.string());
-  EXPECT_EQ(r.exit_code, 1) << r.stderr_text;
-  EXPECT_NE(r.stderr_text.find("no feasible strategy from the initial state"), std::string::npos) << r.stderr_text;
+  for (const char* grid : {"0.4:0.01:0.8", "0.5:0.002:0.7"}) {
+    const fs::path out = dir / "out";
+    const hevdp::testing::ProgramRun r =
+        hevdp("solve --cycle " + cycle + " --soc-grid " + grid + " --alpha-grid 0:0.1:2 -q --out " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << grid << "\n" << r.stderr_text;
+    const nlohmann::json s = read_json(out / "summary.json");
+    EXPECT_TRUE(s["soc_final_in_window"].get<bool>()) << grid;
+    EXPECT_GE(s["soc_final"].get<double>(), 0.6 - 1e-9) << grid;
+    fs::remove_all(out);
+  }
+}
+
+// A window no strategy can reach (from 0.41 to at least 0.79 in 15 s) is bad
+// input, and the message says which constraint and what came closest.
+TEST_F(Cli, AnUnreachableFinalWindowIsBadInputThatSaysWhy) {
+  const fs::path out = dir / "out";
+  const hevdp::testing::ProgramRun r =
+      hevdp("solve --cycle " + good_cycle() +
+            " --soc-grid 0.4:0.01:0.8 --alpha-grid 0:0.25:2 -q --soc-init 0.41 --soc-final-min 0.79 --out " +
+            out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("final soc window [0.79, 0.8]"), std::string::npos) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("comes closest ends at soc"), std::string::npos) << r.stderr_text;
+  EXPECT_EQ(r.stderr_text.find("finer"), std::string::npos) << r.stderr_text;
   EXPECT_FALSE(fs::exists(out));
-  // Steps of 0.002 from 0.4 to 0.8 are not enough either; the tests' coarse
-  // grid (testing::coarse_p2_options) is.
-  const hevdp::testing::ProgramRun coarse =
-      hevdp("solve --cycle " + cycle + " --soc-grid 0.4:0.002:0.8 --alpha-grid 0:0.1:2 -q --out " + out.string());
-  EXPECT_EQ(coarse.exit_code, 1) << coarse.stderr_text;
-  const hevdp::testing::ProgramRun wide =
-      hevdp("solve --cycle " + cycle + " --soc-grid 0.4:0.00125:0.8 --alpha-grid 0:0.1:2 -q --out " + out.string());
-  ASSERT_EQ(wide.exit_code, 0) << wide.stderr_text;
-  EXPECT_GE(read_json(out / "summary.json")["soc_final"].get<double>(), 0.6);
 }
 
 TEST_F(Cli, StudyWritesFourStrategiesAndTables) {
@@ -158,8 +174,8 @@ std::string file_text(const fs::path& path) {
 
 TEST_F(Cli, StudyTunesStrategiesBToDToTheirTargets) {
   const fs::path out = dir / "study";
-  const auto r = hevdp("study --tune-penalties --cycle " + good_cycle() + kFast +
-                       "--target-b 'gear_shifts_per_min<5' --target-c 'engine_starts_per_min<5' "
+  const auto r = hevdp("study --tune-penalties --cycle " + repeated_cycle() + kFast +
+                       "--target-b 'gear_shifts_per_min<5' --target-c 'engine_starts_per_min<3' "
                        "--target-d 'torque_reserve_mean>=fuel_optimal+0.01' --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
   const nlohmann::json s = read_json(out / "study.json");
@@ -230,8 +246,9 @@ TEST_F(Cli, MpiRanksGiveTheSingleProcessResults) {
   EXPECT_EQ(without_timings(dir / "two" / "sweep.json"), without_timings(dir / "one" / "sweep.json"));
   EXPECT_EQ(read_json(dir / "two" / "sweep.json")["points"].size(), 10u);
 
-  const std::string study = "study --tune-penalties " + mission +
-                            "--target-b 'gear_shifts_per_min<5' --target-c 'engine_starts_per_min<5' "
+  const std::string tuned_mission = "--cycle " + repeated_cycle() + kFast;
+  const std::string study = "study --tune-penalties " + tuned_mission +
+                            "--target-b 'gear_shifts_per_min<5' --target-c 'engine_starts_per_min<3' "
                             "--target-d 'torque_reserve_mean>=fuel_optimal+0.01' --out ";
   ASSERT_EQ(hevdp(study + (dir / "study_one").string()).exit_code, 0);
   const auto s = hevdp::testing::run_hevdp(mpirun, study + (dir / "study_two").string(), dir);
@@ -240,7 +257,8 @@ TEST_F(Cli, MpiRanksGiveTheSingleProcessResults) {
     EXPECT_EQ(file_text(dir / "study_two" / f), file_text(dir / "study_one" / f)) << f;
   EXPECT_EQ(without_timings(dir / "study_two" / "study.json"), without_timings(dir / "study_one" / "study.json"));
 
-  const std::string tune = "tune " + mission + "--target 'gear_shifts_per_min<5' --target 'engine_starts_per_min<5' --out ";
+  const std::string tune =
+      "tune " + tuned_mission + "--target 'gear_shifts_per_min<5' --target 'engine_starts_per_min<3' --out ";
   ASSERT_EQ(hevdp(tune + (dir / "tune_one").string()).exit_code, 0);
   const auto t = hevdp::testing::run_hevdp(mpirun, tune + (dir / "tune_two").string(), dir);
   ASSERT_EQ(t.exit_code, 0) << t.stderr_text;
@@ -254,6 +272,67 @@ TEST_F(Cli, MpiRanksGiveTheSingleProcessResults) {
   EXPECT_FALSE(fs::exists(dir / "bad" / "sweep.json"));
 }
 #endif
+
+// A shared cycle with one speed step raised by 40 km/h: a second no
+// powertrain can drive. It is bad input named by its second, before any
+// backward pass; --clip-infeasible drives it at the powertrain's limit and
+// says how much was clipped.
+TEST_F(Cli, AnImpossibleSecondIsNamedAndCanBeClipped) {
+  std::ifstream in(std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv");
+  std::string header, row;
+  std::getline(in, header);
+  std::vector<std::pair<double, double>> samples;
+  while (std::getline(in, row)) {
+    const auto comma = row.find(',');
+    samples.emplace_back(std::stod(row.substr(0, comma)), std::stod(row.substr(comma + 1)));
+  }
+  std::size_t fastest = 0;
+  for (std::size_t i = 0; i + 1 < samples.size(); ++i)
+    if (samples[i].second > samples[fastest].second) fastest = i;
+  samples[fastest + 1].second = samples[fastest].second + 40;
+  std::string csv = header + "\n";
+  for (const auto& [t, v] : samples) csv += fmt::format("{},{}\n", t, v);
+  const std::string cycle = write("raised.csv", csv);
+  const std::string grid = " --soc-grid 0.4:0.01:0.8 --alpha-grid 0:0.1:2 -q ";
+
+  const fs::path out = dir / "out";
+  const auto refused = hevdp("solve --cycle " + cycle + grid + "--out " + out.string());
+  EXPECT_EQ(refused.exit_code, 2) << refused.stderr_text;
+  EXPECT_NE(refused.stderr_text.find(fmt::format("step {} (t = {} s)", fastest, fastest)), std::string::npos)
+      << refused.stderr_text;
+  EXPECT_NE(refused.stderr_text.find("kW at the wheels"), std::string::npos) << refused.stderr_text;
+  EXPECT_FALSE(fs::exists(out));
+
+  const auto clipped = hevdp("solve --clip-infeasible --cycle " + cycle + grid + "--out " + out.string());
+  ASSERT_EQ(clipped.exit_code, 0) << clipped.stderr_text;
+  const nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["clipped_steps"].get<int>(), 1);
+  // At most what the raised step asked for: mass x 40 km/h per second x speed x 1 s.
+  const double mass_kg = default_vehicle_json()["body"]["mass_kg"].get<double>();
+  const double asked_kJ = mass_kg * (40 / 3.6) * ((2 * samples[fastest].second + 40) / 2 / 3.6) / 1000;
+  EXPECT_GT(s["wheel_energy_missed_kJ"].get<double>(), 0.0);
+  EXPECT_LT(s["wheel_energy_missed_kJ"].get<double>(), asked_kJ);
+  // The unclipped cycle clips nothing.
+  fs::remove_all(out);
+  ASSERT_EQ(hevdp("solve --clip-infeasible --cycle " + std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv" +
+                  grid + "--out " + out.string()).exit_code, 0);
+  EXPECT_EQ(read_json(out / "summary.json")["clipped_steps"].get<int>(), 0);
+}
+
+// A cycle file whose time starts at 1 s is driven from 0 and says so.
+TEST_F(Cli, ACycleStartingAtOneSecondIsShifted) {
+  const fs::path out = dir / "out";
+  std::string csv = "time_s,speed_kmh\n";
+  const double v[] = {0, 5, 12, 20, 28, 35, 40, 40, 40, 38, 30, 20, 10, 3, 0, 0};
+  for (int t = 0; t < 16; ++t) csv += std::to_string(t + 1) + "," + std::to_string(v[t]) + "\n";
+  const auto r = hevdp("solve --cycle " + write("from_one.csv", csv) +
+                       " --soc-grid 0.5:0.002:0.7 --alpha-grid 0:0.25:2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("time starts at 1 s"), std::string::npos) << r.stderr_text;
+  const nlohmann::json s = read_json(out / "summary.json");
+  EXPECT_EQ(s["mission"]["phases"][0]["file_time_offset_s"].get<double>(), 1.0);
+  EXPECT_EQ(s["duration_s"].get<double>(), 15.0);
+}
 
 TEST_F(Cli, BadCyclesAreRefusedWithFileAndLine) {
   expect_bad("solve --cycle " + write("m.csv", "time_s,speed_kmh\n0,0\n1,abc\n") + kFast, "line 3");

@@ -350,8 +350,22 @@ TEST_F(CycleCsv, TooFewSamples) {
   expect_error("none.csv", "time_s,speed_kmh\n", 1, "at least 2");
 }
 
-TEST_F(CycleCsv, TimeMustStartAtZeroAndIncrease) {
-  expect_error("start.csv", "time_s,speed_kmh\n1,0\n2,0\n", 2, "start at 0");
+// Many published cycle files start at t = 1 s: the times count from the
+// first sample, and the offset is kept for the summary's mission data.
+TEST_F(CycleCsv, TimeOffsetIsShiftedToZero) {
+  const Cycle shifted = load_cycle_csv(write("one.csv", "time_s,speed_kmh\n1,0\n2,3.6\n3,7.2\n4,0\n"));
+  const Cycle plain = load_cycle_csv(write("zero.csv", "time_s,speed_kmh\n0,0\n1,3.6\n2,7.2\n3,0\n"));
+  EXPECT_EQ(shifted.speed_mps, plain.speed_mps);
+  EXPECT_EQ(shifted.phases.front().time_offset_s, 1.0);
+  EXPECT_EQ(plain.phases.front().time_offset_s, 0.0);
+  // Steps of 2 s from t = 10 s are resampled as from 0.
+  const Cycle resampled = load_cycle_csv(write("two.csv", "time_s,speed_kmh\n10,0\n12,7.2\n14,0\n"));
+  ASSERT_EQ(resampled.speed_mps.size(), 5u);
+  EXPECT_DOUBLE_EQ(resampled.speed_mps[1], 1.0);  // halfway to 2 m/s
+  EXPECT_EQ(resampled.phases.front().time_offset_s, 10.0);
+}
+
+TEST_F(CycleCsv, TimeMustIncrease) {
   expect_error("back.csv", "time_s,speed_kmh\n0,0\n1,0\n2,0\n1.5,0\n", 5, "does not increase");
   expect_error("repeat.csv", "time_s,speed_kmh\n0,0\n1,0\n1,0\n", 4, "does not increase");
 }

@@ -10,6 +10,7 @@
 #include "host/dp_solver.hpp"
 #include "integrator_problem.hpp"
 #include "model/errors.hpp"
+#include "solution_bits.hpp"
 
 namespace hevdp::dp {
 namespace {
@@ -111,9 +112,7 @@ TEST(DpEngine, DeterministicBits) {
   const Problem p = integrator_problem({1, -2, 0, 2, 1, -1, 1, 1, -2}, 0.7);
   const Solution a = solve(p);
   const Solution b = solve(p);
-  ASSERT_EQ(a.cost_to_go.size(), b.cost_to_go.size());
-  EXPECT_EQ(std::memcmp(a.cost_to_go.data(), b.cost_to_go.data(), a.cost_to_go.size() * sizeof(dp_real)), 0);
-  EXPECT_EQ(a.policy.bytes(), b.policy.bytes());
+  EXPECT_TRUE(hevdp::testing::same_solution_bits(a, b));
 }
 
 TEST(DpEngine, RefusesAGridThatDoesNotFitWithTheEstimate) {
@@ -161,8 +160,22 @@ TEST(DpInterpolate, BilinearByHandAndOffGrid) {
   EXPECT_NEAR(dp_interpolate(&g, f.data(), x), 1 + 0.6 + 34.5 + 4 * 0.3 * 11.5 + 100, 1e-12);
   const dp_real top[3] = {1.0, 0.0, 14.0};  // the last node itself
   EXPECT_EQ(dp_interpolate(&g, f.data(), top), f[g.n_states - 1 - g.stride[1]]);
-  const dp_real off[3] = {1.0000001, 0.0, 12.0};
-  EXPECT_EQ(dp_interpolate(&g, f.data(), off), INFINITY);
+  // Past an edge: the value at the edge (1 + 2 + 36 + 48 at a = 1, b = 12),
+  // and the distance past it for the level-set method.
+  const dp_real off[3] = {1.25, 0.0, 12.0};
+  EXPECT_EQ(dp_interpolate(&g, f.data(), off), 87.0);
+  dp_location loc;
+  dp_locate(&g, off, &loc);
+  EXPECT_TRUE(loc.valid);
+  EXPECT_NEAR(loc.outside, 0.25, 1e-15);
+  const dp_real below[3] = {0.5, 0.0, 9.0};  // b one unit under its lowest node 10
+  dp_locate(&g, below, &loc);
+  EXPECT_NEAR(loc.outside, 1.0, 1e-15);
+  dp_locate(&g, x, &loc);
+  EXPECT_EQ(loc.outside, -INFINITY);  // on the grid
+  EXPECT_EQ(dp_interpolate(&g, f.data(), below), 1 + 1.0 + 30 + 20);
+  const dp_real nan_state[3] = {NAN, 0.0, 12.0};
+  EXPECT_EQ(dp_interpolate(&g, f.data(), nan_state), INFINITY);
   const dp_real not_index[3] = {0.5, 0.5, 12.0};
   EXPECT_EQ(dp_interpolate(&g, f.data(), not_index), INFINITY);
   // An infinite neighbour with zero weight does not poison the value.

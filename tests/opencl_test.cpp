@@ -26,11 +26,7 @@ namespace hevdp::dp {
 namespace {
 
 void expect_same_bits(const Solution& a, const Solution& b, const std::string& what) {
-  ASSERT_EQ(a.cost_to_go.size(), b.cost_to_go.size()) << what;
-  for (int k = 0; k <= a.n_stages; ++k)
-    ASSERT_EQ(std::memcmp(a.cost_to_go_at(k), b.cost_to_go_at(k), a.n_states * sizeof(dp_real)), 0)
-        << what << ": cost-to-go differs at stage " << k;
-  ASSERT_EQ(a.policy.bytes(), b.policy.bytes()) << what << ": policy differs";
+  ASSERT_TRUE(hevdp::testing::same_solution_bits(a, b)) << what;
 }
 
 Solution solve_with(const Problem& p, const Model& model, BellmanStage& stage) {

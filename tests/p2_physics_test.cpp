@@ -65,10 +65,27 @@ TEST_F(P2Physics, EnergyBalanceInTractionAndBraking) {
   EXPECT_NEAR(op.em_electric_power_W, -200.0 * op.gearbox_speed_rad_s * 0.9, 1e-6);
 }
 
-TEST_F(P2Physics, OnlyAlphaZeroStandsForBraking) {
-  EXPECT_TRUE(at(20, 10, 0.7, 0).infeasible & P2_INFEASIBLE_SPLIT_WHILE_BRAKING);
-  EXPECT_EQ(at(20, 10, 0.0, 0).infeasible & P2_INFEASIBLE_SPLIT_WHILE_BRAKING, 0);
+// Brake blending: while braking, alpha = 0 regenerates what the generator
+// limit allows and alpha = 1 brakes on friction alone; at standstill only
+// alpha = 0.
+TEST_F(P2Physics, BrakeBlendingLetsBrakingUseFrictionAlone) {
+  const p2_operating_point full = at(20, 10, 0.0, 0);
+  EXPECT_EQ(full.infeasible, 0);
+  const p2_operating_point friction = at(20, 10, 1.0, 0);
+  EXPECT_EQ(friction.infeasible, 0);
+  EXPECT_EQ(friction.em_torque_Nm, 0.0);
+  EXPECT_EQ(friction.battery_power_W, p[P2_ACCESSORY_POWER_W]);
+  EXPECT_EQ(friction.mode, P2_MODE_BRAKING);
+  // The braking torque at the gearbox is the same, only its split differs.
+  const double tc = p[P2_COUPLER_RATIO];
+  EXPECT_NEAR(friction.friction_brake_torque_Nm, full.em_torque_Nm * tc + full.friction_brake_torque_Nm, 1e-9);
+  EXPECT_TRUE(at(20, 10, 0.5, 0).infeasible & P2_INFEASIBLE_SPLIT_WHILE_BRAKING);
+  EXPECT_TRUE(at(20, 10, 1.25, 0).infeasible & P2_INFEASIBLE_SPLIT_WHILE_BRAKING);
   EXPECT_TRUE(at(0, 0, 1.0, 0).infeasible & P2_INFEASIBLE_SPLIT_WHILE_BRAKING);
+  // Without brake blending only alpha = 0 stands for braking.
+  p[P2_BRAKE_BLENDING] = 0;
+  EXPECT_TRUE(at(20, 10, 1.0, 0).infeasible & P2_INFEASIBLE_SPLIT_WHILE_BRAKING);
+  EXPECT_EQ(at(20, 10, 0.0, 0).em_torque_Nm, full.em_torque_Nm);
 }
 
 TEST_F(P2Physics, StandstillHasNoRoadLoad) {

@@ -22,10 +22,7 @@ void expect_identical(const Problem& p, const Model& model, const std::string& w
   auto structured = model.make_structure_aware_stage(p);
   const Solution a = solve_backward(p, model, *reference, std::size_t(1) << 34);
   const Solution b = solve_backward(p, model, *structured, std::size_t(1) << 34);
-  for (int k = 0; k <= a.n_stages; ++k)
-    ASSERT_EQ(std::memcmp(a.cost_to_go_at(k), b.cost_to_go_at(k), a.n_states * sizeof(dp_real)), 0)
-        << what << ": cost-to-go differs at stage " << k;
-  ASSERT_EQ(a.policy.bytes(), b.policy.bytes()) << what << ": policy differs";
+  ASSERT_TRUE(hevdp::testing::same_solution_bits(a, b)) << what;
 }
 
 TEST(StructureAware, TinyModelIdenticalToTheFullGrid) {
@@ -70,9 +67,7 @@ TEST(StructureAware, P2IdenticalOnEveryInstructionSet) {
     if (!line::supported(isa)) continue;
     StructureAwareBellmanStage<P2Functions> stage(p, isa);
     const Solution b = solve_backward(p, model, stage, std::size_t(1) << 34);
-    ASSERT_EQ(std::memcmp(a.cost_to_go.data(), b.cost_to_go.data(), a.cost_to_go.size() * sizeof(dp_real)), 0)
-        << "instruction set " << static_cast<int>(isa);
-    ASSERT_EQ(a.policy.bytes(), b.policy.bytes()) << "instruction set " << static_cast<int>(isa);
+    ASSERT_TRUE(hevdp::testing::same_solution_bits(a, b)) << "instruction set " << static_cast<int>(isa);
   }
 }
 
@@ -88,10 +83,7 @@ TEST(StructureAware, IdenticalWhateverTheThreadCount) {
   }
   omp_set_num_threads(max_threads);
   for (size_t i = 1; i < solutions.size(); ++i) {
-    EXPECT_EQ(std::memcmp(solutions[0].cost_to_go.data(), solutions[i].cost_to_go.data(),
-                          solutions[0].cost_to_go.size() * sizeof(dp_real)),
-              0);
-    EXPECT_EQ(solutions[0].policy.bytes(), solutions[i].policy.bytes());
+    EXPECT_TRUE(hevdp::testing::same_solution_bits(solutions[0], solutions[i])) << "threads " << i + 1;
   }
 }
 

@@ -11,8 +11,10 @@
 #include <string>
 
 #include "model/p2_solve.hpp"
+#include "solution_bits.hpp"
 
 namespace hevdp::testing {
+
 
 // The structure-aware CPU backend; structure_aware_test.cpp and opencl_test.cpp
 // prove that every backend gives the scalar reference's bits.
@@ -27,10 +29,8 @@ struct ProgramRun {
   std::string stderr_text;
 };
 
-// The tests' coarse p2 grid: coarse, yet fine enough that grid-edge
-// infeasibility does not creep in (docs/dp_engine.md): on Artemis Urban a
-// soc step of 0.002 leaves no feasible state at the start, 0.00125 does
-// (tests/cli_test.cpp, AnInfeasibleInitialStateIsAnErrorNotAResult).
+// The tests' coarse p2 grid, cheap enough for every backend, the scalar
+// reference included.
 inline P2Options coarse_p2_options(const Penalties& penalties = {}) {
   P2Options o;
   o.soc_grid = {0.4, 0.00125, 0.8};

@@ -1,0 +1,66 @@
+// The final soc window as a constraint (the level-set method,
+// docs/dp_engine.md) on real cycles: no smeared penalty buys soc in the last
+// seconds, and coarse grids solve.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "model/cycle.hpp"
+#include "model/default_vehicle.hpp"
+#include "test_support.hpp"
+
+namespace hevdp {
+namespace {
+
+// The engine's full-load torque, interpolated here from the vehicle's curve
+// (not through the model's lookup).
+double full_load_Nm(const Vehicle& v, double speed_rad_s) {
+  const Curve& c = v.engine.torque_max_Nm;
+  const Eigen::Index n = c.x.size();
+  if (speed_rad_s <= c.x[0]) return c.y[0];
+  for (Eigen::Index i = 0; i + 1 < n; ++i)
+    if (speed_rad_s <= c.x[i + 1])
+      return c.y[i] + (speed_rad_s - c.x[i]) / (c.x[i + 1] - c.x[i]) * (c.y[i + 1] - c.y[i]);
+  return c.y[n - 1];
+}
+
+// With the window as a steep finite penalty, the interpolation smeared it
+// into the last stages: the engine ran at 2 % load (1592 g/kWh) in the last
+// traction steps of Artemis Urban to buy soc the final braking delivered
+// anyway. As a constraint, every engine-on step among the last ten traction
+// steps runs at 20 % load or more.
+TEST(FinalWindow, NoLowLoadEngineRunsToBuySocAtTheEnd) {
+  const Vehicle v = default_vehicle();
+  P2Options o;  // the default grid
+  const P2Run run = solve_p2(v, testing::shared_artemis_urban(), o, testing::cpu_backend(), "fuel_optimal");
+  ASSERT_TRUE(run.summary.feasible);
+  EXPECT_TRUE(run.summary.soc_final_in_window);
+  int traction_steps = 0;
+  for (auto st = run.steps.rbegin(); st != run.steps.rend() && traction_steps < 10; ++st) {
+    if (!(st->torque_demand_Nm > 0 && st->speed_mps > 0)) continue;
+    ++traction_steps;
+    if (st->engine_on)
+      EXPECT_GE(st->engine_torque_Nm / full_load_Nm(v, st->engine_speed_rad_s), 0.2) << "t = " << st->time_s << " s";
+  }
+  EXPECT_EQ(traction_steps, 10);
+}
+
+// Grids of 0.01 and 0.005 soc steps, which had no feasible strategy on UDDS
+// before the level-set method, solve and end inside the window (Artemis
+// Urban: tests/cli_test.cpp).
+TEST(FinalWindow, CoarseGridsSolveUdds) {
+  const Vehicle v = default_vehicle();
+  const Cycle udds = load_cycle_csv(std::string(HEVDP_SHARED_DATA) + "/cycles/udds.csv");
+  for (const Cycle* cycle : {&udds}) {
+    for (double step : {0.01, 0.005}) {
+      P2Options o;
+      o.soc_grid = {0.4, step, 0.8};
+      const P2Run run = solve_p2(v, *cycle, o, testing::cpu_backend(), "fuel_optimal");
+      EXPECT_TRUE(run.summary.feasible) << cycle->name << " " << step;
+      EXPECT_TRUE(run.summary.soc_final_in_window) << cycle->name << " " << step << ": " << run.summary.soc_final;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hevdp
