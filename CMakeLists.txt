@@ -26,7 +26,7 @@ function(hevdp_embed_sources out)
     COMMAND ${CMAKE_COMMAND} "-DOUT=${out}" "-DFILES=${files}" -P ${CMAKE_SOURCE_DIR}/cmake/embed_sources.cmake
     VERBATIM
     DEPENDS ${ARGN} ${CMAKE_SOURCE_DIR}/cmake/embed_sources.cmake
-    COMMENT "Embedding kernel sources")
+    COMMENT "Embedding sources into ${out}")
 endfunction()
 hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_kernels.cpp
   ${CMAKE_SOURCE_DIR}/kernels/dp_common.h
@@ -44,9 +44,17 @@ target_link_libraries(hevdp_dp PUBLIC fmt::fmt OpenMP::OpenMP_CXX OpenCL::OpenCL
 target_compile_definitions(hevdp_dp PUBLIC
   CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
 
+# The built-in cycles (model/builtin_cycles.cpp), so that the binary needs no data files.
+hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_cycles.cpp
+  ${CMAKE_SOURCE_DIR}/model/cycles/artemis_urban.csv
+  ${CMAKE_SOURCE_DIR}/model/cycles/artemis_rural_road.csv
+  ${CMAKE_SOURCE_DIR}/model/cycles/artemis_motorway_130.csv
+  ${CMAKE_SOURCE_DIR}/model/cycles/artemis_motorway_150.csv
+  ${CMAKE_SOURCE_DIR}/model/cycles/udds.csv)
+
 # Vehicles, cycles and the p2 driveability problem.
 file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp)
-add_library(hevdp_model STATIC ${MODEL_SOURCES})
+add_library(hevdp_model STATIC ${MODEL_SOURCES} ${CMAKE_BINARY_DIR}/embedded_cycles.cpp)
 # The vectorized stage loops (fallback/line_lanes.hpp) need GCC to turn the
 # shared headers' selects into vector blends: no errno from sqrt, no
 # floating-point traps assumed (the code never reads the flags), no jump
@@ -94,9 +102,23 @@ else()
   set(plot_python ${HEVDP_PYTHON})
 endif()
 
+# The source revision for `hevdp --version` and the result folders, taken when
+# CMake configures (reconfigure to refresh it); a tarball without .git says so.
+set(hevdp_revision "unknown (not built from a git checkout)")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
+                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE git_describe
+                  RESULT_VARIABLE git_failed OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(NOT git_failed AND git_describe)
+    set(hevdp_revision ${git_describe})
+  endif()
+endif()
+configure_file(cmake/build_info.cpp.in ${CMAKE_BINARY_DIR}/build_info.cpp @ONLY)
+
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 list(FILTER CLI_SOURCES EXCLUDE REGEX ".*/(main|process_group_mpi)\\.cpp$")
-add_library(hevdp_cli STATIC ${CLI_SOURCES})
+add_library(hevdp_cli STATIC ${CLI_SOURCES} ${CMAKE_BINARY_DIR}/build_info.cpp)
 target_link_libraries(hevdp_cli PUBLIC hevdp_model CLI11::CLI11)
 target_compile_definitions(hevdp_cli PRIVATE
   HEVDP_PYTHON="${plot_python}" HEVDP_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/plot/hevdp_plot.py")
@@ -107,7 +129,7 @@ if(HEVDP_WITH_MPI)
 endif()
 add_executable(hevdp cli/main.cpp)
 target_link_libraries(hevdp PRIVATE hevdp_cli)
-message(STATUS "hevdp: MPI ${HEVDP_WITH_MPI}, plot interpreter ${plot_python}")
+message(STATUS "hevdp ${PROJECT_VERSION} (revision ${hevdp_revision}): MPI ${HEVDP_WITH_MPI}, plot interpreter ${plot_python}")
 
 option(HEVDP_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(HEVDP_BUILD_TESTS)

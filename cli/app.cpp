@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/build_info.hpp"
 #include "cli/commands.hpp"
 #include "model/errors.hpp"
 
@@ -30,7 +31,7 @@ int run(int argc, char** argv) {
 int run(int argc, char** argv, ProcessGroup& group) {
   CLI::App app{"hevdp: dynamic programming for hybrid-vehicle energy management under driveability constraints"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "hevdp 0.1.0");
+  app.set_version_flag("--version", version_text());
 
   MissionOptions solve_opts;
   Penalties penalties;
@@ -99,9 +100,10 @@ int run(int argc, char** argv, ProcessGroup& group) {
   vexport->add_option("--vehicle", vehicle_file, "Vehicle JSON (default: built-in)")->check(CLI::ExistingFile);
   vexport->add_option("--out", vehicle_out, "Output folder")->required();
 
-  std::vector<std::string> cycle_files;
-  auto* cycle = app.add_subcommand("cycle", "Duration, distance and phases of a mission");
-  cycle->add_option("--cycle", cycle_files, "Cycle CSV, repeatable (default: NEDC)")->check(CLI::ExistingFile);
+  MissionOptions cycle_opts;
+  auto* cycle = app.add_subcommand("cycle", "Duration, distance and phases of a mission; `cycle list`: the built-in ones");
+  add_cycle_options(cycle, cycle_opts);
+  auto* cycle_list = cycle->add_subcommand("list", "The built-in cycles and missions with duration and distance");
 
   auto* devices = app.add_subcommand("devices", "List OpenCL platforms and devices with fp64 support and memory");
 
@@ -116,7 +118,8 @@ int run(int argc, char** argv, ProcessGroup& group) {
     if (*tune) return cmd_tune(tune_opts, targets, group);
     if (*plot) return root ? cmd_plot(plot_from, plot_out) : 0;
     if (*vexport) return root ? cmd_vehicle_export(vehicle_file, vehicle_out) : 0;
-    if (*cycle) return root ? cmd_cycle_info(cycle_files) : 0;
+    if (*cycle_list) return root ? cmd_cycle_list() : 0;
+    if (*cycle) return root ? cmd_cycle_info(cycle_opts) : 0;
   } catch (const CLI::ParseError& e) {
     const int code = group.is_root() ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 2);
     return code == 0 ? 0 : 2;

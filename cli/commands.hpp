@@ -29,6 +29,7 @@ int cmd_plot(const std::vector<std::string>& from_dirs, const std::string& out_d
 
 int cmd_vehicle_export(const std::string& vehicle_file, const std::string& out_dir);
 int cmd_devices();
-int cmd_cycle_info(const std::vector<std::string>& files);
+int cmd_cycle_info(const MissionOptions& options);
+int cmd_cycle_list();
 
 }  // namespace hevdp::cli

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+
 #include "cli/progress.hpp"
+#include "model/builtin_cycles.hpp"
 #include "model/default_vehicle.hpp"
 #include "model/errors.hpp"
 #include "model/vehicle_io.hpp"
@@ -32,12 +35,19 @@ bool talks(const MissionOptions& o, const ProcessGroup& group) { return !o.quiet
 
 }  // namespace
 
+void add_cycle_options(CLI::App* cmd, MissionOptions& o) {
+  auto* cycle = cmd->add_option("--cycle", o.cycles,
+                                "Built-in cycle name (`hevdp cycle list`) or CSV file (time_s,speed_kmh); repeat to "
+                                "drive several back to back (default: --mission artemis)");
+  cmd->add_option("--mission", o.mission,
+                  "Built-in mission or cycle by name (`hevdp cycle list`; default: artemis, the paper's)")
+      ->excludes(cycle);
+}
+
 void add_mission_options(CLI::App* cmd, MissionOptions& o) {
   cmd->add_option("--vehicle", o.vehicle_file, "Vehicle JSON file (default: the built-in Table 1 vehicle)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--cycle", o.cycle_files, "Cycle CSV (time_s,speed_kmh); repeat to drive several back to back "
-                                            "(default: the built-in NEDC)")
-      ->check(CLI::ExistingFile);
+  add_cycle_options(cmd, o);
   cmd->add_option("--soc-grid", o.soc_grid, "State-of-charge grid LO:STEP:HI")->capture_default_str();
   cmd->add_option("--alpha-grid", o.alpha_grid, "Torque-split grid LO:STEP:HI (alpha = T_eng / T_d)")
       ->capture_default_str();
@@ -63,11 +73,24 @@ void add_mission_options(CLI::App* cmd, MissionOptions& o) {
 }
 
 Cycle load_mission(const MissionOptions& o) {
-  if (o.cycle_files.empty()) return nedc();
+  if (o.cycles.empty()) {
+    try {
+      return builtin_mission(o.mission.empty() ? kPaperMission : o.mission);
+    } catch (const InputError& e) {
+      throw InputError("--mission " + o.mission + ": " + e.what());
+    }
+  }
   std::vector<Cycle> parts;
   std::string name;
-  for (const auto& f : o.cycle_files) {
-    parts.push_back(load_cycle_csv(f));
+  for (const auto& c : o.cycles) {
+    // A name wins over a file of the same name in the working folder (./NAME reads the file).
+    if (is_builtin_cycle(c)) {
+      parts.push_back(builtin_cycle(c));
+    } else if (std::filesystem::exists(c)) {
+      parts.push_back(load_cycle_csv(c));
+    } else {
+      throw InputError("--cycle " + c + ": no such file, and no built-in cycle of that name (`hevdp cycle list`)");
+    }
     name += (name.empty() ? "" : "+") + parts.back().name;
   }
   return concatenate(parts, name);
@@ -91,7 +114,9 @@ SolveSettings solve_settings(const MissionOptions& o, const ProcessGroup& group)
   const bool talk = talks(o, group);
   const std::string prefix = group.size() > 1 ? fmt::format("rank {}: ", group.rank()) : "";
   s.notice = [talk, prefix](const std::string& message, bool warning) {
-    if (warning || talk) fmt::print(stderr, "hevdp: {}{}\n", prefix, message);
+    if (!warning && !talk) return;
+    end_progress_line();
+    fmt::print(stderr, "hevdp: {}{}\n", prefix, message);
   };
   return s;
 }
@@ -99,7 +124,9 @@ SolveSettings solve_settings(const MissionOptions& o, const ProcessGroup& group)
 P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions& o, const ProcessGroup& group,
               const std::string& name) {
   ProgressBar bar(name, talks(o, group));
-  P2Run run = solver.solve(penalties, name, [&bar](int done, int total) { bar.update(done, total); });
+  dp::Progress progress;  // none when silent: the solve then runs no progress relay at all
+  if (bar.enabled()) progress = [&bar](int done, int total) { bar.update(done, total); };
+  P2Run run = solver.solve(penalties, name, progress);
   if (!run.summary.feasible) {
     const int step = run.summary.first_infeasible_step;
     throw std::runtime_error(fmt::format(
@@ -108,9 +135,11 @@ P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions
                   : fmt::format("the strategy reaches a state with no feasible control at step {} of {}", step,
                                 run.steps.size())));
   }
-  if (!run.summary.soc_final_in_window)
+  if (!run.summary.soc_final_in_window) {
+    end_progress_line();
     fmt::print(stderr, "hevdp: warning: {}: final soc {:.4f} lies outside the final window [{}, {}]\n", name,
                run.summary.soc_final, solver.options().final_soc_min(), solver.options().final_soc_max());
+  }
   return run;
 }
 

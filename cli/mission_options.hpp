@@ -15,7 +15,8 @@ namespace hevdp::cli {
 
 struct MissionOptions {
   std::string vehicle_file;
-  std::vector<std::string> cycle_files;
+  std::vector<std::string> cycles;  // built-in cycle names or CSV files, driven back to back
+  std::string mission;              // a built-in mission; excludes `cycles`
   std::string soc_grid = "0.4:0.001:0.8";
   std::string alpha_grid = "0:0.05:2";
   double soc_init = 0.6;
@@ -31,7 +32,10 @@ struct MissionOptions {
 
 void add_mission_options(CLI::App* command, MissionOptions& options);
 
-// The mission alone (also used by `hevdp cycle`): the cycles back to back, or the NEDC.
+// The --cycle and --mission options alone (`hevdp cycle` has no others).
+void add_cycle_options(CLI::App* command, MissionOptions& options);
+// The mission alone (also used by `hevdp cycle`): the --cycle cycles back to
+// back, the --mission, or by default the paper's mission (kPaperMission).
 Cycle load_mission(const MissionOptions& options);
 
 // Vehicle, mission and options, loaded and checked.

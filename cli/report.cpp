@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "model/builtin_cycles.hpp"
 #include "model/p2_physics.h"
 
 namespace hevdp::cli {
@@ -226,9 +227,13 @@ nlohmann::ordered_json paper_tables_json() {
   return j;
 }
 
-std::string paper_tables_markdown() {
-  std::string out =
-      "Miretti & Misul, Table 2 (Artemis Urban + Rural Road + Motorway 130):\n\n"
+std::string paper_tables_markdown(bool same_mission) {
+  std::string out = same_mission
+                        ? "Miretti & Misul, Table 2, on the same mission (Artemis Urban + Rural Road + Motorway 130):\n\n"
+                        : "Miretti & Misul's results on ANOTHER mission (Artemis Urban + Rural Road + Motorway 130, "
+                          "3143 s, 51.03 km; `--mission artemis`), not this one: for reference only, they do not "
+                          "compare with the tables above.\n\nTable 2:\n\n";
+  out +=
       "| strategy | fuel economy | gear shifts /min | engine starts /min | torque reserve % |\n"
       "|---|---|---|---|---|\n";
   for (const PaperStrategy& p : paper_table_values())
@@ -252,6 +257,7 @@ nlohmann::ordered_json mission_json(const Cycle& cycle) {
   j["distance_km"] = cycle.distance_m() / 1000.0;
   j["duration_s"] = cycle.duration_s();
   j["dt_s"] = cycle.dt_s;
+  j["paper_mission"] = is_paper_mission(cycle);  // whether the paper's tables compare with these results
   j["phases"] = nlohmann::ordered_json::array();
   for (const CyclePhase& p : cycle.phases)
     j["phases"].push_back({{"name", p.name}, {"start_s", p.first_sample * cycle.dt_s}, {"end_s", p.last_sample * cycle.dt_s}});

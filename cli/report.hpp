@@ -41,9 +41,11 @@ struct PaperStrategy {
 };
 const std::vector<PaperStrategy>& paper_table_values();
 nlohmann::ordered_json paper_tables_json();
-std::string paper_tables_markdown();
+// Headed as the same mission's tables, or as another mission's, for reference only.
+std::string paper_tables_markdown(bool same_mission);
 
-// Name, distance, duration and the phases (start and end time) of a mission.
+// Name, distance, duration, the phases (start and end time) of a mission, and
+// whether it is the paper's (paper_mission).
 nlohmann::ordered_json mission_json(const Cycle& cycle);
 
 }  // namespace hevdp::cli

@@ -1,9 +1,10 @@
-// hevdp solve, and the commands that inspect inputs: vehicle export, cycle, devices.
+// hevdp solve, and the commands that inspect inputs: vehicle export, devices (cycles: cycle_command.cpp).
 #include <fmt/format.h>
 
 #include <filesystem>
 #include <iostream>
 
+#include "cli/build_info.hpp"
 #include "cli/commands.hpp"
 #include "cli/plot_runner.hpp"
 #include "cli/report.hpp"
@@ -19,7 +20,8 @@ int cmd_solve(const MissionOptions& o, const Penalties& penalties, const std::st
   P2Solver solver(setup.vehicle, setup.cycle, setup.options, solve_settings(o, group));
   const P2Run run = run_one(solver, penalties, o, group, name);
   OutputDir out = result_folder(o, setup);
-  nlohmann::ordered_json summary = summary_json(run.summary);
+  nlohmann::ordered_json summary{{"hevdp", build_info_json()}};
+  summary.update(summary_json(run.summary));
   summary["mission"] = mission_json(setup.cycle);
   out.add("summary.json", summary.dump(2) + "\n");
   out.add("trajectory.csv", trajectory_csv(run));
@@ -56,16 +58,6 @@ int cmd_devices() {
     fmt::print("| {} | {} | {} | {} | {} | {:.0f} | {:.0f} | {} |\n", d.index, d.platform, d.name,
                d.is_gpu ? "gpu" : "other", d.fp64 ? "yes" : "no", d.global_memory_bytes / 1048576.0,
                d.max_allocation_bytes / 1048576.0, d.version);
-  return 0;
-}
-
-int cmd_cycle_info(const std::vector<std::string>& files) {
-  MissionOptions o;
-  o.cycle_files = files;
-  const Cycle c = load_mission(o);
-  fmt::print("{}: {} intervals of {} s, {:.0f} s ({:.1f} min), {:.3f} km\n", c.name, c.n_intervals(), c.dt_s,
-             c.duration_s(), c.duration_s() / 60, c.distance_m() / 1000);
-  for (const auto& p : c.phases) fmt::print("  phase {}: samples {}..{}\n", p.name, p.first_sample, p.last_sample);
   return 0;
 }
 

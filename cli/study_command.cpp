@@ -3,11 +3,13 @@
 
 #include <iostream>
 
+#include "cli/build_info.hpp"
 #include "cli/commands.hpp"
 #include "cli/plot_runner.hpp"
 #include "cli/progress.hpp"
 #include "cli/report.hpp"
 #include "cli/summary_cache.hpp"
+#include "model/builtin_cycles.hpp"
 #include "model/p2_tuning.hpp"
 
 namespace hevdp::cli {
@@ -47,11 +49,15 @@ int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup
   if (request.tune) tuning = tune_strategies(strategies, solver, o, group);
 
   // The four strategies, spread over the ranks.
-  const std::vector<std::string> solved = run_distributed(group, static_cast<int>(strategies.size()), [&](int i) {
+  const int n = static_cast<int>(strategies.size());
+  SolveCounter counter("study", (n + group.size() - 1) / group.size(), !o.quiet && group.is_root());
+  const std::vector<std::string> solved = run_distributed(group, n, [&](int i) {
     const P2Run run = run_one(solver, strategies[i].penalties, o, group, strategies[i].name);
+    counter.finished(strategies[i].name);
     return nlohmann::ordered_json{{"summary", summary_json(run.summary)}, {"trajectory", trajectory_csv(run)}}.dump();
   });
   if (!group.is_root()) return 0;
+  end_progress_line();  // the tables on stdout start on a line of their own
   std::vector<P2Summary> summaries;
   std::vector<std::string> trajectories;
   for (const std::string& s : solved) {
@@ -61,6 +67,7 @@ int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup
   }
 
   nlohmann::ordered_json study;
+  study["hevdp"] = build_info_json();
   study["cycle"] = cycle.name;
   study["distance_km"] = cycle.distance_m() / 1000.0;
   study["duration_s"] = cycle.duration_s();
@@ -90,7 +97,7 @@ int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup
     std::cout << "Fuel economy and driveability (Table 2 analogue)\n\n"
               << table2 << "\nTime share of each operating mode (Table 3 analogue)\n\n"
               << table3 << "\n"
-              << paper_tables_markdown();
+              << paper_tables_markdown(is_paper_mission(cycle));
   if (request.report_dir.empty()) return 0;
   std::vector<std::string> args{"report", "--from", o.out, "--out", request.report_dir};
   for (const auto& d : request.sweep_dirs) args.insert(args.end(), {"--sweep", d});

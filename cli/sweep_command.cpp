@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "cli/build_info.hpp"
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
 #include "cli/report.hpp"
@@ -29,10 +30,12 @@ int cmd_sweep(const MissionOptions& o, const std::vector<double>& gear, const st
     return summary_json(s).dump();
   });
   if (!group.is_root()) return 0;
+  end_progress_line();  // the tables on stdout start on a line of their own
   std::vector<P2Summary> points;
   for (const std::string& s : solved) points.push_back(summary_from_json(nlohmann::ordered_json::parse(s)));
 
   nlohmann::ordered_json j;
+  j["hevdp"] = build_info_json();
   j["cycle"] = setup.cycle.name;
   j["mission"] = mission_json(setup.cycle);
   j["points"] = nlohmann::ordered_json::array();
@@ -61,8 +64,11 @@ int cmd_tune(const MissionOptions& o, const std::vector<std::string>& target_tex
   const TuneResult r = tune_penalties(
       targets, [&](const Penalties& p) { return cache.get(p); }, 0.1, 0.02, lookahead);
   if (!group.is_root()) return 0;
-  nlohmann::ordered_json j = tuning_json(r);
+  end_progress_line();
+  nlohmann::ordered_json j{{"hevdp", build_info_json()}};
+  j.update(tuning_json(r));
   j["targets"] = target_texts;
+  j["mission"] = mission_json(setup.cycle);
   OutputDir out = result_folder(o, setup);
   out.add("tune.json", j.dump(2) + "\n");
   out.commit();

@@ -14,6 +14,7 @@
 #include "host/dp_memory_layout.hpp"
 #include "host/dp_problem.hpp"
 #include "host/dp_solver.hpp"
+#include "host/progress_relay.hpp"
 
 namespace hevdp::dp {
 
@@ -80,6 +81,7 @@ class LineStage {
     std::vector<std::vector<uint32_t>> policy_rows(2, std::vector<uint32_t>(static_cast<std::size_t>(sol.n_states)));
     const dp_real* params = problem_.params.data();
     to_rows(sol.cost_to_go_at(n_stages), rows_[n_stages & 1]);
+    ProgressRelay relay(progress, n_stages);  // the callback runs outside the region
 #pragma omp parallel
     {
       Workspace w(layout_.n_groups);
@@ -107,12 +109,13 @@ class LineStage {
           Functions::line_blocks(isa_, s, b, b + 1, w.scratch());
           if (sc.blocks_finished.fetch_add(1, std::memory_order_acq_rel) == n_blocks_ - 1) {
             sol.policy.set_stage(k, policy_rows[p].data());
-            if (progress) progress(n_stages - k, n_stages);
+            relay.publish(n_stages - k);
             sc.done.store(1, std::memory_order_release);
           }
         }
       }
     }
+    relay.finish();
   }
 
  private:

@@ -110,14 +110,10 @@ double Cycle::distance_m() const {
   return d;
 }
 
-Cycle load_cycle_csv(const std::string& path) {
-  std::unique_ptr<CsvReader> csv;
-  try {
-    csv = std::make_unique<CsvReader>(path);
-  } catch (const io::error::can_not_open_file& e) {
-    throw InputError(path + ": cannot open file" +
-                     (e.errno_value ? std::string(" (") + std::strerror(e.errno_value) + ")" : ""));
-  }
+namespace {
+
+// `path` names the source in messages; its stem names the cycle.
+Cycle read_cycle(const std::unique_ptr<CsvReader>& csv, const std::string& path) {
   try {
     csv->read_header(io::ignore_extra_column, "time_s", "speed_kmh");
   } catch (const io::error::base& e) {
@@ -172,6 +168,24 @@ Cycle load_cycle_csv(const std::string& path) {
   }
   c.phases = {{c.name, 0, c.n_intervals()}};
   return c;
+}
+
+}  // namespace
+
+Cycle load_cycle_csv(const std::string& path) {
+  std::unique_ptr<CsvReader> csv;
+  try {
+    csv = std::make_unique<CsvReader>(path);
+  } catch (const io::error::can_not_open_file& e) {
+    throw InputError(path + ": cannot open file" +
+                     (e.errno_value ? std::string(" (") + std::strerror(e.errno_value) + ")" : ""));
+  }
+  return read_cycle(csv, path);
+}
+
+Cycle parse_cycle_csv(const std::string& text, const std::string& path) {
+  const auto csv = std::make_unique<CsvReader>(path, text.data(), text.data() + text.size());
+  return read_cycle(csv, path);
 }
 
 Cycle concatenate(const std::vector<Cycle>& parts, const std::string& name) {

@@ -29,6 +29,8 @@ struct Cycle {
 // linear interpolation when the times are integral multiples of a constant
 // step, refused otherwise. Throws InputError naming the file and line.
 Cycle load_cycle_csv(const std::string& path);
+// The same from the file's text; `path` names it in messages and names the cycle (its stem).
+Cycle parse_cycle_csv(const std::string& text, const std::string& path);
 
 // Drives the cycles back to back: the last sample of one and the first of the
 // next are joined into one (both must be standstill, within 0.1 km/h, or the

@@ -8,7 +8,7 @@ cmake -S . -B build-nompi -DCMAKE_BUILD_TYPE=Release -DHEVDP_MPI=OFF -DHEVDP_BUI
 cmake --build build-nompi -j "$(nproc)" --target hevdp
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-build-nompi/hevdp sweep -q --backend cpu --soc-grid 0.4:0.002:0.8 --alpha-grid 0:0.25:2 --gear-penalty 0,1 \
+build-nompi/hevdp sweep -q --cycle nedc --backend cpu --soc-grid 0.4:0.002:0.8 --alpha-grid 0:0.25:2 --gear-penalty 0,1 \
   --out "$out/sweep" > /dev/null
 test -s "$out/sweep/sweep.json"
 if nm -C build-nompi/hevdp | grep -q MPI_Init; then

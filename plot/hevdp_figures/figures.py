@@ -331,9 +331,10 @@ def fig_tradeoff(res, out_dir):
                 ax.plot(metric_value(s.summary, metric), 100.0 * R.fuel_increase(s.summary, base.summary), "D",
                         ms=8, color=scolors.get(s.key, "#444444"), mec="black", zorder=5)
                 xs_all.append(metric_value(s.summary, metric))
-        # the paper's trade-off points: its fuel-optimal strategy and the one targeting this metric
-        pa = res.paper_entry("fuel_optimal")
-        pb = res.paper_entry(METRIC_STRATEGY[metric])
+        # the paper's trade-off points: its fuel-optimal strategy and the one targeting this
+        # metric, on the paper's mission only (another mission's points would not compare)
+        pa = res.paper_entry("fuel_optimal") if res.paper_same_mission else None
+        pb = res.paper_entry(METRIC_STRATEGY[metric]) if res.paper_same_mission else None
         for p, marker, ms, fc in ((pa, "s", 9, "white"), (pb, "*", 15, style.PAPER_COLOR)):
             if p is None or metric not in p:
                 continue

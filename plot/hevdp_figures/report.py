@@ -73,6 +73,34 @@ def _paper(p, key, fmt):
     return fmt(p[key])
 
 
+PAPER_MISSION_TEXT = ("The paper's Tables 2 and 3 are for its own mission, Artemis Urban + Rural Road + Motorway 130 "
+                      "(3143 s, 51.03 km; `--mission artemis`).")
+
+
+def _paper_shares(p):
+    """The paper entry's mode shares that are numbers, by key."""
+    pm = p.get("mode_shares") if p else None
+    if not isinstance(pm, dict):
+        return {}
+    return {k: v for k, v in pm.items() if isinstance(v, (int, float))}
+
+
+def _paper_apart(paper):
+    """The paper's Tables 2 and 3 on their own, labelled as another mission's."""
+    md = ["## The paper's results, on another mission\n",
+          f"{PAPER_MISSION_TEXT} For reference only: these do not compare with the tables above.\n"]
+    rows = [[p.get("label", p["name"]), _paper_fuel(p), _paper(p, "gear_shifts_per_min", lambda v: f"{v:g}"),
+             _paper(p, "engine_starts_per_min", lambda v: f"{v:g}"),
+             _paper(p, "torque_reserve_mean", lambda v: f"{100 * v:.1f}")] for p in paper]
+    md.append(_table(["paper strategy (Artemis mission)", "fuel economy", "gear shifts /min", "engine starts /min",
+                      "torque reserve %"], rows))
+    rows = [[p.get("label", p["name"])] + [_pct(_paper_shares(p)[k]) if k in _paper_shares(p) else "–"
+                                           for k in R.MODE_SHARE_KEYS] for p in paper]
+    md.append(_table(["paper strategy (Artemis mission)"] + [f"{k.replace('_', ' ')} %" for k in R.MODE_SHARE_KEYS],
+                     rows))
+    return md
+
+
 def _label(res, s):
     return F.strategy_label(res, s)
 
@@ -203,10 +231,14 @@ def build_markdown(res, figure_names, table_names, notes=()):
         zero = [s for s in strategies if all(float(s.summary["penalties"][k]) == 0 for k in R.PENALTY_KEYS)]
         base = zero[0] if zero else None
     md = []
+    same = res.paper_same_mission
     md.append("# hevdp study report\n")
     md.append("Dynamic-programming energy management of a p2 parallel hybrid under driveability penalties, "
               "reproducing the case study of the paper (Tables 2 and 3, engine-map, state-of-charge and "
               "gear-pattern figures). Paper values are from `study.json` (\"paper\").\n")
+    if res.paper and not same:
+        md.append(f"**This mission is not the paper's.** {PAPER_MISSION_TEXT} Its numbers are therefore not set "
+                  "beside ours; they stand apart at the end (\"The paper's results, on another mission\").\n")
 
     # ---- setup
     md.append("## Setup\n")
@@ -262,8 +294,12 @@ def build_markdown(res, figure_names, table_names, notes=()):
     md.append("## Fuel economy and driveability (Table 2 analogue)\n")
     md.append("Fuel economy of the fuel-optimal strategy in l/100km; for the others the increase against it "
               "(ours: from the fuel mass, same mission).\n")
-    header = ["strategy", "fuel economy (ours)", "fuel economy (paper)", "gear shifts /min (ours)", "(paper)",
-              "engine starts /min (ours)", "(paper)", "torque reserve % (ours)", "(paper)", "final soc (ours)"]
+    if same:
+        header = ["strategy", "fuel economy (ours)", "fuel economy (paper)", "gear shifts /min (ours)", "(paper)",
+                  "engine starts /min (ours)", "(paper)", "torque reserve % (ours)", "(paper)", "final soc (ours)"]
+    else:
+        header = ["strategy", "fuel economy", "gear shifts /min", "engine starts /min", "torque reserve %",
+                  "final soc"]
     rows = []
     for s in strategies:
         sm = s.summary
@@ -272,18 +308,24 @@ def build_markdown(res, figure_names, table_names, notes=()):
             fuel = f"{sm['fuel_l_per_100km']:.2f} l/100km"
         else:
             fuel = f"{_signed_pct(R.fuel_increase(sm, base.summary))} ({sm['fuel_l_per_100km']:.2f} l/100km)"
-        rows.append([
-            _label(res, s), fuel, _paper_fuel(p),
-            _num(sm["gear_shifts_per_min"]), _paper(p, "gear_shifts_per_min", lambda v: f"{v:g}"),
-            _num(sm["engine_starts_per_min"]), _paper(p, "engine_starts_per_min", lambda v: f"{v:g}"),
-            _pct(sm["torque_reserve_mean"]), _paper(p, "torque_reserve_mean", lambda v: f"{100 * v:.1f}"),
-            _num(float(sm["soc_final"]), 3) if isinstance(sm.get("soc_final"), (int, float)) else "–",
-        ])
+        soc = _num(float(sm["soc_final"]), 3) if isinstance(sm.get("soc_final"), (int, float)) else "–"
+        if same:
+            rows.append([
+                _label(res, s), fuel, _paper_fuel(p),
+                _num(sm["gear_shifts_per_min"]), _paper(p, "gear_shifts_per_min", lambda v: f"{v:g}"),
+                _num(sm["engine_starts_per_min"]), _paper(p, "engine_starts_per_min", lambda v: f"{v:g}"),
+                _pct(sm["torque_reserve_mean"]), _paper(p, "torque_reserve_mean", lambda v: f"{100 * v:.1f}"),
+                soc,
+            ])
+        else:
+            rows.append([_label(res, s), fuel, _num(sm["gear_shifts_per_min"]), _num(sm["engine_starts_per_min"]),
+                         _pct(sm["torque_reserve_mean"]), soc])
     md.append(_table(header, rows))
     rows = []
     any_own = any(isinstance(s.summary.get("target"), str) and s.summary["target"] for s in strategies)
     for s in strategies:
-        metric = next((mm for mm, name in F.METRIC_STRATEGY.items() if name == s.name), None)
+        # The paper's targets are judged against ours only on the paper's mission.
+        metric = next((mm for mm, name in F.METRIC_STRATEGY.items() if name == s.name), None) if same else None
         own = s.summary.get("target") if isinstance(s.summary.get("target"), str) else ""
         if metric is None and not own:
             continue
@@ -301,7 +343,7 @@ def build_markdown(res, figure_names, table_names, notes=()):
                 if (vb >= tgt) if metric == "torque_reserve_mean" else (vb <= tgt + 1e-9):
                     cell += f" (the fuel-optimal strategy already has {vb:.2f}{unit})"
             r += [f"{metric.replace('_', ' ')} {text}", f"{v:.2f}{unit}", cell]
-        else:
+        elif same:
             r += ["–", "–", "–"]
         if any_own:
             ev = evaluate_target(own, s.summary, base.summary if base else None) if own else None
@@ -311,27 +353,31 @@ def build_markdown(res, figure_names, table_names, notes=()):
                 mt, op, value, met = ev
                 r += [f"`{own}` ({mt} {op} {_fmt_metric(mt, value)})", "yes" if met else "no"]
         rows.append(r)
-    if rows:
+    if rows and same:
         md.append("Driveability targets: the paper's, and the one each factor was tuned to (`target` in "
                   "study.json), against our results:\n")
         header = ["strategy", "paper target", "ours", "paper target met"]
         if any_own:
             header += ["our target", "met"]
         md.append(_table(header, rows))
+    elif rows:
+        md.append("Driveability targets each factor was tuned to (`target` in study.json), against our results "
+                  "on this mission:\n")
+        md.append(_table(["strategy", "our target", "met on this mission"], rows))
 
     # ---- Table 3
     md.append("## Time share of each operating mode (Table 3 analogue)\n")
     header = ["strategy"]
     for k in R.MODE_SHARE_KEYS:
-        header += [f"{k.replace('_', ' ')} % (ours)", "(paper)"]
+        header += [f"{k.replace('_', ' ')} % (ours)", "(paper)"] if same else [f"{k.replace('_', ' ')} %"]
     rows = []
     for s in strategies:
-        p = res.paper_entry(s.name)
-        pm = p.get("mode_shares") if p else None
+        pm = _paper_shares(res.paper_entry(s.name))
         r = [_label(res, s)]
         for k in R.MODE_SHARE_KEYS:
             r.append(_pct(s.summary["mode_shares"][k]))
-            r.append(_pct(pm[k]) if isinstance(pm, dict) and isinstance(pm.get(k), (int, float)) else "–")
+            if same:
+                r.append(_pct(pm[k]) if k in pm else "–")
         rows.append(r)
     md.append(_table(header, rows))
     note = _common([s.summary.get("mode_shares_note", "") for s in strategies])
@@ -345,6 +391,9 @@ def build_markdown(res, figure_names, table_names, notes=()):
         extra.append(f"Braking is {_pct(br)} % and standstill {_pct(st)} % of the steps for every strategy.")
     if extra:
         md.append("*" + " ".join(extra) + "*\n")
+
+    if res.paper and not same:
+        md.extend(_paper_apart(res.paper))
 
     # ---- tuning
     tuned = [(s, _tuning_entry(study, s)) for s in strategies]

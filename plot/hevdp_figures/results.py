@@ -93,6 +93,9 @@ class Results:
     study_dir: str = ""
     study_path: str = ""
     paper: List[dict] = field(default_factory=list)
+    # The study drove the paper's mission (its mission.paper_mission): only then
+    # do the paper's numbers stand beside ours.
+    paper_same_mission: bool = False
     notes: List[str] = field(default_factory=list)
 
     def paper_entry(self, name):
@@ -357,6 +360,8 @@ def _read_study(res, folder, path):
     if res.study is None:
         res.study, res.study_dir, res.study_path = study, folder, path
         res.paper = paper
+        mission = study.get("mission")
+        res.paper_same_mission = isinstance(mission, dict) and mission.get("paper_mission") is True
     else:
         res.notes.append(f"note: several study folders given; the report describes {res.study_path}")
 
