@@ -113,6 +113,12 @@ if(GIT_FOUND)
   if(NOT git_failed AND git_describe)
     set(hevdp_revision ${git_describe})
   endif()
+  # A commit or checkout writes the reflog: configure again, so that the revision follows.
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --absolute-git-dir WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                  OUTPUT_VARIABLE git_dir RESULT_VARIABLE git_failed OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(NOT git_failed AND EXISTS ${git_dir}/logs/HEAD)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${git_dir}/logs/HEAD)
+  endif()
 endif()
 configure_file(cmake/build_info.cpp.in ${CMAKE_BINARY_DIR}/build_info.cpp @ONLY)
 

@@ -266,6 +266,9 @@ def build_markdown(res, figure_names, table_names, notes=()):
     soc0 = _common([s.summary.get("soc_initial", "–") for s in strategies])
     if soc0 not in (None, "–"):
         md.append(f"- **Initial state of charge:** {soc0:g}")
+    build = study.get("hevdp")
+    if isinstance(build, dict) and "version" in build:
+        md.append(f"- **Solved by:** hevdp {build['version']} (revision `{build.get('revision', '?')}`)")
     md.append("")
 
     # ---- penalty factors

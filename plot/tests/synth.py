@@ -120,7 +120,8 @@ def write_json(path, obj):
         json.dump(obj, f, indent=2)
 
 
-def make_study(folder, tuning=False):
+def make_study(folder, tuning=False, paper_mission=True):
+    """A study; paper_mission: whether its mission stands for the paper's (mission.paper_mission)."""
     os.makedirs(folder, exist_ok=True)
     strategies = [summary("fuel_optimal", (0, 0, 0), 100.0, shifts=20.0),
                   summary("gear_shift_penalty", (0.3, 0, 0), 103.21, shifts=0.8)]
@@ -129,7 +130,9 @@ def make_study(folder, tuning=False):
     for i, s in enumerate(strategies):
         write_trajectory(os.path.join(folder, f"trajectory_{s['name']}.csv"), trajectory_rows(seed=i,
                                                                                              shift_every=7 + 30 * i))
-    study = {"cycle": MISSION["name"], "vehicle": "synthetic-p2", "mission": MISSION, "strategies": strategies}
+    mission = dict(MISSION, paper_mission=paper_mission)
+    study = {"cycle": MISSION["name"], "vehicle": "synthetic-p2", "mission": mission, "strategies": strategies,
+             "hevdp": {"version": "9.8.7", "revision": "abc1234"}}
     if tuning:  # as hevdp study --tune writes it (tuning_json per strategy name)
         study["tuning"] = {"gear_shift_penalty": {
             "resolved_targets": [{"text": "gear_shifts_per_min<1", "metric": "gear_shifts_per_min", "op": "<",

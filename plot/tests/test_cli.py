@@ -87,6 +87,28 @@ class CliTest(unittest.TestCase):
 
     # ------------------------------------------------------------ report
 
+    def test_on_another_mission_the_papers_numbers_stand_apart(self):
+        study = synth.make_study(self.p("study"), tuning=True, paper_mission=False)
+        out = self.p("rep")
+        rc, stdout, err = run("report", "--from", study, "--out", out)
+        self.assertEqual(rc, 0, err)
+        with open(os.path.join(out, "report.md"), encoding="utf-8") as f:
+            md = f.read()
+        self.assertIn("This mission is not the paper's", md)
+        ours, apart = md.split("## The paper's results, on another mission")
+        # ours: no paper column, no paper target judged against our numbers
+        self.assertNotIn("(paper)", ours)
+        self.assertNotIn("paper target", ours)
+        self.assertNotIn("4.58 l/100km", ours)
+        self.assertNotIn("42.8", ours)
+        self.assertIn("| b) gear shift penalty | `gear_shifts_per_min<1`", ours)  # our own target, on this mission
+        self.assertIn("met on this mission", ours)
+        # the paper's: both tables, labelled as the Artemis mission's
+        self.assertIn("| a) fuel-optimal | 4.58 l/100km |", apart)
+        self.assertIn("| b) gear shift penalty | +1.6 % |", apart)
+        self.assertIn("| a) fuel-optimal | 42.8 |", apart)
+        self.assertIn("paper strategy (Artemis mission)", apart)
+
     def test_report_has_ours_and_papers_numbers(self):
         study = synth.make_study(self.p("study"), tuning=True)
         sg = synth.make_sweep(self.p("sweep_gear"), "gear", factors=(0.0, 0.1, 0.4))
@@ -115,6 +137,8 @@ class CliTest(unittest.TestCase):
         self.assertIn("synthetic-p2", md)
         self.assertIn("cpu", md)
         self.assertIn("0.4:0.001:0.8", md)
+        self.assertIn("hevdp 9.8.7 (revision `abc1234`)", md)
+        self.assertNotIn("not the paper's", md)
         tuning_row = next(line for line in md.splitlines() if line.startswith("| b) gear shift penalty | gear_shifts"))
         self.assertIn("| gear 0.3 g | 7 |", tuning_row)
         self.assertIn("0.80 /min, met", tuning_row)  # 0.8 shifts/min against the target < 1
