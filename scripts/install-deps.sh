@@ -2,7 +2,7 @@
 # Installs every Debian package hevdp needs to build, test and run (as root on a fresh Debian 12).
 set -euo pipefail
 packages=(
-  g++ cmake make
+  g++ cmake make git bsdutils
   libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev libfccp-dev
   libgtest-dev libbenchmark-dev time
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo

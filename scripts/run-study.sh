@@ -1,9 +1,20 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the main job: the paper's
-# four-strategy study on the built-in NEDC, written to out/study, with its
-# report (tables beside the paper's, figures) in out/report.
+# The main job: installs what is missing, builds the hevdp program alone (not
+# the tests or benchmarks), and runs the paper's study on the paper's mission
+# (Artemis Urban + Rural Road + Motorway 130, the default) with the default
+# vehicle and its tuned factors: one sweep per penalty for the trade-off
+# figure (out/sweep_*), the four strategies (tables on stdout, files in
+# out/study) and the report with the figures, our tables beside the paper's
+# (out/report/report.html). Extra arguments are mission options given to
+# every solve (e.g. --cycle nedc; the report then keeps the paper apart).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-bash scripts/build.sh
-./build/hevdp study --out out/study --report out/report "$@"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
+cmake --build build -j "$(nproc)" --target hevdp
+hevdp=./build/hevdp
+"$hevdp" sweep "$@" --gear-penalty 0,0.05,0.1,0.2375,0.4,1 --out out/sweep_gear > /dev/null
+"$hevdp" sweep "$@" --start-penalty 0,1,2,5.1,8,16 --out out/sweep_start > /dev/null
+"$hevdp" sweep "$@" --reserve-penalty 0,1,2,4,6.6,12 --out out/sweep_reserve > /dev/null
+"$hevdp" study "$@" --out out/study --report out/report \
+  --report-sweep out/sweep_gear --report-sweep out/sweep_start --report-sweep out/sweep_reserve

@@ -32,6 +32,7 @@ TEST(ArtemisStudy, TuningReproducesTheStudyFactorsAndMeetsTheTargets) {
   const nlohmann::json study = nlohmann::json::parse(in);
   fs::remove_all(dir);
   ASSERT_EQ(study["mission"]["duration_s"].get<double>(), 3143);
+  EXPECT_TRUE(study["mission"]["paper_mission"].get<bool>());  // the shared files drive the built-in mission
 
   const StudyFactors defaults;
   const nlohmann::json& tuning = study["tuning"];
