@@ -3,6 +3,6 @@ file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cp
 foreach(src ${BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE hevdp_model benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE hevdp_cli benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE HEVDP_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
 endforeach()
