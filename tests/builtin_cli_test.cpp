@@ -55,17 +55,7 @@ nlohmann::json read_json(const fs::path& p) {
   return nlohmann::json::parse(in);
 }
 
-class BuiltinCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("hevdp_builtin_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+using BuiltinCli = hevdp::testing::ScratchDirTest;
 
 constexpr const char* kFast = " --backend cpu --soc-grid 0.4:0.00125:0.8 --alpha-grid 0:0.1:2 -q ";
 
@@ -74,11 +64,8 @@ constexpr const char* kFast = " --backend cpu --soc-grid 0.4:0.00125:0.8 --alpha
 // The version from CMakeLists.txt's project(); the revision from git itself
 // (its -dirty suffix aside, which follows edits made since configuring).
 TEST_F(BuiltinCli, VersionNamesTheVersionAndTheSourceRevision) {
-  std::ifstream cmake(fs::path(HEVDP_SOURCE_DIR) / "CMakeLists.txt");
-  std::stringstream text;
-  text << cmake.rdbuf();
   std::smatch m;
-  const std::string cmake_text = text.str();
+  const std::string cmake_text = hevdp::testing::file_text(fs::path(HEVDP_SOURCE_DIR) / "CMakeLists.txt");
   ASSERT_TRUE(std::regex_search(cmake_text, m, std::regex(R"(project\(hevdp VERSION ([0-9.]+))")));
   const std::string version = m[1];
 
@@ -95,8 +82,8 @@ TEST_F(BuiltinCli, VersionNamesTheVersionAndTheSourceRevision) {
     EXPECT_EQ(without_dirty(revision), without_dirty(git)) << "reconfigure if HEAD moved without CMake noticing";
 
   // Recorded where results are written.
-  ASSERT_EQ(run("solve --cycle artemis_urban" + std::string(kFast) + "--out " + (dir_ / "solve").string()).exit_code, 0);
-  const nlohmann::json s = read_json(dir_ / "solve" / "summary.json");
+  ASSERT_EQ(run("solve --cycle artemis_urban" + std::string(kFast) + "--out " + (dir / "solve").string()).exit_code, 0);
+  const nlohmann::json s = read_json(dir / "solve" / "summary.json");
   EXPECT_EQ(s["hevdp"]["version"], version);
   EXPECT_EQ(s["hevdp"]["revision"], revision);
 }
@@ -132,19 +119,19 @@ TEST_F(BuiltinCli, CyclesAndMissionsByName) {
   const Output both = run("cycle --mission artemis --cycle udds");
   EXPECT_EQ(both.exit_code, 2);
   EXPECT_NE(both.text.find("--mission"), std::string::npos) << both.text;
-  const Output unknown_cycle = run("solve --cycle artemis_urbn -q --out " + (dir_ / "x").string());
+  const Output unknown_cycle = run("solve --cycle artemis_urbn -q --out " + (dir / "x").string());
   EXPECT_EQ(unknown_cycle.exit_code, 2);
   EXPECT_NE(unknown_cycle.text.find("--cycle artemis_urbn"), std::string::npos) << unknown_cycle.text;
-  const Output unknown_mission = run("solve --mission paper -q --out " + (dir_ / "x").string());
+  const Output unknown_mission = run("solve --mission paper -q --out " + (dir / "x").string());
   EXPECT_EQ(unknown_mission.exit_code, 2);
   EXPECT_NE(unknown_mission.text.find("--mission paper"), std::string::npos) << unknown_mission.text;
   EXPECT_NE(unknown_mission.text.find("artemis"), std::string::npos) << unknown_mission.text;
-  EXPECT_FALSE(fs::exists(dir_ / "x"));
+  EXPECT_FALSE(fs::exists(dir / "x"));
 }
 
 TEST_F(BuiltinCli, ResultsSayWhetherTheyAreForThePapersMission) {
-  ASSERT_EQ(run("solve --cycle artemis_urban" + std::string(kFast) + "--out " + (dir_ / "urban").string()).exit_code, 0);
-  const nlohmann::json urban = read_json(dir_ / "urban" / "summary.json");
+  ASSERT_EQ(run("solve --cycle artemis_urban" + std::string(kFast) + "--out " + (dir / "urban").string()).exit_code, 0);
+  const nlohmann::json urban = read_json(dir / "urban" / "summary.json");
   EXPECT_EQ(urban["mission"]["name"], "artemis_urban");
   EXPECT_EQ(urban["mission"]["paper_mission"], false);
   EXPECT_EQ(urban["mission"]["duration_s"], 993);

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "model/errors.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace hevdp;
@@ -21,13 +22,6 @@ const fs::path kShipped = fs::path(HEVDP_SOURCE_DIR) / "model" / "cycles";
 const fs::path kShared = fs::path(HEVDP_SHARED_DATA) / "cycles";
 const char* const kDataCycles[] = {"artemis_urban", "artemis_rural_road", "artemis_motorway_130",
                                    "artemis_motorway_150", "udds"};
-
-std::string bytes_of(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void expect_same_samples(const Cycle& a, const Cycle& b, const std::string& what) {
   EXPECT_EQ(a.dt_s, b.dt_s) << what;
@@ -44,7 +38,7 @@ TEST(BuiltinCycles, ShippedFilesEqualTheSharedCopiesByteForByte) {
     const fs::path shared = kShared / (std::string(name) + ".csv");
     ASSERT_TRUE(fs::is_regular_file(shared)) << "shared data missing: " << shared;
     ASSERT_TRUE(fs::is_regular_file(shipped)) << "shipped cycle missing: " << shipped;
-    const std::string a = bytes_of(shipped), b = bytes_of(shared);
+    const std::string a = hevdp::testing::file_text(shipped), b = hevdp::testing::file_text(shared);
     EXPECT_GT(a.size(), 1000u) << name;
     EXPECT_TRUE(a == b) << shipped << " differs from " << shared;
   }

@@ -149,12 +149,7 @@ std::string without_timings(const fs::path& path) {
   return out;
 }
 
-std::string file_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using hevdp::testing::file_text;
 
 TEST_F(Cli, StudyTunesStrategiesBToDToTheirTargets) {
   const fs::path out = dir / "study";

@@ -30,13 +30,6 @@ P2Options finer_options() {
   return o;
 }
 
-std::string text_of(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 int count_of(const std::string& text, const std::string& part) {
   int n = 0;
   for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
@@ -73,28 +66,20 @@ TEST(SolveProgress, AnExceptionFromTheCallbackReachesTheCaller) {
 }
 
 // A fine-grid solve of the paper's mission (soc step 0.0002), a few seconds on two cores.
-class ProgramProgress : public ::testing::Test {
+class ProgramProgress : public hevdp::testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("hevdp_progress_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string solve_args(const std::string& extra, const std::string& out,
                          const std::string& grid = "--soc-grid 0.4:0.0002:0.8") const {
     return std::string(HEVDP_BINARY) + " solve --mission artemis --backend cpu " + grid + " " + extra + " --out " +
-           (dir_ / out).string();
+           (dir / out).string();
   }
   // What the program writes to the terminal that script(1) gives it.
   std::string on_terminal(const std::string& extra, const std::string& out) const {
-    const fs::path capture = dir_ / (out + ".tty");
+    const fs::path capture = dir / (out + ".tty");
     const std::string cmd = "script -qec \"" + solve_args(extra, out) + "\" /dev/null > " + capture.string();
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    return text_of(capture);
+    return hevdp::testing::file_text(capture);
   }
-  fs::path dir_;
 };
 
 TEST_F(ProgramProgress, ATerminalShowsTheBackwardPassAndQuietShowsNothing) {
@@ -103,21 +88,21 @@ TEST_F(ProgramProgress, ATerminalShowsTheBackwardPassAndQuietShowsNothing) {
   EXPECT_TRUE(std::regex_search(shown, stage_line)) << shown;
   EXPECT_GE(count_of(shown, "stages/s"), 2) << "one draw only: " << shown;  // redrawn in place
   EXPECT_NE(shown.find("stage 3143/3143"), std::string::npos) << shown;    // and finished
-  EXPECT_TRUE(fs::exists(dir_ / "shown" / "summary.json"));
+  EXPECT_TRUE(fs::exists(dir / "shown" / "summary.json"));
 
   const std::string quiet = on_terminal("-q", "quiet");
   EXPECT_EQ(quiet.find("stage"), std::string::npos) << quiet;
   EXPECT_EQ(quiet.find("stages/s"), std::string::npos) << quiet;
-  EXPECT_TRUE(fs::exists(dir_ / "quiet" / "summary.json"));
+  EXPECT_TRUE(fs::exists(dir / "quiet" / "summary.json"));
 }
 
 // The paper's grid: no line in its first five seconds, and none redrawn.
 TEST_F(ProgramProgress, ALogGetsAPlainLineEveryFiveSecondsAtMost) {
-  const fs::path log = dir_ / "log.txt";
+  const fs::path log = dir / "log.txt";
   const auto start = std::chrono::steady_clock::now();
   ASSERT_EQ(std::system((solve_args("", "logged", "") + " > /dev/null 2> " + log.string()).c_str()), 0);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::string text = text_of(log);
+  const std::string text = hevdp::testing::file_text(log);
   EXPECT_EQ(text.find('\r'), std::string::npos) << text;      // no redrawing in a file
   EXPECT_EQ(text.find("\x1b["), std::string::npos) << text;   // nor terminal escapes
   EXPECT_LE(count_of(text, "backward pass"), static_cast<int>(seconds / 5)) << text;

@@ -2,7 +2,9 @@
 // hevdp program with its stderr and exit code captured.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -43,6 +45,27 @@ inline P2Options coarse_p2_options(const Penalties& penalties = {}) {
 inline Cycle shared_artemis_urban() {
   return load_cycle_csv(std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv");
 }
+
+// A file's bytes.
+inline std::string file_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// An empty folder of its own for each test (`dir`), removed after it.
+class ScratchDirTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = std::filesystem::temp_directory_path() /
+          ("hevdp_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+  std::filesystem::path dir;
+};
 
 // Runs `env HEVDP_BINARY args`, stdout discarded; stderr goes through a file in `scratch_dir`.
 inline ProgramRun run_hevdp(const std::string& env, const std::string& args, const std::filesystem::path& scratch_dir) {
