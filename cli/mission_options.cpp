@@ -68,7 +68,7 @@ void add_mission_options(CLI::App* cmd, MissionOptions& o) {
   cmd->add_option("--work-item-lanes", o.backend.opencl.lanes,
                   "soc states per OpenCL work item, 1 or 8 (vector types; default: 1 on GPUs, 8 on CPU devices)")
       ->check(CLI::IsMember({1, 8}));
-  cmd->add_flag("-q,--quiet", o.quiet, "No progress bar, tables or backend notice (warnings still print)");
+  cmd->add_flag("-q,--quiet", o.quiet, "No progress display, tables or backend notice (warnings still print)");
   cmd->add_option("--out", o.out, "Output folder")->required();
 }
 
