@@ -18,7 +18,7 @@ find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(OpenCL REQUIRED)
 
-# Embeds source files into a generated C++ file (see cmake/embed_sources.cmake).
+# Embeds source files (kernels, built-in vehicles) into a generated C++ file (see cmake/embed_sources.cmake).
 function(hevdp_embed_sources out)
   string(REPLACE ";" "|" files "${ARGN}")  # a list would split into several arguments
   add_custom_command(
@@ -26,7 +26,7 @@ function(hevdp_embed_sources out)
     COMMAND ${CMAKE_COMMAND} "-DOUT=${out}" "-DFILES=${files}" -P ${CMAKE_SOURCE_DIR}/cmake/embed_sources.cmake
     VERBATIM
     DEPENDS ${ARGN} ${CMAKE_SOURCE_DIR}/cmake/embed_sources.cmake
-    COMMENT "Embedding kernel sources")
+    COMMENT "Embedding ${ARGN}")
 endfunction()
 hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_kernels.cpp
   ${CMAKE_SOURCE_DIR}/kernels/dp_common.h
@@ -46,7 +46,12 @@ target_compile_definitions(hevdp_dp PUBLIC
 
 # Vehicles, cycles and the p2 driveability problem.
 file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp)
-add_library(hevdp_model STATIC ${MODEL_SOURCES})
+# The built-in vehicles and their study factors travel inside the binary.
+hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_vehicles.cpp
+  ${CMAKE_SOURCE_DIR}/model/vehicles/p2-table1-em4hev.json
+  ${CMAKE_SOURCE_DIR}/model/vehicles/p2-table1-parametric.json
+  ${CMAKE_SOURCE_DIR}/model/vehicles/study_factors.json)
+add_library(hevdp_model STATIC ${MODEL_SOURCES} ${CMAKE_BINARY_DIR}/embedded_vehicles.cpp)
 # The vectorized stage loops (fallback/line_lanes.hpp) need GCC to turn the
 # shared headers' selects into vector blends: no errno from sqrt, no
 # floating-point traps assumed (the code never reads the flags), no jump
@@ -107,6 +112,9 @@ if(HEVDP_WITH_MPI)
 endif()
 add_executable(hevdp cli/main.cpp)
 target_link_libraries(hevdp PRIVATE hevdp_cli)
+# Writes model/vehicles/*.json from the generators and ../shared/data.
+add_executable(hevdp-make-vehicles tools/make_vehicles.cpp)
+target_link_libraries(hevdp-make-vehicles PRIVATE hevdp_model)
 message(STATUS "hevdp: MPI ${HEVDP_WITH_MPI}, plot interpreter ${plot_python}")
 
 option(HEVDP_BUILD_TESTS "Build the GoogleTest suite" ON)

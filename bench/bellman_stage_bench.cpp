@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "host/opencl_bellman_stage.hpp"
-#include "model/default_vehicle.hpp"
+#include "model/parametric_vehicle.hpp"
 #include "model/p2_model.hpp"
 #include "workloads.hpp"
 
@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   static std::vector<std::unique_ptr<dp::Problem>> problems;
   for (const char* name : {"tiny", "paper", "fine"}) {
     const bench::Workload w = bench::workload(name, HEVDP_SHARED_DATA);
-    problems.push_back(std::make_unique<dp::Problem>(build_p2_problem(default_vehicle(), w.cycle, w.options)));
+    problems.push_back(std::make_unique<dp::Problem>(build_p2_problem(parametric_vehicle(), w.cycle, w.options)));
     const dp::Problem* p = problems.back().get();
     benchmark::RegisterBenchmark(fmt::format("stage/{}/reference", name).c_str(), [p](benchmark::State& s) {
       auto stage = model.make_reference_stage(*p);

@@ -50,9 +50,11 @@ int run(int argc, char** argv, ProcessGroup& group) {
   auto* study = app.add_subcommand("study", "The paper's four strategies a-d; writes study.json, both tables and "
                                             "the trajectories");
   add_mission_options(study, study_opts);
-  study->add_option("--study-gear-penalty", factors.gear_g, "phi_gear of strategy b")->capture_default_str();
-  study->add_option("--study-start-penalty", factors.start_g, "phi_start of strategy c")->capture_default_str();
-  study->add_option("--study-reserve-penalty", factors.reserve_g, "phi_reserve of strategy d")->capture_default_str();
+  const std::string stored = " (default: the factor stored for the vehicle, `hevdp vehicle list`)";
+  auto* gear_factor = study->add_option("--study-gear-penalty", factors.gear_g, "phi_gear of strategy b" + stored);
+  auto* start_factor = study->add_option("--study-start-penalty", factors.start_g, "phi_start of strategy c" + stored);
+  auto* reserve_factor =
+      study->add_option("--study-reserve-penalty", factors.reserve_g, "phi_reserve of strategy d" + stored);
   // Not `--tune`: Open MPI's mpirun takes `--tune` for itself wherever it appears.
   study->add_flag("--tune-penalties", study_request.tune,
                   "Tune b, c and d to their targets on this mission first (instead of the --study-*-penalty factors)");
@@ -92,11 +94,12 @@ int run(int argc, char** argv, ProcessGroup& group) {
       ->check(CLI::ExistingDirectory);
   plot->add_option("--out", plot_out, "Output folder")->required();
 
-  std::string vehicle_file, vehicle_out;
-  auto* vehicle = app.add_subcommand("vehicle", "Vehicle files");
+  std::string vehicle_choice, vehicle_out;
+  auto* vehicle = app.add_subcommand("vehicle", "Built-in vehicles and vehicle files");
   vehicle->require_subcommand(1);
+  auto* vlist = vehicle->add_subcommand("list", "The built-in vehicles, one line each");
   auto* vexport = vehicle->add_subcommand("export", "Write a vehicle's JSON and its maps as CSV tables");
-  vexport->add_option("--vehicle", vehicle_file, "Vehicle JSON (default: built-in)")->check(CLI::ExistingFile);
+  add_vehicle_option(vexport, vehicle_choice);
   vexport->add_option("--out", vehicle_out, "Output folder")->required();
 
   std::vector<std::string> cycle_files;
@@ -111,11 +114,15 @@ int run(int argc, char** argv, ProcessGroup& group) {
     const bool root = group.is_root();
     if (*devices) return root ? cmd_devices() : 0;
     if (*solve) return cmd_solve(solve_opts, penalties, name, group);
-    if (*study) return cmd_study(study_opts, study_request, group);
+    if (*study) {
+      study_request.given = {gear_factor->count() > 0, start_factor->count() > 0, reserve_factor->count() > 0};
+      return cmd_study(study_opts, study_request, group);
+    }
     if (*sweep) return cmd_sweep(sweep_opts, sweep_gear, sweep_start, sweep_reserve, group);
     if (*tune) return cmd_tune(tune_opts, targets, group);
     if (*plot) return root ? cmd_plot(plot_from, plot_out) : 0;
-    if (*vexport) return root ? cmd_vehicle_export(vehicle_file, vehicle_out) : 0;
+    if (*vlist) return root ? cmd_vehicle_list() : 0;
+    if (*vexport) return root ? cmd_vehicle_export(vehicle_choice, vehicle_out) : 0;
     if (*cycle) return root ? cmd_cycle_info(cycle_files) : 0;
   } catch (const CLI::ParseError& e) {
     const int code = group.is_root() ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 2);

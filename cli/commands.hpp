@@ -13,7 +13,10 @@ namespace hevdp::cli {
 int cmd_solve(const MissionOptions& options, const Penalties& penalties, const std::string& name, ProcessGroup& group);
 
 struct StudyRequest {
-  StudyFactors factors;
+  StudyFactors factors;                  // those given on the command line; the others are the vehicle's
+  struct Given {
+    bool gear = false, start = false, reserve = false;
+  } given;
   StudyTargets targets;
   bool tune = false;                     // tune b-d to their targets first
   std::string report_dir;                // empty: no report
@@ -27,7 +30,8 @@ int cmd_tune(const MissionOptions& options, const std::vector<std::string>& targ
 
 int cmd_plot(const std::vector<std::string>& from_dirs, const std::string& out_dir);
 
-int cmd_vehicle_export(const std::string& vehicle_file, const std::string& out_dir);
+int cmd_vehicle_list();
+int cmd_vehicle_export(const std::string& vehicle, const std::string& out_dir);
 int cmd_devices();
 int cmd_cycle_info(const std::vector<std::string>& files);
 

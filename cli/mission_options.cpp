@@ -3,17 +3,12 @@
 #include <fmt/format.h>
 
 #include "cli/progress.hpp"
-#include "model/default_vehicle.hpp"
+#include "model/builtin_vehicles.hpp"
 #include "model/errors.hpp"
 #include "model/vehicle_io.hpp"
 
 namespace hevdp::cli {
 namespace {
-
-Vehicle load_vehicle(const MissionOptions& o) {
-  if (o.vehicle_file.empty()) return default_vehicle();
-  return load_vehicle_json(o.vehicle_file);
-}
 
 P2Options p2_options(const MissionOptions& o, const Vehicle& vehicle) {
   P2Options p;
@@ -32,9 +27,14 @@ bool talks(const MissionOptions& o, const ProcessGroup& group) { return !o.quiet
 
 }  // namespace
 
+void add_vehicle_option(CLI::App* cmd, std::string& vehicle) {
+  cmd->add_option("--vehicle", vehicle,
+                  "Built-in vehicle (`hevdp vehicle list`) or vehicle JSON file (default: " +
+                      default_builtin_vehicle().name + ")");
+}
+
 void add_mission_options(CLI::App* cmd, MissionOptions& o) {
-  cmd->add_option("--vehicle", o.vehicle_file, "Vehicle JSON file (default: the built-in Table 1 vehicle)")
-      ->check(CLI::ExistingFile);
+  add_vehicle_option(cmd, o.vehicle);
   cmd->add_option("--cycle", o.cycle_files, "Cycle CSV (time_s,speed_kmh); repeat to drive several back to back "
                                             "(default: the built-in NEDC)")
       ->check(CLI::ExistingFile);
@@ -74,11 +74,11 @@ Cycle load_mission(const MissionOptions& o) {
 }
 
 Setup load_setup(const MissionOptions& o, const ProcessGroup& group) {
-  Setup s{load_vehicle(o), load_mission(o), {}};
+  Setup s{choose_vehicle(o.vehicle, "--vehicle"), load_mission(o), {}};
   s.options = p2_options(o, s.vehicle);
   if (talks(o, group))
-    fmt::print(stderr, "mission {}: {} intervals, {:.0f} s, {:.2f} km{}\n", s.cycle.name, s.cycle.n_intervals(),
-               s.cycle.duration_s(), s.cycle.distance_m() / 1000.0,
+    fmt::print(stderr, "vehicle {}, mission {}: {} intervals, {:.0f} s, {:.2f} km{}\n", s.vehicle.name, s.cycle.name,
+               s.cycle.n_intervals(), s.cycle.duration_s(), s.cycle.distance_m() / 1000.0,
                group.size() > 1 ? fmt::format(", {} MPI ranks", group.size()) : "");
   return s;
 }

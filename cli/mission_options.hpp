@@ -14,7 +14,7 @@
 namespace hevdp::cli {
 
 struct MissionOptions {
-  std::string vehicle_file;
+  std::string vehicle;  // a built-in's name or a JSON file; empty: the default built-in
   std::vector<std::string> cycle_files;
   std::string soc_grid = "0.4:0.001:0.8";
   std::string alpha_grid = "0:0.05:2";
@@ -30,6 +30,8 @@ struct MissionOptions {
 };
 
 void add_mission_options(CLI::App* command, MissionOptions& options);
+// --vehicle NAME|FILE alone (also used by `hevdp vehicle export`).
+void add_vehicle_option(CLI::App* command, std::string& vehicle);
 
 // The mission alone (also used by `hevdp cycle`): the cycles back to back, or the NEDC.
 Cycle load_mission(const MissionOptions& options);

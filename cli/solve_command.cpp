@@ -1,15 +1,12 @@
-// hevdp solve, and the commands that inspect inputs: vehicle export, cycle, devices.
+// hevdp solve, and the commands that inspect inputs: plot, cycle, devices.
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <iostream>
 
 #include "cli/commands.hpp"
 #include "cli/plot_runner.hpp"
 #include "cli/report.hpp"
 #include "host/opencl_device.hpp"
-#include "model/default_vehicle.hpp"
-#include "model/vehicle_io.hpp"
 
 namespace hevdp::cli {
 
@@ -33,15 +30,6 @@ int cmd_plot(const std::vector<std::string>& from_dirs, const std::string& out_d
   for (const auto& d : from_dirs) args.insert(args.end(), {"--from", d});
   args.insert(args.end(), {"--out", out_dir});
   return run_plot_script(args);
-}
-
-int cmd_vehicle_export(const std::string& vehicle_file, const std::string& out_dir) {
-  const Vehicle vehicle = vehicle_file.empty() ? default_vehicle() : load_vehicle_json(vehicle_file);
-  validate_vehicle(vehicle, vehicle_file.empty() ? "built-in vehicle" : vehicle_file);
-  std::filesystem::create_directories(out_dir);
-  save_vehicle_json(vehicle, (std::filesystem::path(out_dir) / "vehicle.json").string());
-  export_vehicle_maps_csv(vehicle, (std::filesystem::path(out_dir) / "maps").string());
-  return 0;
 }
 
 int cmd_devices() {

@@ -8,6 +8,7 @@
 #include "cli/progress.hpp"
 #include "cli/report.hpp"
 #include "cli/summary_cache.hpp"
+#include "model/builtin_vehicles.hpp"
 #include "model/p2_tuning.hpp"
 
 namespace hevdp::cli {
@@ -36,13 +37,41 @@ nlohmann::ordered_json tune_strategies(std::vector<Strategy>& strategies, P2Solv
   return tuning;
 }
 
+// The factors of b)-d): those given, the others stored for the vehicle (a
+// built-in, also when exported and loaded from its file) or, for any other
+// vehicle, those of the default built-in, with a notice.
+StudyFactors study_factors(const StudyRequest& request, const Vehicle& vehicle, std::string& from, bool talk) {
+  const BuiltinVehicle* builtin = builtin_matching(vehicle);
+  const std::string owner = builtin ? builtin->name : default_builtin_vehicle().name;
+  StudyFactors f = stored_study_factors(owner);
+  const StudyRequest::Given& given = request.given;
+  if (given.gear) f.gear_g = request.factors.gear_g;
+  if (given.start) f.start_g = request.factors.start_g;
+  if (given.reserve) f.reserve_g = request.factors.reserve_g;
+  if (given.gear && given.start && given.reserve) {
+    from = "given (--study-*-penalty)";
+  } else {
+    from = fmt::format("{}stored for {} (model/vehicles/study_factors.json)",
+                       given.gear || given.start || given.reserve ? "given (--study-*-penalty) or " : "", owner);
+    if (!builtin && talk)
+      fmt::print(stderr,
+                 "hevdp: vehicle {} is not a built-in one: strategies b-d use the factors tuned for {}; "
+                 "--tune-penalties tunes them for this vehicle\n",
+                 vehicle.name, owner);
+  }
+  return f;
+}
+
 }  // namespace
 
 int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup& group) {
   const Setup setup = load_setup(o, group);
   const Cycle& cycle = setup.cycle;
   P2Solver solver(setup.vehicle, cycle, setup.options, solve_settings(o, group));
-  std::vector<Strategy> strategies = paper_strategies(request.factors, request.targets);
+  std::string factors_from = "tuned in this run (see tuning)";
+  std::vector<Strategy> strategies = paper_strategies(
+      request.tune ? StudyFactors{} : study_factors(request, setup.vehicle, factors_from, !o.quiet && group.is_root()),
+      request.targets);
   nlohmann::ordered_json tuning;
   if (request.tune) tuning = tune_strategies(strategies, solver, o, group);
 
@@ -73,7 +102,7 @@ int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup
     s["target"] = strategies[i].target;
     study["strategies"].push_back(s);
   }
-  study["factors_from"] = request.tune ? "tuned in this run (see tuning)" : "given (--study-*-penalty or the defaults)";
+  study["factors_from"] = factors_from;
   if (request.tune) study["tuning"] = tuning;
   study["paper"] = paper_tables_json();
   const std::string table2 = performance_table_markdown(summaries);

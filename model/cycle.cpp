@@ -8,7 +8,6 @@
 #pragma GCC diagnostic pop
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -16,6 +15,7 @@
 #include <sstream>
 
 #include "model/errors.hpp"
+#include "model/numeric_csv.hpp"
 
 namespace hevdp {
 namespace {
@@ -34,10 +34,6 @@ std::string num(double x) {
   return s.str();
 }
 
-InputError error_at(const std::string& path, unsigned line, const std::string& what) {
-  return InputError(path + " line " + std::to_string(line) + ": " + what);
-}
-
 // The library's own messages repeat a truncated file name and its own line
 // wording; ours lead with the full path and line, so only the cause is kept.
 std::string describe(const io::error::base& e) {
@@ -52,21 +48,6 @@ std::string describe(const io::error::base& e) {
   return e.what();
 }
 
-// Not the library's float parser: it reads an empty field (or a lone "-" or
-// ".") as 0 and is not correctly rounded.
-double parse_number(const char* field, const char* column, const std::string& path, unsigned line) {
-  const char* end = field + std::strlen(field);
-  if (field == end) throw error_at(path, line, std::string("empty field in column ") + column);
-  double x = 0;
-  auto [ptr, ec] = std::from_chars(field, end, x);
-  if (ec == std::errc::result_out_of_range)
-    throw error_at(path, line, std::string("value \"") + field + "\" in column " + column + " is out of range");
-  if (ec != std::errc() || ptr != end)
-    throw error_at(path, line, std::string("malformed number \"") + field + "\" in column " + column);
-  if (!std::isfinite(x))
-    throw error_at(path, line, std::string("non-finite value \"") + field + "\" in column " + column);
-  return x;
-}
 
 // Linear interpolation at t = 0, 1, ..., T of samples spaced T/(n-1) apart.
 std::vector<double> resample_to_1s(const std::vector<double>& v, int duration_s) {
@@ -121,7 +102,7 @@ Cycle load_cycle_csv(const std::string& path) {
   try {
     csv->read_header(io::ignore_extra_column, "time_s", "speed_kmh");
   } catch (const io::error::base& e) {
-    throw error_at(path, std::max(1u, csv->get_file_line()), describe(e));
+    throw csv_error_at(path, std::max(1u, csv->get_file_line()), describe(e));
   }
 
   std::vector<double> t, v;     // v in m/s
@@ -131,29 +112,29 @@ Cycle load_cycle_csv(const std::string& path) {
     char* speed_field = nullptr;
     while (csv->read_row(time_field, speed_field)) {
       const unsigned line = csv->get_file_line();
-      const double ti = parse_number(time_field, "time_s", path, line);
-      const double vi = parse_number(speed_field, "speed_kmh", path, line);
-      if (t.empty() && ti != 0) throw error_at(path, line, "time must start at 0 s, not " + num(ti) + " s");
+      const double ti = parse_csv_number(time_field, "time_s", path, line);
+      const double vi = parse_csv_number(speed_field, "speed_kmh", path, line);
+      if (t.empty() && ti != 0) throw csv_error_at(path, line, "time must start at 0 s, not " + num(ti) + " s");
       if (!t.empty() && ti <= t.back())
-        throw error_at(path, line,
+        throw csv_error_at(path, line,
                        "time " + num(ti) + " s does not increase (previous " + num(t.back()) + " s)");
-      if (vi < 0) throw error_at(path, line, "negative speed " + num(vi) + " km/h");
+      if (vi < 0) throw csv_error_at(path, line, "negative speed " + num(vi) + " km/h");
       t.push_back(ti);
       v.push_back(vi / kKmhPerMps);
       lines.push_back(line);
     }
   } catch (const io::error::base& e) {
-    throw error_at(path, csv->get_file_line(), describe(e));
+    throw csv_error_at(path, csv->get_file_line(), describe(e));
   }
 
   const std::size_t n = t.size();
   if (n < 2)
-    throw error_at(path, n ? lines.back() : std::max(1u, csv->get_file_line()),
+    throw csv_error_at(path, n ? lines.back() : std::max(1u, csv->get_file_line()),
                    "only " + std::to_string(n) + " sample(s); a cycle needs at least 2");
   const double step = t[1] - t[0];
   for (std::size_t k = 2; k < n; ++k)
     if (std::abs((t[k] - t[k - 1]) - step) > kStepTol * step)
-      throw error_at(path, lines[k],
+      throw csv_error_at(path, lines[k],
                      "irregular time step " + num(t[k] - t[k - 1]) + " s (the file started with " +
                          num(step) + " s steps)");
 
@@ -165,7 +146,7 @@ Cycle load_cycle_csv(const std::string& path) {
     const double duration = t.back();
     const double whole = std::round(duration);
     if (whole < 1 || std::abs(duration - whole) > kStepTol * std::max(1.0, duration))
-      throw error_at(path, lines.back(),
+      throw csv_error_at(path, lines.back(),
                      "duration " + num(duration) + " s is not a whole number of seconds, so the " +
                          num(step) + " s steps cannot be resampled to 1 s");
     c.speed_mps = resample_to_1s(v, static_cast<int>(whole));

@@ -19,14 +19,14 @@ struct StudyTargets {
   std::string reserve = "torque_reserve_mean>=fuel_optimal+0.075";
 };
 
-// The factors (g) that `hevdp study --tune-penalties` (equivalently
-// `hevdp tune` with each target) finds on the Artemis mission with the
-// default vehicle and grids, written to the last bit (bisection midpoints),
-// so that tests/artemis_study_test.cpp can check that tuning reproduces them.
+// The penalty factors (g) of strategies b)-d). The study's defaults are
+// stored per built-in vehicle (model/builtin_vehicles.hpp: what `hevdp study
+// --tune-penalties` finds on the Artemis mission at the default grid, to the
+// last bit; tests/artemis_study_test.cpp checks that tuning reproduces them).
 struct StudyFactors {
-  double gear_g = 0.2375;
-  double start_g = 5.100000000000001;
-  double reserve_g = 6.6000000000000005;
+  double gear_g = 0;
+  double start_g = 0;
+  double reserve_g = 0;
 };
 
 struct Strategy {

@@ -1,6 +1,6 @@
 // The vehicle as data: every map a table, every parameter named with its unit.
-// Loaded from and saved to JSON (model/vehicle_io.cpp); the built-in default
-// is generated from parametric models (model/default_vehicle.cpp).
+// Loaded from and saved to JSON (model/vehicle_io.cpp); the built-in ones are
+// listed in model/builtin_vehicles.hpp.
 #pragma once
 
 #include <Eigen/Core>

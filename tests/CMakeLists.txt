@@ -17,8 +17,9 @@ foreach(src ${TEST_SOURCES})
   target_compile_definitions(${name} PRIVATE
     HEVDP_SHARED_DATA="${HEVDP_SHARED_DATA}"
     HEVDP_BINARY="$<TARGET_FILE:hevdp>"
+    HEVDP_MAKE_VEHICLES="$<TARGET_FILE:hevdp-make-vehicles>"
     HEVDP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  add_dependencies(${name} hevdp)
+  add_dependencies(${name} hevdp hevdp-make-vehicles)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
 

@@ -16,7 +16,8 @@
 #include "cli/report.hpp"
 #include "host/opencl_bellman_stage.hpp"
 #include "integrator_problem.hpp"
-#include "model/default_vehicle.hpp"
+#include "model/builtin_vehicles.hpp"
+#include "model/parametric_vehicle.hpp"
 #include "model/p2_model.hpp"
 #include "model/p2_solve.hpp"
 #include "model/p2_study.hpp"
@@ -76,7 +77,7 @@ Cycle artemis_urban() { return testing::shared_artemis_urban(); }
 // lanes: of the line-form kernel (structure-aware only): 1 as on GPUs, 8 as on CPU devices.
 void expect_p2_identical(const P2Options& o, const std::vector<int>& local_sizes, bool structured,
                          const std::vector<int>& lanes = {OpenClOptions::kAuto}) {
-  const Vehicle v = default_vehicle();
+  const Vehicle v = parametric_vehicle();
   const Cycle c = artemis_urban();
   const Problem p = build_p2_problem(v, c, o);
   const P2Model model;
@@ -101,7 +102,7 @@ void expect_p2_identical(const P2Options& o, const std::vector<int>& local_sizes
 
 std::vector<Penalties> four_strategies() {
   std::vector<Penalties> out;
-  for (const Strategy& s : paper_strategies(StudyFactors{})) out.push_back(s.penalties);
+  for (const Strategy& s : paper_strategies(stored_study_factors("p2-table1-parametric"))) out.push_back(s.penalties);
   return out;
 }
 
@@ -125,7 +126,7 @@ TEST(OpenCl, P2DefaultGridArtemisUrbanAllStrategies) {
 }
 
 TEST(OpenCl, SummariesEqualThroughTheSolvePath) {
-  const Vehicle v = default_vehicle();
+  const Vehicle v = parametric_vehicle();
   const Cycle c = artemis_urban();
   const P2Options o = coarse_p2_options({0.3, 8, 1});
   const SolveSettings cpu = testing::cpu_backend();
@@ -147,7 +148,7 @@ TEST(OpenCl, SummariesEqualThroughTheSolvePath) {
 
 TEST(OpenCl, OneSolverForManyPenaltiesGivesTheCpuBits) {
   // A sweep keeps the device program and buffers; params_changed re-uploads the factors.
-  const Vehicle v = default_vehicle();
+  const Vehicle v = parametric_vehicle();
   const Cycle c = artemis_urban();
   SolveSettings ocl;
   ocl.backend.kind = "opencl";

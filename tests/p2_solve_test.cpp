@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "cli/report.hpp"
-#include "model/default_vehicle.hpp"
+#include "model/parametric_vehicle.hpp"
 #include "model/p2_model.hpp"
 #include "model/p2_physics.h"
 #include "model/p2_solve.hpp"
@@ -20,7 +20,7 @@ using testing::cpu_backend;
 P2Options coarse(const Penalties& pen = {}) { return testing::coarse_p2_options(pen); }
 
 TEST(P2Solve, TrajectoryAgreesWithThePhysicsStepByStep) {
-  const Vehicle v = default_vehicle();
+  const Vehicle v = parametric_vehicle();
   const Cycle c = nedc();
   const P2Options o = coarse({0.5, 1.0, 0.3});
   const P2Run run = solve_p2(v, c, o, cpu_backend(), "nedc");
@@ -50,7 +50,7 @@ TEST(P2Solve, TrajectoryAgreesWithThePhysicsStepByStep) {
 TEST(P2Solve, ForwardCostMatchesTheCostToGoOfTheInitialState) {
   // The value-based forward pass re-evaluates controls at the true soc; its
   // cost must stay within interpolation error of the backward optimum.
-  const Vehicle v = default_vehicle();
+  const Vehicle v = parametric_vehicle();
   const Cycle c = nedc();
   const P2Options o = coarse();
   const dp::Problem problem = build_p2_problem(v, c, o);
@@ -68,7 +68,7 @@ TEST(P2Solve, ForwardCostMatchesTheCostToGoOfTheInitialState) {
 }
 
 TEST(P2Solve, DeterministicToTheBit) {
-  const Vehicle v = default_vehicle();
+  const Vehicle v = parametric_vehicle();
   const Cycle c = nedc();
   const P2Run a = solve_p2(v, c, coarse({1, 1, 1}), cpu_backend(), "a");
   const P2Run b = solve_p2(v, c, coarse({1, 1, 1}), cpu_backend(), "b");
@@ -84,7 +84,7 @@ TEST(P2Solve, DeterministicToTheBit) {
 // A sweep solves many points on one P2Solver: each must give the bits a fresh
 // solver gives, whatever was solved before (params_changed re-prepares the stage).
 void expect_reuse_matches_fresh(const std::string& backend) {
-  const Vehicle v = default_vehicle();
+  const Vehicle v = parametric_vehicle();
   const Cycle c = nedc();
   SolveSettings settings = cpu_backend();
   settings.backend.kind = backend;
@@ -103,7 +103,7 @@ TEST(P2Solve, OneSolverForManyPenaltiesGivesFreshBitsOnCpu) { expect_reuse_match
 TEST(P2Solve, OneSolverForManyPenaltiesGivesFreshBitsOnTheReference) { expect_reuse_matches_fresh("reference"); }
 
 TEST(P2Solve, SummaryJsonRoundTripsToTheBit) {
-  const P2Run run = solve_p2(default_vehicle(), nedc(), coarse({0.5, 1, 0.3}), cpu_backend(), "round trip");
+  const P2Run run = solve_p2(parametric_vehicle(), nedc(), coarse({0.5, 1, 0.3}), cpu_backend(), "round trip");
   const nlohmann::ordered_json j = cli::summary_json(run.summary);
   const P2Summary back = cli::summary_from_json(j);
   EXPECT_EQ(cli::summary_json(back).dump(), j.dump());
@@ -113,7 +113,7 @@ TEST(P2Solve, SummaryJsonRoundTripsToTheBit) {
 }
 
 TEST(P2Solve, EachPenaltyReducesItsMetricAndCostsFuel) {
-  const Vehicle v = default_vehicle();
+  const Vehicle v = parametric_vehicle();
   const Cycle c = nedc();
   const P2Summary base = solve_p2(v, c, coarse(), cpu_backend(), "a").summary;
   const P2Summary gear = solve_p2(v, c, coarse({2, 0, 0}), cpu_backend(), "b").summary;

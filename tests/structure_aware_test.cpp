@@ -8,7 +8,8 @@
 #include <cstring>
 
 #include "integrator_problem.hpp"
-#include "model/default_vehicle.hpp"
+#include "model/builtin_vehicles.hpp"
+#include "model/parametric_vehicle.hpp"
 #include "model/p2_model.hpp"
 #include "model/p2_problem.hpp"
 #include "model/p2_study.hpp"
@@ -36,9 +37,9 @@ TEST(StructureAware, TinyModelIdenticalToTheFullGrid) {
 
 void expect_p2_identical(const dp::UniformRange& soc, const dp::UniformRange& alpha) {
   const Cycle urban = testing::shared_artemis_urban();
-  const Vehicle v = default_vehicle();
+  const Vehicle v = parametric_vehicle();
   const P2Model model;
-  for (const Strategy& s : paper_strategies(StudyFactors{})) {
+  for (const Strategy& s : paper_strategies(stored_study_factors(v.name))) {
     P2Options o;
     o.soc_grid = soc;
     o.alpha_grid = alpha;
@@ -54,7 +55,7 @@ TEST(StructureAware, P2CoarseGridIdenticalToTheFullGrid) {
 
 // Artemis Urban on the coarse grid with every penalty on.
 Problem urban_coarse_problem() {
-  return build_p2_problem(default_vehicle(), testing::shared_artemis_urban(), testing::coarse_p2_options({0.3, 8, 1}));
+  return build_p2_problem(parametric_vehicle(), testing::shared_artemis_urban(), testing::coarse_p2_options({0.3, 8, 1}));
 }
 
 TEST(StructureAware, P2DefaultGridIdenticalToTheFullGrid) { expect_p2_identical({0.4, 0.001, 0.8}, {0.0, 0.05, 2.0}); }

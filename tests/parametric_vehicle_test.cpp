@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "model/default_vehicle.hpp"
+#include "model/parametric_vehicle.hpp"
 #include "model/p2_params.hpp"
 #include "model/vehicle_io.hpp"
 
@@ -13,7 +13,7 @@ namespace hevdp {
 namespace {
 
 TEST(DefaultVehicle, ShippedFileEqualsTheGenerator) {
-  const Vehicle generated = default_vehicle();
+  const Vehicle generated = parametric_vehicle();
   const Vehicle shipped = load_vehicle_json(std::string(HEVDP_SOURCE_DIR) + "/model/vehicles/default_p2.json");
   const std::vector<dp_real> a = pack_p2_params(generated, {}, 1.0);
   const std::vector<dp_real> b = pack_p2_params(shipped, {}, 1.0);
@@ -22,7 +22,7 @@ TEST(DefaultVehicle, ShippedFileEqualsTheGenerator) {
 }
 
 TEST(DefaultVehicle, MeetsTableOneAndTheCalibrationTargets) {
-  const Vehicle v = default_vehicle();
+  const Vehicle v = parametric_vehicle();
   EXPECT_NO_THROW(validate_vehicle(v, "built-in"));
   EXPECT_EQ(v.body.mass_kg, 1300);
   EXPECT_EQ(v.transmission.gear_ratios, (std::vector<double>{3.46, 1.844, 1.258, 1.027, 0.85}));

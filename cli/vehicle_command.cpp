@@ -1,0 +1,27 @@
+// hevdp vehicle list | export: the built-in vehicles, and any vehicle written
+// back as JSON with its maps as CSV.
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "cli/commands.hpp"
+#include "model/builtin_vehicles.hpp"
+#include "model/vehicle_io.hpp"
+
+namespace hevdp::cli {
+
+int cmd_vehicle_list() {
+  for (const BuiltinVehicle& b : builtin_vehicles())
+    fmt::print("{}{}: {}\n", b.name, &b == &default_builtin_vehicle() ? " (default)" : "", b.description);
+  return 0;
+}
+
+int cmd_vehicle_export(const std::string& vehicle, const std::string& out_dir) {
+  const Vehicle v = choose_vehicle(vehicle, "--vehicle");
+  std::filesystem::create_directories(out_dir);
+  save_vehicle_json(v, (std::filesystem::path(out_dir) / "vehicle.json").string());
+  export_vehicle_maps_csv(v, (std::filesystem::path(out_dir) / "maps").string());
+  return 0;
+}
+
+}  // namespace hevdp::cli
