@@ -116,7 +116,8 @@ int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup
   for (size_t i = 0; i < summaries.size(); ++i) out.add("trajectory_" + summaries[i].name + ".csv", trajectories[i]);
   out.commit();
   if (!o.quiet)
-    std::cout << "Fuel economy and driveability (Table 2 analogue)\n\n"
+    std::cout << "Vehicle " << setup.vehicle.name << ", factors " << factors_from << "\n\n"
+              << "Fuel economy and driveability (Table 2 analogue)\n\n"
               << table2 << "\nTime share of each operating mode (Table 3 analogue)\n\n"
               << table3 << "\n"
               << paper_tables_markdown();

@@ -27,6 +27,7 @@ constexpr double kEmRatedPower_W = 30e3;
 constexpr double kEmMaxTorque_Nm = 200.0;
 constexpr double kBatteryCapacity_Ah = 5.3;
 constexpr double kBatteryNominalVoltage_V = 295.0;
+constexpr double kEmPowerCapStep_rad_s = 10.0;
 
 class DataSet {
  public:
@@ -122,15 +123,15 @@ Curve over_whole_soc_range(const Curve& c) {
 }
 
 // min(k T(w), P / w) for a motoring limit (sign 1) or max(k T(w), -P / w) for a
-// generating one (sign -1), with the corner speed P / T_max added to the grid
-// so that linear interpolation follows the limit there.
+// generating one (sign -1). The data's speeds, plus the corner speed P / T_max
+// and every 10 rad/s above it, so that the solver's linear interpolation
+// follows the hyperbola to 0.1 % (its chord overshoots P by (dw)^2 / (4 w1 w2)).
 Curve capped_torque_limit(const Curve& data, double k, double power_W, double sign) {
   const double corner = power_W / kEmMaxTorque_Nm;
   std::vector<double> speeds(data.x.data(), data.x.data() + data.x.size());
-  if (std::find(speeds.begin(), speeds.end(), corner) == speeds.end()) {
-    speeds.push_back(corner);
-    std::sort(speeds.begin(), speeds.end());
-  }
+  for (double w = corner; w < data.x[data.x.size() - 1]; w += kEmPowerCapStep_rad_s) speeds.push_back(w);
+  std::sort(speeds.begin(), speeds.end());
+  speeds.erase(std::unique(speeds.begin(), speeds.end()), speeds.end());
   Curve c;
   c.x = Eigen::Map<Eigen::VectorXd>(speeds.data(), static_cast<Eigen::Index>(speeds.size()));
   c.y.resize(c.x.size());
@@ -231,7 +232,7 @@ Vehicle em4hev_table1_vehicle(const std::string& data_dir) {
           {"e_machine_scaling",
            fmt::format("the data set's rule with k = 200 Nm / {:.0f} Nm = {:.4f} (torque limits and the efficiency "
                        "map's torque axis; speed axis and efficiencies unchanged), which alone would give {:.1f} kW; "
-                       "Table 1's 30 kW is met by capping the limits at 30 kW / w (200 Nm up to 150 rad/s)",
+                       "Table 1's 30 kW is met by capping the limits at 30 kW / w (200 Nm up to 150 rad/s; tabulated every 10 rad/s above)",
                        em_data_max.y.maxCoeff(), em_k, em_k * d.scalar("mot.maxPwr") / 1e3)},
           {"e_machine_speed_max", fmt::format("{:.0f} rad/s, the data set's", v.e_machine.speed_max_rad_s)},
           {"battery_cells",

@@ -1,6 +1,7 @@
-// The paper's study on the paper's mission at the default grid, as a user runs
-// it (`hevdp study --tune-penalties`): tuning b-d to their targets reproduces
-// the study's default factors to the bit, the fuel-optimal run is
+// The paper's study on the paper's mission at the default grid with the default
+// vehicle, as a user runs it (`hevdp study --tune-penalties`): tuning b-d to
+// their targets reproduces the factors stored for that vehicle
+// (model/vehicles/study_factors.json, scripts/tune-vehicles.sh) to the bit, the fuel-optimal run is
 // charge-sustaining with a plausible consumption, and each penalised strategy
 // meets its target at a fuel cost.
 #include <gtest/gtest.h>
@@ -10,7 +11,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "model/p2_study.hpp"
+#include "model/builtin_vehicles.hpp"
 #include "test_support.hpp"
 
 namespace hevdp {
@@ -33,11 +34,15 @@ TEST(ArtemisStudy, TuningReproducesTheStudyFactorsAndMeetsTheTargets) {
   fs::remove_all(dir);
   ASSERT_EQ(study["mission"]["duration_s"].get<double>(), 3143);
 
-  const StudyFactors defaults;
+  const std::string vehicle = default_builtin_vehicle().name;
+  ASSERT_EQ(study["vehicle"], vehicle);
+  std::ifstream stored_file(std::string(HEVDP_SOURCE_DIR) + "/model/vehicles/study_factors.json");
+  const nlohmann::json stored = nlohmann::json::parse(stored_file)["vehicles"][vehicle];
   const nlohmann::json& tuning = study["tuning"];
-  EXPECT_EQ(tuning["gear_shift_penalty"]["penalties"]["gear"].get<double>(), defaults.gear_g);
-  EXPECT_EQ(tuning["engine_start_penalty"]["penalties"]["start"].get<double>(), defaults.start_g);
-  EXPECT_EQ(tuning["torque_reserve_penalty"]["penalties"]["reserve"].get<double>(), defaults.reserve_g);
+  EXPECT_EQ(tuning["gear_shift_penalty"]["penalties"]["gear"].get<double>(), stored["gear"].get<double>())
+      << "re-run scripts/tune-vehicles.sh";
+  EXPECT_EQ(tuning["engine_start_penalty"]["penalties"]["start"].get<double>(), stored["start"].get<double>());
+  EXPECT_EQ(tuning["torque_reserve_penalty"]["penalties"]["reserve"].get<double>(), stored["reserve"].get<double>());
 
   const nlohmann::json& s = study["strategies"];
   auto value = [&](int i, const char* key) { return s[i][key].get<double>(); };

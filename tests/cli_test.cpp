@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -42,6 +43,12 @@ class Cli : public ::testing::Test {
     const double v[] = {0, 5, 12, 20, 28, 35, 40, 40, 40, 38, 30, 20, 10, 3, 0, 0};
     for (int t = 0; t < 16; ++t) csv += std::to_string(t) + "," + std::to_string(v[t]) + "\n";
     return write("good.csv", csv);
+  }
+  static std::string text_of(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
   }
   static nlohmann::json read_json(const fs::path& path) {
     std::ifstream in(path);
@@ -117,6 +124,13 @@ TEST_F(Cli, StudyWritesFourStrategiesAndTables) {
   ASSERT_EQ(s["strategies"].size(), 4u);
   const char* names[] = {"fuel_optimal", "gear_shift_penalty", "engine_start_penalty", "torque_reserve_penalty"};
   for (int i = 0; i < 4; ++i) EXPECT_EQ(s["strategies"][i]["name"], names[i]);
+  EXPECT_EQ(s["vehicle"], "p2-table1-em4hev");
+  EXPECT_NE(s["factors_from"].get<std::string>().find("stored for p2-table1-em4hev"), std::string::npos);
+  const nlohmann::json stored =
+      read_json(fs::path(HEVDP_SOURCE_DIR) / "model" / "vehicles" / "study_factors.json")["vehicles"]["p2-table1-em4hev"];
+  EXPECT_EQ(s["strategies"][1]["penalties"]["gear"], stored["gear"]);
+  EXPECT_EQ(s["strategies"][2]["penalties"]["start"], stored["start"]);
+  EXPECT_EQ(s["strategies"][3]["penalties"]["reserve"], stored["reserve"]);
   EXPECT_TRUE(fs::exists(out / "table_performance.md"));
   EXPECT_TRUE(fs::exists(out / "table_mode_shares.csv"));
 }
@@ -290,11 +304,40 @@ TEST_F(Cli, BadOptionsAndGridsAreRefused) {
 
 TEST_F(Cli, VehicleExportRoundTrips) {
   const nlohmann::json v = default_vehicle_json();
+  EXPECT_EQ(v["name"], "p2-table1-em4hev");
   EXPECT_TRUE(fs::exists(dir / "veh" / "maps" / "engine_fuel_rate.csv"));
   const std::string path = write("v.json", v.dump());
   const fs::path out = dir / "again";
   ASSERT_EQ(hevdp("vehicle export --vehicle " + path + " --out " + out.string()).exit_code, 0);
   EXPECT_EQ(read_json(out / "vehicle.json"), v);
+}
+
+// load -> export -> load -> export: the same file, byte for byte, and the
+// built-in's committed file.
+TEST_F(Cli, BuiltinVehiclesExportByNameAndRoundTrip) {
+  for (const std::string name : {"p2-table1-em4hev", "p2-table1-parametric"}) {
+    const fs::path first = dir / (name + "_1"), second = dir / (name + "_2");
+    ASSERT_EQ(hevdp("vehicle export --vehicle " + name + " --out " + first.string()).exit_code, 0) << name;
+    ASSERT_EQ(hevdp("vehicle export --vehicle " + (first / "vehicle.json").string() + " --out " + second.string())
+                  .exit_code,
+              0)
+        << name;
+    const std::string a = text_of(first / "vehicle.json"), b = text_of(second / "vehicle.json");
+    EXPECT_TRUE(a == b) << name;
+    EXPECT_TRUE(a == text_of(fs::path(HEVDP_SOURCE_DIR) / "model" / "vehicles" / (name + ".json"))) << name;
+    EXPECT_EQ(read_json(first / "vehicle.json")["name"], name);
+  }
+  expect_bad("vehicle export --vehicle p2-table1-nothing", "p2-table1-nothing");
+  expect_bad("solve --vehicle p2-table1-nothing -q", "neither a built-in vehicle");
+}
+
+TEST_F(Cli, VehicleListShowsEachBuiltinOnOneLine) {
+  const std::string listing = (dir / "list.txt").string();
+  ASSERT_EQ(std::system((std::string(HEVDP_BINARY) + " vehicle list > " + listing).c_str()), 0);
+  const std::string text = text_of(listing);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2);
+  EXPECT_EQ(text.rfind("p2-table1-em4hev (default): ", 0), 0u) << text;
+  EXPECT_NE(text.find("\np2-table1-parametric: "), std::string::npos) << text;
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ namespace {
 
 TEST(DefaultVehicle, ShippedFileEqualsTheGenerator) {
   const Vehicle generated = parametric_vehicle();
-  const Vehicle shipped = load_vehicle_json(std::string(HEVDP_SOURCE_DIR) + "/model/vehicles/default_p2.json");
+  const Vehicle shipped = load_vehicle_json(std::string(HEVDP_SOURCE_DIR) + "/model/vehicles/p2-table1-parametric.json");
   const std::vector<dp_real> a = pack_p2_params(generated, {}, 1.0);
   const std::vector<dp_real> b = pack_p2_params(shipped, {}, 1.0);
   ASSERT_EQ(a.size(), b.size());

@@ -136,13 +136,19 @@ def fig_cycle(res, out_dir):
 
 # ---------------------------------------------------------------- fig_engine_map
 
-BSFC_LEVELS = (240, 245, 250, 260, 275, 300, 350, 400, 500, 650, 900)
+# Contours at these multiples of the solved vehicle's own BSFC minimum (rounded
+# to 5 g/kWh), so that every engine map gets its island and its low-load rise.
+BSFC_LEVEL_FACTORS = (1.02, 1.05, 1.1, 1.2, 1.35, 1.5, 1.75, 2.0, 2.5, 3.0, 4.0)
+
+
+def bsfc_levels(bsfc_min):
+    levels = sorted({5.0 * math.ceil(bsfc_min * f / 5.0) for f in BSFC_LEVEL_FACTORS})
+    return [lv for lv in levels if lv > bsfc_min]
 
 
 def _draw_engine_map(ax, emap, ool):
     rpm, T, b = emap.contour_grid()
-    lo = float(np.nanmin(b))
-    levels = [lv for lv in BSFC_LEVELS if lv > lo]
+    levels = bsfc_levels(float(np.nanmin(b)))
     cs = ax.contour(rpm, T, b, levels=levels, colors="#7f7f7f", linewidths=0.8, zorder=1)
     ax.clabel(cs, fmt="%d", fontsize=8, inline=True)
     w = np.linspace(emap.speed_lo, emap.speed_hi, 300)

@@ -110,3 +110,16 @@ class TestOptimalOperatingLine(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class TestBsfcLevels(unittest.TestCase):
+    def test_contours_start_just_above_the_vehicles_own_minimum(self):
+        from hevdp_figures.figures import bsfc_levels
+        # 212 * 1.02 = 216.2 -> 220; 236.5 * 1.02 = 241.2 -> 245 (hand calculation).
+        self.assertEqual(bsfc_levels(212.0)[0], 220.0)
+        self.assertEqual(bsfc_levels(236.5)[0], 245.0)
+        for lo in (212.0, 236.5, 480.0):
+            levels = bsfc_levels(lo)
+            self.assertEqual(levels, sorted(set(levels)))
+            self.assertTrue(all(lv > lo and lv % 5 == 0 for lv in levels))
+            self.assertGreaterEqual(levels[-1], 4 * lo)
