@@ -103,10 +103,10 @@ def tables(studies):
         a_runs = [st["strategies"][0] for st in studies]
         if i == 0:
             fuel = [f"{p['fuel_l_per_100km']:.2f}"] + [f"{r['fuel_l_per_100km']:.2f}" for r in runs]
-            factor = "0"
+            factor = " / ".join(["0"] * (len(runs) + 1))
         else:
             fuel = [f"{100 * p['fuel_increase']:+.1f} %"] + [f"{100 * increase(r, a):+.1f} %" for r, a in zip(runs, a_runs)]
-            factor = " / ".join(f"{r['penalties'][factor_key[i]]:.4g}" for r in runs)
+            factor = " / ".join(["–"] + [f"{r['penalties'][factor_key[i]]:.4g}" for r in runs])  # not published
         shifts = [f"{p['gear_shifts_per_min']:g}"] + [f"{r['gear_shifts_per_min']:.2f}" for r in runs]
         starts = [f"{p['engine_starts_per_min']:g}"] + [f"{r['engine_starts_per_min']:.2f}" for r in runs]
         reserve = [pct(p["torque_reserve_mean"])] + [pct(r["torque_reserve_mean"]) for r in runs]

@@ -69,12 +69,17 @@ TEST(BuiltinVehicles, BothSolveEverySharedCycleAtACoarseGrid) {
   for (const auto& entry : fs::directory_iterator(cycles))
     if (entry.path().extension() == ".csv") files.push_back(entry.path());
   ASSERT_EQ(files.size(), 5u) << "the shared data's README lists five cycles";
+  // The tests' coarse grid, but alpha in steps of 0.05 (the default grid's):
+  // with steps of 0.1 the EM4HEV vehicle has no feasible strategy on
+  // Motorway 150 (hevdp solve says so; 0.05 has one).
+  P2Options grid = testing::coarse_p2_options();
+  grid.alpha_grid = {0.0, 0.05, 2.0};
   for (const BuiltinVehicle& b : builtin_vehicles()) {
     const Vehicle v = builtin_vehicle(b.name);
     EXPECT_NO_THROW(validate_vehicle(v, b.name));
     for (const fs::path& f : files) {
       const Cycle cycle = load_cycle_csv(f.string());
-      const P2Run run = solve_p2(v, cycle, testing::coarse_p2_options(), testing::cpu_backend(), "fuel optimal");
+      const P2Run run = solve_p2(v, cycle, grid, testing::cpu_backend(), "fuel optimal");
       EXPECT_TRUE(run.summary.feasible) << b.name << " on " << f.filename();
       EXPECT_TRUE(run.summary.soc_final_in_window) << b.name << " on " << f.filename();
       EXPECT_GT(run.summary.fuel_g, 0) << b.name << " on " << f.filename();
@@ -116,7 +121,9 @@ TEST(BuiltinVehicles, Em4hevMeetsTableOneAndKeepsTheDataSetsEfficiencies) {
   EXPECT_DOUBLE_EQ(m.torque_min_Nm.y.minCoeff(), -200.0);
   double em_peak_W = 0;
   for (double w = 0; w <= m.speed_max_rad_s; w += 0.5) em_peak_W = std::max(em_peak_W, w * at(m.torque_max_Nm, w));
-  EXPECT_NEAR(em_peak_W, 30e3, 30.0);  // the curve's chords between its points, 0.1 %
+  // 30 kW but for the chord from (150 rad/s, 200 Nm) to (160 rad/s, 187.5 Nm)
+  // of the tabulated limit: 155 rad/s x 193.75 Nm = 30031.25 W at its middle.
+  EXPECT_NEAR(em_peak_W, 30031.25, 0.01);
   EXPECT_NEAR(m.efficiency.z.maxCoeff(), 0.9644, 1e-4);  // the data's peak, values unchanged
   // Battery: Table 1's capacity; the pack power limit at half charge is the
   // data set's (batt_maxPwr.csv, 18686.186 W at soc 0.5) x s x p.

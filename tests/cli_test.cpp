@@ -55,6 +55,9 @@ class Cli : public ::testing::Test {
     return nlohmann::json::parse(in);
   }
   static constexpr const char* kFast = " --soc-grid 0.5:0.002:0.7 --alpha-grid 0:0.25:2 -q ";
+  // On good_cycle() with kFast, this vehicle's mean torque reserve can rise
+  // 0.01 above the fuel-optimal run's (the EM4HEV one's does not rise at all there).
+  static constexpr const char* kReserveCanRise = " --vehicle p2-table1-parametric ";
   nlohmann::json default_vehicle_json() {
     const hevdp::testing::ProgramRun r = hevdp("vehicle export --out " + (dir / "veh").string());
     EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
@@ -172,7 +175,7 @@ std::string file_text(const fs::path& path) {
 
 TEST_F(Cli, StudyTunesStrategiesBToDToTheirTargets) {
   const fs::path out = dir / "study";
-  const auto r = hevdp("study --tune-penalties --cycle " + good_cycle() + kFast +
+  const auto r = hevdp("study --tune-penalties --cycle " + good_cycle() + kFast + kReserveCanRise +
                        "--target-b 'gear_shifts_per_min<5' --target-c 'engine_starts_per_min<5' "
                        "--target-d 'torque_reserve_mean>=fuel_optimal+0.01' --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
@@ -244,7 +247,7 @@ TEST_F(Cli, MpiRanksGiveTheSingleProcessResults) {
   EXPECT_EQ(without_timings(dir / "two" / "sweep.json"), without_timings(dir / "one" / "sweep.json"));
   EXPECT_EQ(read_json(dir / "two" / "sweep.json")["points"].size(), 10u);
 
-  const std::string study = "study --tune-penalties " + mission +
+  const std::string study = "study --tune-penalties " + mission + kReserveCanRise +
                             "--target-b 'gear_shifts_per_min<5' --target-c 'engine_starts_per_min<5' "
                             "--target-d 'torque_reserve_mean>=fuel_optimal+0.01' --out ";
   ASSERT_EQ(hevdp(study + (dir / "study_one").string()).exit_code, 0);
