@@ -12,6 +12,7 @@ target. With --docs, also replaces the part of that file between the
 """
 import argparse
 import csv
+import datetime
 import json
 import os
 import sys
@@ -92,7 +93,8 @@ def header(names, first):
 def tables(studies):
     names = [s["vehicle"] for s in studies]
     paper = studies[0]["paper"]
-    out = [f"Cells: paper / {' / '.join(names)}.\n"]
+    out = [f"Measured {datetime.date.today().isoformat()} (scripts/compare-vehicles.sh). "
+           f"Cells: paper / {' / '.join(names)}.\n"]
 
     out.append("\n**Table 2: performance** (fuel: l/100km for a), the increase over a) for b)-d))\n\n")
     out.append("| strategy | penalty factor g | fuel economy | gear shifts /min | engine starts /min | torque reserve % |\n"
