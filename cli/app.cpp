@@ -50,7 +50,7 @@ int run(int argc, char** argv, ProcessGroup& group) {
   auto* study = app.add_subcommand("study", "The paper's four strategies a-d; writes study.json, both tables and "
                                             "the trajectories");
   add_mission_options(study, study_opts);
-  const std::string stored = " (default: the factor stored for the vehicle, `hevdp vehicle list`)";
+  const std::string stored = " (default: the factor stored for the vehicle, model/vehicles/study_factors.json)";
   auto* gear_factor = study->add_option("--study-gear-penalty", factors.gear_g, "phi_gear of strategy b" + stored);
   auto* start_factor = study->add_option("--study-start-penalty", factors.start_g, "phi_start of strategy c" + stored);
   auto* reserve_factor =

@@ -1,4 +1,4 @@
-// The built-in vehicle: Table 1's ratings, calibrated maps, and the shipped
+// The built-in vehicle p2-table1-parametric: Table 1's ratings, calibrated maps, and the shipped
 // JSON file is exactly what the generator makes.
 #include <gtest/gtest.h>
 
