@@ -12,7 +12,7 @@
 #include "cli/progress.hpp"
 #include "host/dp_solver.hpp"
 #include "host/progress_relay.hpp"
-#include "model/default_vehicle.hpp"
+#include "model/parametric_vehicle.hpp"
 #include "model/p2_model.hpp"
 #include "workloads.hpp"
 
@@ -53,7 +53,7 @@ void display_update(benchmark::State& state) {
 
 int main(int argc, char** argv) {
   const bench::Workload w = bench::workload("paper", HEVDP_SHARED_DATA);
-  static const dp::Problem problem = build_p2_problem(default_vehicle(), w.cycle, w.options);
+  static const dp::Problem problem = build_p2_problem(parametric_vehicle(), w.cycle, w.options);
   for (const bool with_progress : {false, true})
     benchmark::RegisterBenchmark(with_progress ? "backward/paper/cpu/progress" : "backward/paper/cpu/quiet",
                                  [with_progress](benchmark::State& s) { backward(s, problem, with_progress); })

@@ -6,17 +6,12 @@
 
 #include "cli/progress.hpp"
 #include "model/builtin_cycles.hpp"
-#include "model/default_vehicle.hpp"
+#include "model/builtin_vehicles.hpp"
 #include "model/errors.hpp"
 #include "model/vehicle_io.hpp"
 
 namespace hevdp::cli {
 namespace {
-
-Vehicle load_vehicle(const MissionOptions& o) {
-  if (o.vehicle_file.empty()) return default_vehicle();
-  return load_vehicle_json(o.vehicle_file);
-}
 
 P2Options p2_options(const MissionOptions& o, const Vehicle& vehicle) {
   P2Options p;
@@ -38,6 +33,12 @@ bool talks(const MissionOptions& o, const ProcessGroup& group) { return !o.quiet
 
 }  // namespace
 
+void add_vehicle_option(CLI::App* cmd, std::string& vehicle) {
+  cmd->add_option("--vehicle", vehicle,
+                  "Built-in vehicle (`hevdp vehicle list`) or vehicle JSON file (default: " +
+                      default_builtin_vehicle().name + ")");
+}
+
 void add_cycle_options(CLI::App* cmd, MissionOptions& o) {
   auto* cycle = cmd->add_option("--cycle", o.cycles,
                                 "Built-in cycle name (`hevdp cycle list`) or CSV file (time_s,speed_kmh); repeat to "
@@ -48,8 +49,7 @@ void add_cycle_options(CLI::App* cmd, MissionOptions& o) {
 }
 
 void add_mission_options(CLI::App* cmd, MissionOptions& o) {
-  cmd->add_option("--vehicle", o.vehicle_file, "Vehicle JSON file (default: the built-in Table 1 vehicle)")
-      ->check(CLI::ExistingFile);
+  add_vehicle_option(cmd, o.vehicle);
   add_cycle_options(cmd, o);
   cmd->add_option("--soc-grid", o.soc_grid, "State-of-charge grid LO:STEP:HI")->capture_default_str();
   cmd->add_option("--alpha-grid", o.alpha_grid, "Torque-split grid LO:STEP:HI (alpha = T_eng / T_d)")
@@ -112,11 +112,11 @@ Cycle load_mission(const MissionOptions& o) {
 }
 
 Setup load_setup(const MissionOptions& o, const ProcessGroup& group) {
-  Setup s{load_vehicle(o), load_mission(o), {}};
+  Setup s{choose_vehicle(o.vehicle, "--vehicle"), load_mission(o), {}};
   s.options = p2_options(o, s.vehicle);
   if (talks(o, group))
-    fmt::print(stderr, "mission {}: {} intervals, {:.0f} s, {:.2f} km{}\n", s.cycle.name, s.cycle.n_intervals(),
-               s.cycle.duration_s(), s.cycle.distance_m() / 1000.0,
+    fmt::print(stderr, "vehicle {}, mission {}: {} intervals, {:.0f} s, {:.2f} km{}\n", s.vehicle.name, s.cycle.name,
+               s.cycle.n_intervals(), s.cycle.duration_s(), s.cycle.distance_m() / 1000.0,
                group.size() > 1 ? fmt::format(", {} MPI ranks", group.size()) : "");
   return s;
 }

@@ -15,7 +15,7 @@
 namespace hevdp::cli {
 
 struct MissionOptions {
-  std::string vehicle_file;
+  std::string vehicle;               // a built-in's name or a JSON file; empty: the default built-in
   std::vector<std::string> cycles;  // built-in cycle names or CSV files, driven back to back
   std::string mission;              // a built-in mission; excludes `cycles`
   std::string soc_grid = "0.4:0.001:0.8";
@@ -35,6 +35,8 @@ struct MissionOptions {
 };
 
 void add_mission_options(CLI::App* command, MissionOptions& options);
+// --vehicle NAME|FILE alone (also used by `hevdp vehicle export`).
+void add_vehicle_option(CLI::App* command, std::string& vehicle);
 
 // The --cycle and --mission options alone (`hevdp cycle` has no others).
 void add_cycle_options(CLI::App* command, MissionOptions& options);

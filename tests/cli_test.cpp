@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -56,6 +57,11 @@ class Cli : public ::testing::Test {
     return nlohmann::json::parse(in);
   }
   static constexpr const char* kFast = " --soc-grid 0.5:0.002:0.7 --alpha-grid 0:0.25:2 -q ";
+  // On good_cycle() with kFast, this vehicle's mean torque reserve can rise
+  // 0.01 above the fuel-optimal run's (the EM4HEV one's does not rise at all
+  // there); the tuning tests tune on it, on repeated_cycle(), as they did when
+  // it was the default vehicle.
+  static constexpr const char* kReserveCanRise = " --vehicle p2-table1-parametric ";
   nlohmann::json default_vehicle_json() {
     const hevdp::testing::ProgramRun r = hevdp("vehicle export --out " + (dir / "veh").string());
     EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
@@ -133,6 +139,13 @@ TEST_F(Cli, StudyWritesFourStrategiesAndTables) {
   ASSERT_EQ(s["strategies"].size(), 4u);
   const char* names[] = {"fuel_optimal", "gear_shift_penalty", "engine_start_penalty", "torque_reserve_penalty"};
   for (int i = 0; i < 4; ++i) EXPECT_EQ(s["strategies"][i]["name"], names[i]);
+  EXPECT_EQ(s["vehicle"], "p2-table1-em4hev");
+  EXPECT_NE(s["factors_from"].get<std::string>().find("stored for p2-table1-em4hev"), std::string::npos);
+  const nlohmann::json stored =
+      read_json(fs::path(HEVDP_SOURCE_DIR) / "model" / "vehicles" / "study_factors.json")["vehicles"]["p2-table1-em4hev"];
+  EXPECT_EQ(s["strategies"][1]["penalties"]["gear"], stored["gear"]);
+  EXPECT_EQ(s["strategies"][2]["penalties"]["start"], stored["start"]);
+  EXPECT_EQ(s["strategies"][3]["penalties"]["reserve"], stored["reserve"]);
   EXPECT_TRUE(fs::exists(out / "table_performance.md"));
   EXPECT_TRUE(fs::exists(out / "table_mode_shares.csv"));
 }
@@ -169,7 +182,7 @@ using hevdp::testing::file_text;
 
 TEST_F(Cli, StudyTunesStrategiesBToDToTheirTargets) {
   const fs::path out = dir / "study";
-  const auto r = hevdp("study --tune-penalties --cycle " + repeated_cycle() + kFast +
+  const auto r = hevdp("study --tune-penalties --cycle " + repeated_cycle() + kFast + kReserveCanRise +
                        "--target-b 'gear_shifts_per_min<5' --target-c 'engine_starts_per_min<3' "
                        "--target-d 'torque_reserve_mean>=fuel_optimal+0.01' --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
@@ -241,7 +254,7 @@ TEST_F(Cli, MpiRanksGiveTheSingleProcessResults) {
   EXPECT_EQ(without_timings(dir / "two" / "sweep.json"), without_timings(dir / "one" / "sweep.json"));
   EXPECT_EQ(read_json(dir / "two" / "sweep.json")["points"].size(), 10u);
 
-  const std::string tuned_mission = "--cycle " + repeated_cycle() + kFast;
+  const std::string tuned_mission = "--cycle " + repeated_cycle() + kFast + kReserveCanRise;
   const std::string study = "study --tune-penalties " + tuned_mission +
                             "--target-b 'gear_shifts_per_min<5' --target-c 'engine_starts_per_min<3' "
                             "--target-d 'torque_reserve_mean>=fuel_optimal+0.01' --out ";
@@ -288,7 +301,9 @@ TEST_F(Cli, AnImpossibleSecondIsNamedAndCanBeClipped) {
   std::string csv = header + "\n";
   for (const auto& [t, v] : samples) csv += fmt::format("{},{}\n", t, v);
   const std::string cycle = write("raised.csv", csv);
-  const std::string grid = " --soc-grid 0.4:0.01:0.8 --alpha-grid 0:0.1:2 -q ";
+  // The vehicle it was written for, the default before the EM4HEV one (whose
+  // clipped solve at this grid ends just below the final window).
+  const std::string grid = " --vehicle p2-table1-parametric --soc-grid 0.4:0.01:0.8 --alpha-grid 0:0.1:2 -q ";
 
   const fs::path out = dir / "out";
   const auto refused = hevdp("solve --cycle " + cycle + grid + "--out " + out.string());
@@ -364,11 +379,40 @@ TEST_F(Cli, BadOptionsAndGridsAreRefused) {
 
 TEST_F(Cli, VehicleExportRoundTrips) {
   const nlohmann::json v = default_vehicle_json();
+  EXPECT_EQ(v["name"], "p2-table1-em4hev");
   EXPECT_TRUE(fs::exists(dir / "veh" / "maps" / "engine_fuel_rate.csv"));
   const std::string path = write("v.json", v.dump());
   const fs::path out = dir / "again";
   ASSERT_EQ(hevdp("vehicle export --vehicle " + path + " --out " + out.string()).exit_code, 0);
   EXPECT_EQ(read_json(out / "vehicle.json"), v);
+}
+
+// load -> export -> load -> export: the same file, byte for byte, and the
+// built-in's committed file.
+TEST_F(Cli, BuiltinVehiclesExportByNameAndRoundTrip) {
+  for (const std::string name : {"p2-table1-em4hev", "p2-table1-parametric"}) {
+    const fs::path first = dir / (name + "_1"), second = dir / (name + "_2");
+    ASSERT_EQ(hevdp("vehicle export --vehicle " + name + " --out " + first.string()).exit_code, 0) << name;
+    ASSERT_EQ(hevdp("vehicle export --vehicle " + (first / "vehicle.json").string() + " --out " + second.string())
+                  .exit_code,
+              0)
+        << name;
+    const std::string a = file_text(first / "vehicle.json"), b = file_text(second / "vehicle.json");
+    EXPECT_TRUE(a == b) << name;
+    EXPECT_TRUE(a == file_text(fs::path(HEVDP_SOURCE_DIR) / "model" / "vehicles" / (name + ".json"))) << name;
+    EXPECT_EQ(read_json(first / "vehicle.json")["name"], name);
+  }
+  expect_bad("vehicle export --vehicle p2-table1-nothing", "p2-table1-nothing");
+  expect_bad("solve --vehicle p2-table1-nothing -q", "neither a built-in vehicle");
+}
+
+TEST_F(Cli, VehicleListShowsEachBuiltinOnOneLine) {
+  const std::string listing = (dir / "list.txt").string();
+  ASSERT_EQ(std::system((std::string(HEVDP_BINARY) + " vehicle list > " + listing).c_str()), 0);
+  const std::string text = file_text(listing);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2);
+  EXPECT_EQ(text.rfind("p2-table1-em4hev (default): ", 0), 0u) << text;
+  EXPECT_NE(text.find("\np2-table1-parametric: "), std::string::npos) << text;
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 #include <algorithm>
 
 #include "model/cycle.hpp"
-#include "model/default_vehicle.hpp"
+#include "model/parametric_vehicle.hpp"
 #include "test_support.hpp"
 
 namespace hevdp {
@@ -30,7 +30,7 @@ double full_load_Nm(const Vehicle& v, double speed_rad_s) {
 // anyway. As a constraint, every engine-on step among the last ten traction
 // steps runs at 20 % load or more.
 TEST(FinalWindow, NoLowLoadEngineRunsToBuySocAtTheEnd) {
-  const Vehicle v = default_vehicle();
+  const Vehicle v = parametric_vehicle();
   P2Options o;  // the default grid
   const P2Run run = solve_p2(v, testing::shared_artemis_urban(), o, testing::cpu_backend(), "fuel_optimal");
   ASSERT_TRUE(run.summary.feasible);
@@ -49,7 +49,7 @@ TEST(FinalWindow, NoLowLoadEngineRunsToBuySocAtTheEnd) {
 // before the level-set method, solve and end inside the window (Artemis
 // Urban: tests/cli_test.cpp).
 TEST(FinalWindow, CoarseGridsSolveUdds) {
-  const Vehicle v = default_vehicle();
+  const Vehicle v = parametric_vehicle();
   const Cycle udds = load_cycle_csv(std::string(HEVDP_SHARED_DATA) + "/cycles/udds.csv");
   for (const Cycle* cycle : {&udds}) {
     for (double step : {0.01, 0.005}) {

@@ -13,7 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "model/default_vehicle.hpp"
+#include "model/parametric_vehicle.hpp"
 #include "model/p2_solve.hpp"
 #include "test_support.hpp"
 
@@ -39,7 +39,7 @@ int count_of(const std::string& text, const std::string& part) {
 }  // namespace
 
 TEST(SolveProgress, TheCpuBackendCallsBackOutsideParallelRegionsInOrder) {
-  const Vehicle v = default_vehicle();
+  const Vehicle v = parametric_vehicle();
   const Cycle c = hevdp::testing::shared_artemis_urban();
   P2Solver solver(v, c, finer_options(), hevdp::testing::cpu_backend());
   std::vector<int> done;
@@ -58,7 +58,7 @@ TEST(SolveProgress, TheCpuBackendCallsBackOutsideParallelRegionsInOrder) {
 }
 
 TEST(SolveProgress, AnExceptionFromTheCallbackReachesTheCaller) {
-  const Vehicle v = default_vehicle();
+  const Vehicle v = parametric_vehicle();
   P2Solver solver(v, hevdp::testing::shared_artemis_urban(), finer_options(), hevdp::testing::cpu_backend());
   EXPECT_THROW(solver.solve({}, "throws", [](int, int) { throw std::runtime_error("stop"); }), std::runtime_error);
   // The stage stays usable: the next solve runs to the end.
