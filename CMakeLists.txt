@@ -18,35 +18,37 @@ find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(OpenCL REQUIRED)
 
-# Embeds source files into a generated C++ file (see cmake/embed_sources.cmake).
-function(hevdp_embed_sources out)
-  string(REPLACE ";" "|" files "${ARGN}")  # a list would split into several arguments
-  add_custom_command(
-    OUTPUT ${out}
-    COMMAND ${CMAKE_COMMAND} "-DOUT=${out}" "-DFILES=${files}" -P ${CMAKE_SOURCE_DIR}/cmake/embed_sources.cmake
-    VERBATIM
-    DEPENDS ${ARGN} ${CMAKE_SOURCE_DIR}/cmake/embed_sources.cmake
-    COMMENT "Embedding kernel sources")
-endfunction()
+include(GNUInstallDirs)
+include(cmake/hevdp_embed.cmake)
 hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_kernels.cpp
   ${CMAKE_SOURCE_DIR}/kernels/dp_common.h
   ${CMAKE_SOURCE_DIR}/kernels/dp_lanes.h
   ${CMAKE_SOURCE_DIR}/kernels/dp_vector_lanes.h
-  ${CMAKE_SOURCE_DIR}/kernels/bellman_stage.cl
+  ${CMAKE_SOURCE_DIR}/kernels/bellman_stage.cl)
+hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_p2_headers.cpp
   ${CMAKE_SOURCE_DIR}/model/p2_physics.h
   ${CMAKE_SOURCE_DIR}/model/p2_lanes.h)
 
+# The libraries are position independent so that the Python module (python/)
+# can link them; installed as hevdp::engine and hevdp::p2 (cmake/install.cmake).
 # Generic DP engine (host/) and its scalar reference stage (fallback/): no vehicle knowledge.
 file(GLOB DP_SOURCES CONFIGURE_DEPENDS host/*.cpp fallback/*.cpp)
 add_library(hevdp_dp STATIC ${DP_SOURCES} ${CMAKE_BINARY_DIR}/embedded_kernels.cpp)
-target_include_directories(hevdp_dp PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/kernels)
+target_include_directories(hevdp_dp PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/kernels>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hevdp>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hevdp/kernels>)
 target_link_libraries(hevdp_dp PUBLIC fmt::fmt OpenMP::OpenMP_CXX OpenCL::OpenCL)
+# A model's shared header is compiled in its user's code too: the same
+# floating-point rules there, or its reference and kernels part ways.
+target_compile_options(hevdp_dp INTERFACE -ffp-contract=off -fno-fast-math)
 target_compile_definitions(hevdp_dp PUBLIC
   CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
 
 # Vehicles, cycles and the p2 driveability problem.
 file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp)
-add_library(hevdp_model STATIC ${MODEL_SOURCES})
+add_library(hevdp_model STATIC ${MODEL_SOURCES} ${CMAKE_BINARY_DIR}/embedded_p2_headers.cpp)
 # The vectorized stage loops (fallback/line_lanes.hpp) need GCC to turn the
 # shared headers' selects into vector blends: no errno from sqrt, no
 # floating-point traps assumed (the code never reads the flags), no jump
@@ -54,7 +56,8 @@ add_library(hevdp_model STATIC ${MODEL_SOURCES})
 # result bit: IEEE + - * / sqrt and comparisons give the same values.
 set(HEVDP_LINE_LANES_FLAGS -fno-math-errno -fno-trapping-math -fno-thread-jumps)
 set_source_files_properties(model/p2_line_lanes.cpp PROPERTIES COMPILE_OPTIONS "${HEVDP_LINE_LANES_FLAGS}")
-target_include_directories(hevdp_model PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/model)
+target_include_directories(hevdp_model PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/model>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hevdp/model>)
 target_link_libraries(hevdp_model PUBLIC hevdp_dp Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
 
 # MPI spreads sweeps, tunings and studies over processes (mpirun -n N hevdp ...);
@@ -97,6 +100,7 @@ endif()
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 list(FILTER CLI_SOURCES EXCLUDE REGEX ".*/(main|process_group_mpi)\\.cpp$")
 add_library(hevdp_cli STATIC ${CLI_SOURCES})
+set_target_properties(hevdp_dp hevdp_model hevdp_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(hevdp_cli PUBLIC hevdp_model CLI11::CLI11)
 target_compile_definitions(hevdp_cli PRIVATE
   HEVDP_PYTHON="${plot_python}" HEVDP_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/plot/hevdp_plot.py")
@@ -109,6 +113,8 @@ add_executable(hevdp cli/main.cpp)
 target_link_libraries(hevdp PRIVATE hevdp_cli)
 message(STATUS "hevdp: MPI ${HEVDP_WITH_MPI}, plot interpreter ${plot_python}")
 
+include(cmake/install.cmake)
+
 option(HEVDP_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(HEVDP_BUILD_TESTS)
   enable_testing()
@@ -118,4 +124,12 @@ endif()
 option(HEVDP_BUILD_BENCH "Build the Google Benchmark programs" ON)
 if(HEVDP_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+# The Python module (python/): AUTO builds it when pybind11 and a Python with
+# its headers are found.
+set(HEVDP_PYTHON_MODULE AUTO CACHE STRING "Build the Python module: AUTO, ON (required) or OFF")
+set_property(CACHE HEVDP_PYTHON_MODULE PROPERTY STRINGS AUTO ON OFF)
+if(NOT HEVDP_PYTHON_MODULE STREQUAL "OFF")
+  add_subdirectory(python)
 endif()

@@ -1,5 +1,8 @@
 // The hevdp subcommands, one function each; cli/app.cpp parses the command
 // line and dispatches. Exit codes: 0 success, 2 bad input, 1 anything else.
+// The solving commands' results, as the files they write into --out, come
+// from the *_files functions (also the Python module's); on ranks other than
+// the root those return no files.
 #pragma once
 
 #include <string>
@@ -11,6 +14,8 @@
 namespace hevdp::cli {
 
 int cmd_solve(const MissionOptions& options, const Penalties& penalties, const std::string& name, ProcessGroup& group);
+ResultFiles solve_files(const MissionOptions& options, const Setup& setup, const Penalties& penalties,
+                        const std::string& name, ProcessGroup& group);
 
 struct StudyRequest {
   StudyFactors factors;
@@ -20,14 +25,22 @@ struct StudyRequest {
   std::vector<std::string> sweep_dirs;   // sweep folders for the report's trade-off figure
 };
 int cmd_study(const MissionOptions& options, const StudyRequest& request, ProcessGroup& group);
+ResultFiles study_files(const MissionOptions& options, const Setup& setup, const StudyRequest& request,
+                        ProcessGroup& group);  // the report aside
 
 int cmd_sweep(const MissionOptions& options, const std::vector<double>& gear_g, const std::vector<double>& start_g,
               const std::vector<double>& reserve_g, ProcessGroup& group);
+ResultFiles sweep_files(const MissionOptions& options, const Setup& setup, const std::vector<double>& gear_g,
+                        const std::vector<double>& start_g, const std::vector<double>& reserve_g, ProcessGroup& group);
 int cmd_tune(const MissionOptions& options, const std::vector<std::string>& targets, ProcessGroup& group);
+ResultFiles tune_files(const MissionOptions& options, const Setup& setup, const std::vector<std::string>& targets,
+                       ProcessGroup& group);
 
 int cmd_plot(const std::vector<std::string>& from_dirs, const std::string& out_dir);
 
 int cmd_vehicle_export(const std::string& vehicle_file, const std::string& out_dir);
+// vehicle.json and maps/ (export_vehicle_maps_csv) in out_dir; `source` names the vehicle in messages.
+void export_vehicle(const Vehicle& vehicle, const std::string& source, const std::string& out_dir);
 int cmd_devices();
 int cmd_cycle_info(const std::vector<std::string>& files);
 

@@ -10,11 +10,6 @@
 namespace hevdp::cli {
 namespace {
 
-Vehicle load_vehicle(const MissionOptions& o) {
-  if (o.vehicle_file.empty()) return default_vehicle();
-  return load_vehicle_json(o.vehicle_file);
-}
-
 P2Options p2_options(const MissionOptions& o, const Vehicle& vehicle) {
   P2Options p;
   p.soc_grid = dp::parse_range(o.soc_grid, "--soc-grid");
@@ -62,19 +57,30 @@ void add_mission_options(CLI::App* cmd, MissionOptions& o) {
   cmd->add_option("--out", o.out, "Output folder")->required();
 }
 
+Vehicle load_vehicle(const MissionOptions& o) {
+  if (o.vehicle_file.empty()) return default_vehicle();
+  return load_vehicle_json(o.vehicle_file);
+}
+
 Cycle load_mission(const MissionOptions& o) {
   if (o.cycle_files.empty()) return nedc();
   std::vector<Cycle> parts;
+  for (const auto& f : o.cycle_files) parts.push_back(load_cycle_csv(f));
+  return join_mission(parts);
+}
+
+Cycle join_mission(const std::vector<Cycle>& parts) {
   std::string name;
-  for (const auto& f : o.cycle_files) {
-    parts.push_back(load_cycle_csv(f));
-    name += (name.empty() ? "" : "+") + parts.back().name;
-  }
+  for (const Cycle& c : parts) name += (name.empty() ? "" : "+") + c.name;
   return concatenate(parts, name);
 }
 
 Setup load_setup(const MissionOptions& o, const ProcessGroup& group) {
-  Setup s{load_vehicle(o), load_mission(o), {}};
+  return make_setup(o, load_vehicle(o), load_mission(o), group);
+}
+
+Setup make_setup(const MissionOptions& o, Vehicle vehicle, Cycle mission, const ProcessGroup& group) {
+  Setup s{std::move(vehicle), std::move(mission), {}};
   s.options = p2_options(o, s.vehicle);
   if (talks(o, group))
     fmt::print(stderr, "mission {}: {} intervals, {:.0f} s, {:.2f} km{}\n", s.cycle.name, s.cycle.n_intervals(),
@@ -99,7 +105,11 @@ SolveSettings solve_settings(const MissionOptions& o, const ProcessGroup& group)
 P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions& o, const ProcessGroup& group,
               const std::string& name) {
   ProgressBar bar(name, talks(o, group));
-  P2Run run = solver.solve(penalties, name, [&bar](int done, int total) { bar.update(done, total); });
+  if (o.progress) o.progress(name, 0, solver.n_stages());
+  P2Run run = solver.solve(penalties, name, [&](int done, int total) {
+    bar.update(done, total);
+    if (o.progress) o.progress(name, done, total);
+  });
   if (!run.summary.feasible) {
     const int step = run.summary.first_infeasible_step;
     throw std::runtime_error(fmt::format(
@@ -114,10 +124,10 @@ P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions
   return run;
 }
 
-OutputDir result_folder(const MissionOptions& o, const Setup& setup) {
-  OutputDir out(o.out);
-  out.add("vehicle.json", vehicle_to_json(setup.vehicle).dump(2) + "\n");
-  return out;
+ResultFiles result_files(const Setup& setup) {
+  ResultFiles files;
+  files.add("vehicle.json", vehicle_to_json(setup.vehicle).dump(2) + "\n");
+  return files;
 }
 
 }  // namespace hevdp::cli

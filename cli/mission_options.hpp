@@ -4,6 +4,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,12 +28,20 @@ struct MissionOptions {
   dp::BackendChoice backend;
   bool quiet = false;
   std::string out;
+  // Not an option: told of every solve's start (0 stages done) and finished
+  // backward stages (the Python module's progress callback). It may throw to
+  // stop the run, but only where omp_in_parallel() is false.
+  std::function<void(const std::string& solve, int stages_done, int stages_total)> progress;
 };
 
 void add_mission_options(CLI::App* command, MissionOptions& options);
 
+// The vehicle of --vehicle, or the built-in one.
+Vehicle load_vehicle(const MissionOptions& options);
 // The mission alone (also used by `hevdp cycle`): the cycles back to back, or the NEDC.
 Cycle load_mission(const MissionOptions& options);
+// Cycles driven back to back, named by their names joined with '+'.
+Cycle join_mission(const std::vector<Cycle>& parts);
 
 // Vehicle, mission and options, loaded and checked.
 struct Setup {
@@ -41,6 +50,8 @@ struct Setup {
   P2Options options;
 };
 Setup load_setup(const MissionOptions& options, const ProcessGroup& group);
+// The same from a vehicle and a mission already loaded (the options' files unused).
+Setup make_setup(const MissionOptions& options, Vehicle vehicle, Cycle mission, const ProcessGroup& group);
 
 // A solver for the setup; notices print on the root, warnings on every rank.
 SolveSettings solve_settings(const MissionOptions& options, const ProcessGroup& group);
@@ -50,8 +61,8 @@ SolveSettings solve_settings(const MissionOptions& options, const ProcessGroup& 
 P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions& options, const ProcessGroup& group,
               const std::string& name);
 
-// The result folder, with the vehicle.json it was solved for, so that it can be
-// re-run and plotted (engine map) on its own.
-OutputDir result_folder(const MissionOptions& options, const Setup& setup);
+// A result folder's first file, the vehicle.json it was solved for, so that it
+// can be re-run and plotted (engine map) on its own.
+ResultFiles result_files(const Setup& setup);
 
 }  // namespace hevdp::cli

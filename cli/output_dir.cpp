@@ -38,4 +38,16 @@ void OutputDir::commit() {
   staged_.clear();
 }
 
+const std::string& ResultFiles::at(const std::string& file_name) const {
+  for (const auto& [name, content] : files)
+    if (name == file_name) return content;
+  throw std::out_of_range("no result file " + file_name);
+}
+
+void ResultFiles::write(const std::string& dir) const {
+  OutputDir out(dir);
+  for (const auto& [name, content] : files) out.add(name, content);
+  out.commit();
+}
+
 }  // namespace hevdp::cli

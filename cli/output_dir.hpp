@@ -22,4 +22,13 @@ class OutputDir {
   std::vector<std::string> staged_;
 };
 
+// A result folder's files in memory, in writing order: what a command writes
+// into --out, and what the Python module hands over (and saves).
+struct ResultFiles {
+  std::vector<std::pair<std::string, std::string>> files;  // name, content
+  void add(const std::string& file_name, const std::string& content) { files.emplace_back(file_name, content); }
+  const std::string& at(const std::string& file_name) const;  // throws std::out_of_range
+  void write(const std::string& dir) const;                   // all or nothing (OutputDir)
+};
+
 }  // namespace hevdp::cli

@@ -13,18 +13,25 @@
 
 namespace hevdp::cli {
 
-int cmd_solve(const MissionOptions& o, const Penalties& penalties, const std::string& name, ProcessGroup& group) {
-  if (!group.is_root()) return 0;  // one strategy: nothing to spread
-  const Setup setup = load_setup(o, group);
+ResultFiles solve_files(const MissionOptions& o, const Setup& setup, const Penalties& penalties,
+                        const std::string& name, ProcessGroup& group) {
+  if (!group.is_root()) return {};  // one strategy: nothing to spread
   P2Solver solver(setup.vehicle, setup.cycle, setup.options, solve_settings(o, group));
   const P2Run run = run_one(solver, penalties, o, group, name);
-  OutputDir out = result_folder(o, setup);
+  ResultFiles files = result_files(setup);
   nlohmann::ordered_json summary = summary_json(run.summary);
   summary["mission"] = mission_json(setup.cycle);
-  out.add("summary.json", summary.dump(2) + "\n");
-  out.add("trajectory.csv", trajectory_csv(run));
-  out.commit();
-  if (!o.quiet) std::cout << performance_table_markdown({run.summary});
+  files.add("summary.json", summary.dump(2) + "\n");
+  files.add("trajectory.csv", trajectory_csv(run));
+  return files;
+}
+
+int cmd_solve(const MissionOptions& o, const Penalties& penalties, const std::string& name, ProcessGroup& group) {
+  if (!group.is_root()) return 0;
+  const ResultFiles files = solve_files(o, load_setup(o, group), penalties, name, group);
+  files.write(o.out);
+  if (!o.quiet)
+    std::cout << performance_table_markdown({summary_from_json(nlohmann::ordered_json::parse(files.at("summary.json")))});
   return 0;
 }
 
@@ -37,11 +44,15 @@ int cmd_plot(const std::vector<std::string>& from_dirs, const std::string& out_d
 
 int cmd_vehicle_export(const std::string& vehicle_file, const std::string& out_dir) {
   const Vehicle vehicle = vehicle_file.empty() ? default_vehicle() : load_vehicle_json(vehicle_file);
-  validate_vehicle(vehicle, vehicle_file.empty() ? "built-in vehicle" : vehicle_file);
+  export_vehicle(vehicle, vehicle_file.empty() ? "built-in vehicle" : vehicle_file, out_dir);
+  return 0;
+}
+
+void export_vehicle(const Vehicle& vehicle, const std::string& source, const std::string& out_dir) {
+  validate_vehicle(vehicle, source);
   std::filesystem::create_directories(out_dir);
   save_vehicle_json(vehicle, (std::filesystem::path(out_dir) / "vehicle.json").string());
   export_vehicle_maps_csv(vehicle, (std::filesystem::path(out_dir) / "maps").string());
-  return 0;
 }
 
 int cmd_devices() {

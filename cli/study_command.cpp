@@ -38,8 +38,8 @@ nlohmann::ordered_json tune_strategies(std::vector<Strategy>& strategies, P2Solv
 
 }  // namespace
 
-int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup& group) {
-  const Setup setup = load_setup(o, group);
+ResultFiles study_files(const MissionOptions& o, const Setup& setup, const StudyRequest& request,
+                        ProcessGroup& group) {
   const Cycle& cycle = setup.cycle;
   P2Solver solver(setup.vehicle, cycle, setup.options, solve_settings(o, group));
   std::vector<Strategy> strategies = paper_strategies(request.factors, request.targets);
@@ -51,7 +51,7 @@ int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup
     const P2Run run = run_one(solver, strategies[i].penalties, o, group, strategies[i].name);
     return nlohmann::ordered_json{{"summary", summary_json(run.summary)}, {"trajectory", trajectory_csv(run)}}.dump();
   });
-  if (!group.is_root()) return 0;
+  if (!group.is_root()) return {};
   std::vector<P2Summary> summaries;
   std::vector<std::string> trajectories;
   for (const std::string& s : solved) {
@@ -76,20 +76,24 @@ int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup
   study["factors_from"] = request.tune ? "tuned in this run (see tuning)" : "given (--study-*-penalty or the defaults)";
   if (request.tune) study["tuning"] = tuning;
   study["paper"] = paper_tables_json();
-  const std::string table2 = performance_table_markdown(summaries);
-  const std::string table3 = mode_share_table_markdown(summaries);
-  OutputDir out = result_folder(o, setup);
-  out.add("study.json", study.dump(2) + "\n");
-  out.add("table_performance.md", table2);
-  out.add("table_performance.csv", performance_table_csv(summaries));
-  out.add("table_mode_shares.md", table3);
-  out.add("table_mode_shares.csv", mode_share_table_csv(summaries));
-  for (size_t i = 0; i < summaries.size(); ++i) out.add("trajectory_" + summaries[i].name + ".csv", trajectories[i]);
-  out.commit();
+  ResultFiles files = result_files(setup);
+  files.add("study.json", study.dump(2) + "\n");
+  files.add("table_performance.md", performance_table_markdown(summaries));
+  files.add("table_performance.csv", performance_table_csv(summaries));
+  files.add("table_mode_shares.md", mode_share_table_markdown(summaries));
+  files.add("table_mode_shares.csv", mode_share_table_csv(summaries));
+  for (size_t i = 0; i < summaries.size(); ++i) files.add("trajectory_" + summaries[i].name + ".csv", trajectories[i]);
+  return files;
+}
+
+int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup& group) {
+  const ResultFiles files = study_files(o, load_setup(o, group), request, group);
+  if (!group.is_root()) return 0;
+  files.write(o.out);
   if (!o.quiet)
     std::cout << "Fuel economy and driveability (Table 2 analogue)\n\n"
-              << table2 << "\nTime share of each operating mode (Table 3 analogue)\n\n"
-              << table3 << "\n"
+              << files.at("table_performance.md") << "\nTime share of each operating mode (Table 3 analogue)\n\n"
+              << files.at("table_mode_shares.md") << "\n"
               << paper_tables_markdown();
   if (request.report_dir.empty()) return 0;
   std::vector<std::string> args{"report", "--from", o.out, "--out", request.report_dir};

@@ -12,9 +12,8 @@
 
 namespace hevdp::cli {
 
-int cmd_sweep(const MissionOptions& o, const std::vector<double>& gear, const std::vector<double>& start,
-              const std::vector<double>& reserve, ProcessGroup& group) {
-  const Setup setup = load_setup(o, group);
+ResultFiles sweep_files(const MissionOptions& o, const Setup& setup, const std::vector<double>& gear,
+                        const std::vector<double>& start, const std::vector<double>& reserve, ProcessGroup& group) {
   const std::vector<Penalties> grid = sweep_points(gear, start, reserve);
   const int n = static_cast<int>(grid.size());
   P2Solver solver(setup.vehicle, setup.cycle, setup.options, solve_settings(o, group));
@@ -28,7 +27,7 @@ int cmd_sweep(const MissionOptions& o, const std::vector<double>& gear, const st
     counter.finished(label);
     return summary_json(s).dump();
   });
-  if (!group.is_root()) return 0;
+  if (!group.is_root()) return {};
   std::vector<P2Summary> points;
   for (const std::string& s : solved) points.push_back(summary_from_json(nlohmann::ordered_json::parse(s)));
 
@@ -40,18 +39,25 @@ int cmd_sweep(const MissionOptions& o, const std::vector<double>& gear, const st
   for (const char* metric : {"gear_shifts_per_min", "engine_starts_per_min", "torque_reserve_mean"})
     j["pareto"][metric] = pareto_front(points, metric);
   j["pareto_note"] = "indices into points of those not dominated in (fuel_g, metric)";
-  OutputDir out = result_folder(o, setup);
-  out.add("sweep.json", j.dump(2) + "\n");
-  out.add("sweep.csv", sweep_csv(points));
-  out.commit();
-  if (!o.quiet) std::cout << sweep_csv(points);
+  ResultFiles files = result_files(setup);
+  files.add("sweep.json", j.dump(2) + "\n");
+  files.add("sweep.csv", sweep_csv(points));
+  return files;
+}
+
+int cmd_sweep(const MissionOptions& o, const std::vector<double>& gear, const std::vector<double>& start,
+              const std::vector<double>& reserve, ProcessGroup& group) {
+  const ResultFiles files = sweep_files(o, load_setup(o, group), gear, start, reserve, group);
+  if (!group.is_root()) return 0;
+  files.write(o.out);
+  if (!o.quiet) std::cout << files.at("sweep.csv");
   return 0;
 }
 
-int cmd_tune(const MissionOptions& o, const std::vector<std::string>& target_texts, ProcessGroup& group) {
+ResultFiles tune_files(const MissionOptions& o, const Setup& setup, const std::vector<std::string>& target_texts,
+                       ProcessGroup& group) {
   std::vector<Target> targets;
   for (const auto& t : target_texts) targets.push_back(parse_target(t));
-  const Setup setup = load_setup(o, group);
   P2Solver solver(setup.vehicle, setup.cycle, setup.options, solve_settings(o, group));
   SolveCounter counter("tune", 0, !o.quiet && group.is_root());
   // Every rank runs the (sequential) search in step; with N ranks each solve
@@ -60,15 +66,26 @@ int cmd_tune(const MissionOptions& o, const std::vector<std::string>& target_tex
   const Lookahead lookahead{group.size(), [&](const std::vector<Penalties>& points) { cache.prefetch(points); }};
   const TuneResult r = tune_penalties(
       targets, [&](const Penalties& p) { return cache.get(p); }, 0.1, 0.02, lookahead);
-  if (!group.is_root()) return 0;
+  if (!group.is_root()) return {};
   nlohmann::ordered_json j = tuning_json(r);
   j["targets"] = target_texts;
-  OutputDir out = result_folder(o, setup);
-  out.add("tune.json", j.dump(2) + "\n");
-  out.commit();
-  if (!o.quiet)
+  ResultFiles files = result_files(setup);
+  files.add("tune.json", j.dump(2) + "\n");
+  return files;
+}
+
+int cmd_tune(const MissionOptions& o, const std::vector<std::string>& targets, ProcessGroup& group) {
+  // A bad target is reported before a bad mission.
+  for (const auto& t : targets) parse_target(t);
+  const ResultFiles files = tune_files(o, load_setup(o, group), targets, group);
+  if (!group.is_root()) return 0;
+  files.write(o.out);
+  if (!o.quiet) {
+    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(files.at("tune.json"));
+    const Penalties p = penalties_from_json(j.at("penalties"));
     fmt::print("penalties (gear, start, reserve) = ({}, {}, {}) g: fuel {:+.2f} % against fuel-optimal, {} solves\n",
-               r.penalties.gear_g, r.penalties.start_g, r.penalties.reserve_g, 100 * r.fuel_increase, r.solves);
+               p.gear_g, p.start_g, p.reserve_g, 100 * j.at("fuel_increase").get<double>(), j.at("solves").get<int>());
+  }
   return 0;
 }
 

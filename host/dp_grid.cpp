@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "model/errors.hpp"
+#include "host/input_error.hpp"
 
 namespace hevdp::dp {
 

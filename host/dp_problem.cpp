@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "model/errors.hpp"
+#include "host/input_error.hpp"
 
 namespace hevdp::dp {
 

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <sstream>
 
@@ -34,8 +35,23 @@ std::string num(double x) {
   return s.str();
 }
 
+std::string file_line(const std::string& path, unsigned line) { return path + " line " + std::to_string(line); }
+
 InputError error_at(const std::string& path, unsigned line, const std::string& what) {
-  return InputError(path + " line " + std::to_string(line) + ": " + what);
+  return InputError(file_line(path, line) + ": " + what);
+}
+
+// Where sample k came from, for messages: "FILE line L" or "cycle "NAME" sample K";
+// k == kNoSample: where the samples ended.
+constexpr std::size_t kNoSample = static_cast<std::size_t>(-1);
+using SampleWhere = std::function<std::string(std::size_t k)>;
+
+// The checks of each new sample against those before it.
+void check_next_sample(const std::vector<double>& t, double ti, double vi_kmh, const std::string& where) {
+  if (t.empty() && ti != 0) throw InputError(where + ": time must start at 0 s, not " + num(ti) + " s");
+  if (!t.empty() && ti <= t.back())
+    throw InputError(where + ": time " + num(ti) + " s does not increase (previous " + num(t.back()) + " s)");
+  if (vi_kmh < 0) throw InputError(where + ": negative speed " + num(vi_kmh) + " km/h");
 }
 
 // The library's own messages repeat a truncated file name and its own line
@@ -102,6 +118,36 @@ Cycle from_segments(const std::string& name, const std::vector<Segment>& segment
   return c;
 }
 
+// Samples already checked one by one (check_next_sample), v in m/s: at least
+// two, at a constant step, resampled to 1 s where the step is another.
+Cycle from_samples(const std::string& name, const std::vector<double>& t, std::vector<double> v,
+                   const SampleWhere& where) {
+  const std::size_t n = t.size();
+  if (n < 2)
+    throw InputError(where(n ? n - 1 : kNoSample) + ": only " + std::to_string(n) +
+                     " sample(s); a cycle needs at least 2");
+  const double step = t[1] - t[0];
+  for (std::size_t k = 2; k < n; ++k)
+    if (std::abs((t[k] - t[k - 1]) - step) > kStepTol * step)
+      throw InputError(where(k) + ": irregular time step " + num(t[k] - t[k - 1]) + " s (the samples started with " +
+                       num(step) + " s steps)");
+
+  Cycle c;
+  c.name = name;
+  if (std::abs(step - 1) <= kStepTol) {
+    c.speed_mps = std::move(v);
+  } else {
+    const double duration = t.back();
+    const double whole = std::round(duration);
+    if (whole < 1 || std::abs(duration - whole) > kStepTol * std::max(1.0, duration))
+      throw InputError(where(n - 1) + ": duration " + num(duration) + " s is not a whole number of seconds, so the " +
+                       num(step) + " s steps cannot be resampled to 1 s");
+    c.speed_mps = resample_to_1s(v, static_cast<int>(whole));
+  }
+  c.phases = {{c.name, 0, c.n_intervals()}};
+  return c;
+}
+
 }  // namespace
 
 double Cycle::distance_m() const {
@@ -133,11 +179,7 @@ Cycle load_cycle_csv(const std::string& path) {
       const unsigned line = csv->get_file_line();
       const double ti = parse_number(time_field, "time_s", path, line);
       const double vi = parse_number(speed_field, "speed_kmh", path, line);
-      if (t.empty() && ti != 0) throw error_at(path, line, "time must start at 0 s, not " + num(ti) + " s");
-      if (!t.empty() && ti <= t.back())
-        throw error_at(path, line,
-                       "time " + num(ti) + " s does not increase (previous " + num(t.back()) + " s)");
-      if (vi < 0) throw error_at(path, line, "negative speed " + num(vi) + " km/h");
+      check_next_sample(t, ti, vi, file_line(path, line));
       t.push_back(ti);
       v.push_back(vi / kKmhPerMps);
       lines.push_back(line);
@@ -146,32 +188,28 @@ Cycle load_cycle_csv(const std::string& path) {
     throw error_at(path, csv->get_file_line(), describe(e));
   }
 
-  const std::size_t n = t.size();
-  if (n < 2)
-    throw error_at(path, n ? lines.back() : std::max(1u, csv->get_file_line()),
-                   "only " + std::to_string(n) + " sample(s); a cycle needs at least 2");
-  const double step = t[1] - t[0];
-  for (std::size_t k = 2; k < n; ++k)
-    if (std::abs((t[k] - t[k - 1]) - step) > kStepTol * step)
-      throw error_at(path, lines[k],
-                     "irregular time step " + num(t[k] - t[k - 1]) + " s (the file started with " +
-                         num(step) + " s steps)");
+  return from_samples(std::filesystem::path(path).stem().string(), t, std::move(v), [&](std::size_t k) {
+    return file_line(path, k == kNoSample ? std::max(1u, csv->get_file_line()) : lines[k]);
+  });
+}
 
-  Cycle c;
-  c.name = std::filesystem::path(path).stem().string();
-  if (std::abs(step - 1) <= kStepTol) {
-    c.speed_mps = std::move(v);
-  } else {
-    const double duration = t.back();
-    const double whole = std::round(duration);
-    if (whole < 1 || std::abs(duration - whole) > kStepTol * std::max(1.0, duration))
-      throw error_at(path, lines.back(),
-                     "duration " + num(duration) + " s is not a whole number of seconds, so the " +
-                         num(step) + " s steps cannot be resampled to 1 s");
-    c.speed_mps = resample_to_1s(v, static_cast<int>(whole));
+Cycle cycle_from_samples(const std::string& name, const std::vector<double>& time_s,
+                         const std::vector<double>& speed_kmh) {
+  if (time_s.size() != speed_kmh.size())
+    throw InputError("cycle \"" + name + "\": " + std::to_string(time_s.size()) + " times but " +
+                     std::to_string(speed_kmh.size()) + " speeds");
+  const SampleWhere where = [&](std::size_t k) {
+    return "cycle \"" + name + "\"" + (k == kNoSample ? std::string() : " sample " + std::to_string(k));
+  };
+  std::vector<double> t, v;
+  for (std::size_t k = 0; k < time_s.size(); ++k) {
+    if (!std::isfinite(time_s[k]) || !std::isfinite(speed_kmh[k]))
+      throw InputError(where(k) + ": non-finite time or speed");
+    check_next_sample(t, time_s[k], speed_kmh[k], where(k));
+    t.push_back(time_s[k]);
+    v.push_back(speed_kmh[k] / kKmhPerMps);
   }
-  c.phases = {{c.name, 0, c.n_intervals()}};
-  return c;
+  return from_samples(name, t, std::move(v), where);
 }
 
 Cycle concatenate(const std::vector<Cycle>& parts, const std::string& name) {

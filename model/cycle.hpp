@@ -30,6 +30,11 @@ struct Cycle {
 // step, refused otherwise. Throws InputError naming the file and line.
 Cycle load_cycle_csv(const std::string& path);
 
+// The same checks and resampling on samples given as arrays (time_s starting
+// at 0, speed in km/h); messages name the cycle and the sample index.
+Cycle cycle_from_samples(const std::string& name, const std::vector<double>& time_s,
+                         const std::vector<double>& speed_kmh);
+
 // Drives the cycles back to back: the last sample of one and the first of the
 // next are joined into one (both must be standstill, within 0.1 km/h, or the
 // join is refused).

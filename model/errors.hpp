@@ -1,17 +1,6 @@
 // Error types that map to the CLI's exit codes: InputError (bad input or
-// usage, exit 2) and everything else (exit 1).
+// usage, exit 2) and everything else (exit 1). InputError is the engine's
+// (host/input_error.hpp), so that the engine depends on nothing in model/.
 #pragma once
 
-#include <stdexcept>
-#include <string>
-
-namespace hevdp {
-
-// Bad input: a file, field, option or grid the user can fix. The message
-// names the file and line or field.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-}  // namespace hevdp
+#include "host/input_error.hpp"

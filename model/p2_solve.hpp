@@ -35,6 +35,7 @@ class P2Solver {
   P2Run solve(const Penalties& penalties, const std::string& name, const dp::Progress& progress = {});
   double setup_seconds() const { return setup_seconds_; }
   const P2Options& options() const { return options_; }
+  int n_stages() const { return problem_.n_stages; }
 
  private:
   const Vehicle& vehicle_;

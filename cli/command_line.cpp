@@ -1,0 +1,76 @@
+#include "cli/command_line.hpp"
+
+namespace hevdp::cli {
+namespace {
+
+void add_penalty_list(CLI::App* cmd, const std::string& name, std::vector<double>& values, const std::string& what) {
+  cmd->add_option(name, values, what + " values, comma-separated")->delimiter(',');
+}
+
+}  // namespace
+
+CommandLine::CommandLine() {
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "hevdp 0.1.0");
+
+  solve = app.add_subcommand("solve", "Solve one strategy and write summary.json and trajectory.csv");
+  add_mission_options(solve, solve_options);
+  solve->add_option("--gear-penalty", penalties.gear_g, "phi_gear: g of fuel per gear shift")->capture_default_str();
+  solve->add_option("--start-penalty", penalties.start_g, "phi_start: g per engine start")->capture_default_str();
+  solve->add_option("--reserve-penalty", penalties.reserve_g, "phi_reserve: g per step at full torque use")
+      ->capture_default_str();
+  solve->add_option("--name", name, "Name recorded in the summary")->capture_default_str();
+
+  StudyFactors& factors = study_request.factors;
+  StudyTargets& targets_bcd = study_request.targets;
+  study = app.add_subcommand("study", "The paper's four strategies a-d; writes study.json, both tables and "
+                                      "the trajectories");
+  add_mission_options(study, study_options);
+  study->add_option("--study-gear-penalty", factors.gear_g, "phi_gear of strategy b")->capture_default_str();
+  study->add_option("--study-start-penalty", factors.start_g, "phi_start of strategy c")->capture_default_str();
+  study->add_option("--study-reserve-penalty", factors.reserve_g, "phi_reserve of strategy d")->capture_default_str();
+  // Not `--tune`: Open MPI's mpirun takes `--tune` for itself wherever it appears.
+  study->add_flag("--tune-penalties", study_request.tune,
+                  "Tune b, c and d to their targets on this mission first (instead of the --study-*-penalty factors)");
+  study->add_option("--target-b", targets_bcd.gear, "Target of strategy b")->capture_default_str();
+  study->add_option("--target-c", targets_bcd.start, "Target of strategy c")->capture_default_str();
+  study->add_option("--target-d", targets_bcd.reserve, "Target of strategy d")->capture_default_str();
+  study->add_option("--report", study_request.report_dir,
+                    "Also write a report (report.md, report.html, tables, figures) into this folder");
+  study->add_option("--report-sweep", study_request.sweep_dirs,
+                    "Sweep folder whose trade-off curves go into the report; repeatable")
+      ->check(CLI::ExistingDirectory);
+
+  sweep = app.add_subcommand("sweep", "A grid of penalty factors; writes sweep.json (points, Pareto fronts) and "
+                                      "sweep.csv. Under mpirun the points are spread over the ranks");
+  add_mission_options(sweep, sweep_options);
+  add_penalty_list(sweep, "--gear-penalty", sweep_gear, "phi_gear");
+  add_penalty_list(sweep, "--start-penalty", sweep_start, "phi_start");
+  add_penalty_list(sweep, "--reserve-penalty", sweep_reserve, "phi_reserve");
+
+  tune = app.add_subcommand("tune", "Smallest penalty factors that meet driveability targets; writes tune.json");
+  add_mission_options(tune, tune_options);
+  tune->add_option("--target", targets,
+                   "gear_shifts_per_min<1, engine_starts_per_min<0.67, torque_reserve_mean>=0.65 or "
+                   "torque_reserve_mean>=fuel_optimal+0.075; repeatable")
+      ->required();
+
+  plot = app.add_subcommand("plot", "Figures (PNG and SVG) from study, solve or sweep folders");
+  plot->add_option("--from", plot_from, "Result folder; repeatable (e.g. a study and its sweeps)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  plot->add_option("--out", plot_out, "Output folder")->required();
+
+  auto* vehicle = app.add_subcommand("vehicle", "Vehicle files");
+  vehicle->require_subcommand(1);
+  vehicle_export = vehicle->add_subcommand("export", "Write a vehicle's JSON and its maps as CSV tables");
+  vehicle_export->add_option("--vehicle", vehicle_file, "Vehicle JSON (default: built-in)")->check(CLI::ExistingFile);
+  vehicle_export->add_option("--out", vehicle_out, "Output folder")->required();
+
+  cycle = app.add_subcommand("cycle", "Duration, distance and phases of a mission");
+  cycle->add_option("--cycle", cycle_files, "Cycle CSV, repeatable (default: NEDC)")->check(CLI::ExistingFile);
+
+  devices = app.add_subcommand("devices", "List OpenCL platforms and devices with fp64 support and memory");
+}
+
+}  // namespace hevdp::cli

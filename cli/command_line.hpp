@@ -1,0 +1,52 @@
+// The command line's definition: every subcommand, with its options bound to
+// the fields below and their defaults, help and checks. The program parses
+// argv with it (cli/app.cpp); the Python module parses its keyword arguments
+// with it too, so that both take the same options with the same defaults.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+
+namespace hevdp::cli {
+
+struct CommandLine {
+  CommandLine();
+  CommandLine(const CommandLine&) = delete;  // the options refer to the fields
+  CommandLine& operator=(const CommandLine&) = delete;
+
+  CLI::App app{"hevdp: dynamic programming for hybrid-vehicle energy management under driveability constraints"};
+
+  MissionOptions solve_options;
+  Penalties penalties;
+  std::string name = "solve";
+  CLI::App* solve = nullptr;
+
+  MissionOptions study_options;
+  StudyRequest study_request;
+  CLI::App* study = nullptr;
+
+  MissionOptions sweep_options;
+  std::vector<double> sweep_gear, sweep_start, sweep_reserve;
+  CLI::App* sweep = nullptr;
+
+  MissionOptions tune_options;
+  std::vector<std::string> targets;
+  CLI::App* tune = nullptr;
+
+  std::vector<std::string> plot_from;
+  std::string plot_out;
+  CLI::App* plot = nullptr;
+
+  std::string vehicle_file, vehicle_out;
+  CLI::App* vehicle_export = nullptr;
+
+  std::vector<std::string> cycle_files;
+  CLI::App* cycle = nullptr;
+
+  CLI::App* devices = nullptr;
+};
+
+}  // namespace hevdp::cli

@@ -1,0 +1,13 @@
+// The p2 parallel hybrid on the engine (hevdp::p2): vehicles (JSON, the
+// built-in one), cycles (CSV, the NEDC, missions), one solve or many on one
+// P2Solver, the paper's four strategies and penalty tuning (docs/api.md).
+#pragma once
+
+#include "hevdp/engine.hpp"
+#include "model/cycle.hpp"            // Cycle, load_cycle_csv, concatenate, nedc
+#include "model/default_vehicle.hpp"  // default_vehicle
+#include "model/p2_results.hpp"       // P2Run, P2Step, P2Summary
+#include "model/p2_solve.hpp"         // P2Solver, SolveSettings, solve_p2
+#include "model/p2_study.hpp"         // paper_strategies, StudyFactors, StudyTargets
+#include "model/p2_tuning.hpp"        // sweep_points, pareto_front, parse_target, tune_penalties
+#include "model/vehicle_io.hpp"       // load_vehicle_json, save_vehicle_json, export_vehicle_maps_csv

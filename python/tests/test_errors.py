@@ -1,0 +1,56 @@
+"""Errors arrive as Python exceptions carrying the CLI's messages; none
+crashes the interpreter."""
+import pytest
+
+import hevdp
+from conftest import COARSE, run_cli
+
+
+def cli_error(*args):
+    code, _, err = run_cli(*args)
+    assert code == 2, err
+    return err.strip().splitlines()[0]
+
+
+def test_a_malformed_cycle_raises_the_cli_message(tmp_path):
+    bad = tmp_path / "bad.csv"
+    bad.write_text("time_s,speed_kmh\n0,0\n1,abc\n2,0\n")
+    message = cli_error("solve", "-q", "--cycle", bad, "--out", tmp_path / "out")
+    with pytest.raises(hevdp.InputError) as caught:
+        hevdp.solve(cycle=str(bad))
+    assert message == "hevdp: error: " + str(caught.value)
+    assert 'line 3: malformed number "abc" in column speed_kmh' in message
+    with pytest.raises(hevdp.InputError, match="malformed number"):
+        hevdp.load_cycle(str(bad))
+
+
+def test_a_missing_file_and_bad_options_raise_the_cli_messages(tmp_path):
+    missing = tmp_path / "none.csv"
+    message = cli_error("solve", "--cycle", missing, "--out", tmp_path / "out")
+    with pytest.raises(hevdp.InputError) as caught:
+        hevdp.solve(cycle=str(missing))
+    assert message == str(caught.value)
+    message = cli_error("solve", "--backend", "gpu", "--out", tmp_path / "out")
+    with pytest.raises(hevdp.InputError) as caught:
+        hevdp.solve(backend="gpu")
+    assert message == str(caught.value)
+    message = cli_error("solve", "--soc-grid", "0.8:0.1:0.4", "--out", tmp_path / "out")
+    with pytest.raises(hevdp.InputError) as caught:
+        hevdp.solve(soc_grid="0.8:0.1:0.4")
+    assert message == "hevdp: error: " + str(caught.value)
+    with pytest.raises(TypeError, match="soc_grd"):
+        hevdp.solve(soc_grd="0.4:0.1:0.8")
+
+
+def test_an_infeasible_problem_raises(urban, full_urban, tmp_path):
+    # Too coarse a soc grid for the whole of Artemis Urban (tests/cli_test.cpp,
+    # AnInfeasibleInitialStateIsAnErrorNotAResult): exit 1 there, RuntimeError here.
+    options = dict(COARSE, soc_grid="0.4:0.01:0.8")
+    code, _, err = run_cli("solve", "-q", "--cycle", full_urban, "--soc-grid", options["soc_grid"], "--alpha-grid",
+                           options["alpha_grid"], "--backend", "cpu", "--out", tmp_path / "out")
+    assert code == 1
+    with pytest.raises(RuntimeError, match="widen --soc-grid") as caught:
+        hevdp.solve(cycle=str(full_urban), **options)
+    assert err.strip() == "hevdp: failed: " + str(caught.value)
+    with pytest.raises(hevdp.InputError, match="gears 1 to 6"):
+        hevdp.solve(cycle=str(urban), initial_gear=9, **COARSE)

@@ -1,0 +1,68 @@
+"""Results as numpy arrays and dicts, and cycles from arrays; the expected
+values are the problem's own definitions (the cycle's samples, the initial
+soc, the gear count), not the module's output."""
+import numpy as np
+import pytest
+
+import hevdp
+from conftest import COARSE
+
+
+def test_trajectory_columns(urban):
+    cycle = hevdp.load_cycle(str(urban))
+    result = hevdp.solve(cycle=cycle, soc_init=0.55, **COARSE)
+    t = result.trajectory
+    n = len(cycle) - 1  # one row per 1 s step
+    assert t["time_s"].dtype == np.float64 and np.array_equal(t["time_s"], np.arange(n))
+    assert t["gear"].dtype == np.int64 and t["gear"].min() >= 1 and t["gear"].max() <= 6
+    assert t["soc"][0] == 0.55
+    assert set(t["mode"]) <= {"pure_electric", "pure_thermal", "power_split", "battery_charging", "braking",
+                              "standstill"}
+    # speeds are stage means of the cycle's samples
+    expected = (cycle.speed_kmh[:-1] + cycle.speed_kmh[1:]) / 2
+    assert np.allclose(t["speed_kmh"], expected, rtol=0, atol=1e-9)
+    frame = result.to_pandas()
+    assert list(frame.columns) == list(t) and len(frame) == n
+
+
+def test_summary_is_a_plain_dict(urban):
+    s = hevdp.solve(cycle=str(urban), **COARSE).summary
+    assert isinstance(s, dict) and s["feasible"] is True and s["backend"] == "cpu"
+    assert s["grid"]["soc_points"] == 101 and s["grid"]["alpha_points"] == 9  # (0.7 - 0.5) / 0.002 + 1, 2 / 0.25 + 1
+    assert s["mission"]["name"] == "urban_200s"
+
+
+def test_cycle_from_arrays_checks_and_resamples_as_a_csv(tmp_path):
+    time_s = np.arange(0, 21, 2.0)
+    speed = np.array([0, 4, 10, 20, 30, 30, 25, 20, 10, 4, 0], dtype=float)
+    path = tmp_path / "two_second.csv"
+    path.write_text("time_s,speed_kmh\n" + "".join(f"{t!r},{v!r}\n" for t, v in zip(time_s, speed)))
+    from_csv = hevdp.load_cycle(str(path))
+    from_arrays = hevdp.cycle_from_arrays("two_second", time_s, speed)
+    assert len(from_arrays) == 21 and np.array_equal(from_arrays.speed_kmh, from_csv.speed_kmh)
+    assert from_arrays.speed_kmh[1] == pytest.approx(2.0)  # halfway between 0 and 4 km/h
+    with pytest.raises(hevdp.InputError, match=r'cycle "bad" sample 2: time 1 s does not increase'):
+        hevdp.cycle_from_arrays("bad", [0, 1, 1], [0, 1, 2])
+
+
+def test_nedc_and_missions():
+    nedc = hevdp.nedc()
+    assert nedc.duration_s == 1180 and nedc.distance_km == pytest.approx(11.0, abs=0.1)
+    twice = hevdp.join_mission([nedc, nedc])
+    assert twice.name == "NEDC+NEDC" or twice.name == nedc.name + "+" + nedc.name
+    assert twice.duration_s == 2360 and [p["name"] for p in twice.phases] == [nedc.name, nedc.name]
+
+
+def test_options_are_the_cli_defaults():
+    solve = {o["name"]: o for o in hevdp.options("solve")}
+    assert solve["soc-grid"]["default"] == "0.4:0.001:0.8"  # README's usage
+    assert solve["backend"]["default"] == "auto"
+    assert solve["stored-policy"]["flag"] and "out" not in solve
+    study = {o["name"]: o for o in hevdp.options("study")}
+    assert float(study["study-gear-penalty"]["default"]) > 0
+
+
+def test_backends_and_devices():
+    assert hevdp.backends()[:2] == ["reference", "cpu"]
+    assert ("opencl" in hevdp.backends()) == any(d["fp64"] for d in hevdp.devices())
+    assert hevdp.builtin_vehicles() == [hevdp.builtin_vehicle().name]
