@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <deque>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -29,7 +30,10 @@ struct SharedState {
   std::mutex mutex;
   std::condition_variable changed;
   bool finished = false;
-  std::optional<Progress> fresh;  // the latest progress not yet handed to the callback
+  // Progress not yet handed to the callback: every solve's start and end, and
+  // its latest stage in between (stages that arrive faster than the callback
+  // runs are skipped).
+  std::deque<Progress> fresh;
   std::exception_ptr error;
   std::atomic<bool> stop{false};
 };
@@ -46,7 +50,11 @@ void call_released(const std::function<void(const ProgressHook& hook)>& work, co
   const ProgressHook hook = [state](const std::string& solve, int done, int total) {
     {
       std::lock_guard<std::mutex> lock(state->mutex);
-      state->fresh = Progress{solve, done, total};
+      std::deque<Progress>& q = state->fresh;
+      if (!q.empty() && q.back().solve == solve && q.back().done > 0)
+        q.back().done = done;
+      else
+        q.push_back(Progress{solve, done, total});
     }
     state->changed.notify_all();
     if (state->stop.load() && !omp_in_parallel()) throw Stopped();
@@ -66,20 +74,20 @@ void call_released(const std::function<void(const ProgressHook& hook)>& work, co
 
   std::optional<py::error_already_set> pending;  // raised once the worker has ended
   for (bool finished = false; !finished;) {
-    std::optional<Progress> progress;
+    std::deque<Progress> progress;
     {
       py::gil_scoped_release release;
       std::unique_lock<std::mutex> lock(state->mutex);
-      state->changed.wait_for(lock, kSignalPoll, [&] { return state->finished || state->fresh.has_value(); });
+      state->changed.wait_for(lock, kSignalPoll, [&] { return state->finished || !state->fresh.empty(); });
       finished = state->finished;
       progress.swap(state->fresh);
     }
     if (pending) continue;  // stopping: wait for the worker, call nothing more
     if (PyErr_CheckSignals() != 0) {
       pending.emplace();  // takes the KeyboardInterrupt (or the signal handler's error)
-    } else if (progress && !callback.is_none()) {
+    } else if (!callback.is_none()) {
       try {
-        callback(progress->solve, progress->done, progress->total);
+        for (const Progress& p : progress) callback(p.solve, p.done, p.total);
       } catch (py::error_already_set& e) {
         pending.emplace(std::move(e));
       }

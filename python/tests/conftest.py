@@ -13,6 +13,7 @@ import hevdp
 
 BINARY = os.environ["HEVDP_BINARY"]
 SHARED_DATA = pathlib.Path(os.environ["HEVDP_SHARED_DATA"])
+VEHICLE_FILE = pathlib.Path(__file__).parents[2] / "model" / "vehicles" / "default_p2.json"  # the built-in vehicle
 URBAN = SHARED_DATA / "cycles" / "artemis_urban.csv"
 COARSE = {"soc_grid": "0.5:0.002:0.7", "alpha_grid": "0:0.25:2", "backend": "cpu"}
 

@@ -52,5 +52,5 @@ def test_an_infeasible_problem_raises(urban, full_urban, tmp_path):
     with pytest.raises(RuntimeError, match="widen --soc-grid") as caught:
         hevdp.solve(cycle=str(full_urban), **options)
     assert err.strip() == "hevdp: failed: " + str(caught.value)
-    with pytest.raises(hevdp.InputError, match="gears 1 to 6"):
+    with pytest.raises(hevdp.InputError, match=r"--initial-gear 9: the vehicle has gears 1 to \d"):
         hevdp.solve(cycle=str(urban), initial_gear=9, **COARSE)

@@ -1,11 +1,13 @@
 """Results as numpy arrays and dicts, and cycles from arrays; the expected
 values are the problem's own definitions (the cycle's samples, the initial
 soc, the gear count), not the module's output."""
+import json
+
 import numpy as np
 import pytest
 
 import hevdp
-from conftest import COARSE
+from conftest import COARSE, VEHICLE_FILE
 
 
 def test_trajectory_columns(urban):
@@ -14,7 +16,8 @@ def test_trajectory_columns(urban):
     t = result.trajectory
     n = len(cycle) - 1  # one row per 1 s step
     assert t["time_s"].dtype == np.float64 and np.array_equal(t["time_s"], np.arange(n))
-    assert t["gear"].dtype == np.int64 and t["gear"].min() >= 1 and t["gear"].max() <= 6
+    n_gears = len(json.loads(VEHICLE_FILE.read_text())["transmission"]["gear_ratios"])
+    assert t["gear"].dtype == np.int64 and t["gear"].min() >= 1 and t["gear"].max() <= n_gears
     assert t["soc"][0] == 0.55
     assert set(t["mode"]) <= {"pure_electric", "pure_thermal", "power_split", "battery_charging", "braking",
                               "standstill"}
