@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-nompi -DCMAKE_BUILD_TYPE=Release -DHEVDP_MPI=OFF -DHEVDP_BUILD_TESTS=OFF -DHEVDP_BUILD_BENCH=OFF \
+  -DHEVDP_PYTHON_MODULE=OFF \
   > /dev/null
 cmake --build build-nompi -j "$(nproc)" --target hevdp
 out=$(mktemp -d)

@@ -8,6 +8,7 @@ packages=(
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   libopenmpi-dev openmpi-bin
   python3 python3-matplotlib python3-markdown
+  python3-dev python3-venv python3-pybind11 pybind11-dev python3-numpy python3-pandas python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds (MPI required, so that the MPI tests run),
-# runs the whole test suite, and checks the build without MPI. Needs ../shared/data.
+# Installs what is missing, builds (MPI and the Python module required, so that
+# their tests run), runs the whole test suite (GoogleTest, plot and the Python
+# module's pytest suite), checks the installed package with the examples, and
+# the build without MPI. Needs ../shared/data.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-bash scripts/build.sh -DHEVDP_MPI=ON
+bash scripts/build.sh -DHEVDP_MPI=ON -DHEVDP_PYTHON_MODULE=ON
 ctest --test-dir build --output-on-failure -j 2
+bash scripts/check-install.sh
 bash scripts/check-without-mpi.sh

@@ -10,7 +10,8 @@ import os
 from . import _hevdp
 from .results import Result
 
-# Written by Result.save instead; the report needs the study on disk (hevdp plot).
+# CLI options that are not keyword options: Result.save writes the folder, and
+# quiet is an argument of its own (True by default: a library prints nothing).
 _NOT_FROM_PYTHON = {"out", "quiet"}
 
 
