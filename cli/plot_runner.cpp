@@ -14,16 +14,28 @@
 namespace hevdp::cli {
 namespace {
 
-std::string setting(const char* variable, const char* built_in) {
+std::string setting(const char* variable, const std::string& built_in) {
   const char* value = std::getenv(variable);
   return value && *value ? value : built_in;
+}
+
+// An installed hevdp (cmake/install.cmake) has its plot scripts beside it, in
+// ../share/hevdp/plot; a build runs those of its source tree.
+std::string plot_script() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed = exe.parent_path().parent_path() / "share/hevdp/plot/hevdp_plot.py";
+    if (std::filesystem::exists(installed, ec)) return installed.string();
+  }
+  return HEVDP_PLOT_SCRIPT;
 }
 
 }  // namespace
 
 int run_plot_script(const std::vector<std::string>& args) {
   const std::string python = setting("HEVDP_PYTHON", HEVDP_PYTHON);
-  const std::string script = setting("HEVDP_PLOT_SCRIPT", HEVDP_PLOT_SCRIPT);
+  const std::string script = setting("HEVDP_PLOT_SCRIPT", plot_script());
   if (!std::filesystem::exists(script))
     throw InputError(fmt::format("plot script '{}' not found (set HEVDP_PLOT_SCRIPT)", script));
   std::vector<std::string> argv_strings{python, script};

@@ -30,6 +30,9 @@ install(FILES include/hevdp/engine.hpp include/hevdp/p2.hpp DESTINATION ${CMAKE_
         COMPONENT devel)
 
 install(TARGETS hevdp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# `hevdp plot` and `study --report` run these (cli/plot_runner.cpp looks beside the program).
+install(FILES plot/hevdp_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hevdp/plot)
+install(DIRECTORY plot/hevdp_figures DESTINATION ${CMAKE_INSTALL_DATADIR}/hevdp/plot FILES_MATCHING PATTERN "*.py")
 install(TARGETS hevdp_dp hevdp_model EXPORT hevdpTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT devel)
 set(HEVDP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hevdp)
 install(EXPORT hevdpTargets NAMESPACE hevdp:: DESTINATION ${HEVDP_CMAKE_DIR} COMPONENT devel)

@@ -21,5 +21,6 @@ cd "$tmp"  # the installed module, not the source tree's python/
 "$tmp/prefix/bin/python" "$root/examples/python/paper_study.py" --out "$tmp/python_study" \
   "$data/cycles/artemis_urban.csv" "$data/cycles/artemis_rural_road.csv" "$data/cycles/artemis_motorway_130.csv"
 test -s "$tmp/python_study/fig_soc.png"
-"$tmp/prefix/bin/hevdp" cycle > /dev/null
+"$tmp/prefix/bin/hevdp" plot --from "$tmp/python_study" --out "$tmp/figures" > /dev/null  # the installed plot scripts
+test -s "$tmp/figures/fig_soc.png"
 echo "check-install: installed, built and ran the examples"
