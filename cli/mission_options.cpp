@@ -83,6 +83,8 @@ void add_mission_options(CLI::App* cmd, MissionOptions& o) {
   cmd->add_option("--out", o.out, "Output folder")->required();
 }
 
+Vehicle load_vehicle(const MissionOptions& o) { return choose_vehicle(o.vehicle, "--vehicle"); }
+
 Cycle load_mission(const MissionOptions& o) {
   if (o.cycles.empty()) {
     try {
@@ -92,7 +94,6 @@ Cycle load_mission(const MissionOptions& o) {
     }
   }
   std::vector<Cycle> parts;
-  std::string name;
   for (const auto& c : o.cycles) {
     // A name wins over a file of the same name in the working folder (./NAME reads the file).
     if (is_builtin_cycle(c)) {
@@ -106,13 +107,22 @@ Cycle load_mission(const MissionOptions& o) {
     } else {
       throw InputError("--cycle " + c + ": no such file, and no built-in cycle of that name (`hevdp cycle list`)");
     }
-    name += (name.empty() ? "" : "+") + parts.back().name;
   }
+  return join_mission(parts);
+}
+
+Cycle join_mission(const std::vector<Cycle>& parts) {
+  std::string name;
+  for (const Cycle& c : parts) name += (name.empty() ? "" : "+") + c.name;
   return concatenate(parts, name);
 }
 
 Setup load_setup(const MissionOptions& o, const ProcessGroup& group) {
-  Setup s{choose_vehicle(o.vehicle, "--vehicle"), load_mission(o), {}};
+  return make_setup(o, load_vehicle(o), load_mission(o), group);
+}
+
+Setup make_setup(const MissionOptions& o, Vehicle vehicle, Cycle mission, const ProcessGroup& group) {
+  Setup s{std::move(vehicle), std::move(mission), {}};
   s.options = p2_options(o, s.vehicle);
   if (talks(o, group))
     fmt::print(stderr, "vehicle {}, mission {}: {} intervals, {:.0f} s, {:.2f} km{}\n", s.vehicle.name, s.cycle.name,
@@ -139,8 +149,13 @@ SolveSettings solve_settings(const MissionOptions& o, const ProcessGroup& group)
 P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions& o, const ProcessGroup& group,
               const std::string& name) {
   ProgressBar bar(name, talks(o, group));
-  dp::Progress progress;  // none when silent: the solve then runs no progress relay at all
-  if (bar.enabled()) progress = [&bar](int done, int total) { bar.update(done, total); };
+  if (o.progress) o.progress(name, 0, solver.n_stages());
+  dp::Progress progress;  // none when nobody listens: the solve then runs no progress relay at all
+  if (bar.enabled() || o.progress)
+    progress = [&bar, &o, &name](int done, int total) {
+      if (bar.enabled()) bar.update(done, total);
+      if (o.progress) o.progress(name, done, total);
+    };
   P2Run run = solver.solve(penalties, name, progress);
   const P2Summary& sum = run.summary;
   const P2Options& opt = solver.options();
@@ -173,10 +188,10 @@ P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions
   return run;
 }
 
-OutputDir result_folder(const MissionOptions& o, const Setup& setup) {
-  OutputDir out(o.out);
-  out.add("vehicle.json", vehicle_to_json(setup.vehicle).dump(2) + "\n");
-  return out;
+ResultFiles result_files(const Setup& setup) {
+  ResultFiles files;
+  files.add("vehicle.json", vehicle_to_json(setup.vehicle).dump(2) + "\n");
+  return files;
 }
 
 }  // namespace hevdp::cli

@@ -66,8 +66,8 @@ StudyFactors study_factors(const StudyRequest& request, const Vehicle& vehicle, 
 
 }  // namespace
 
-int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup& group) {
-  const Setup setup = load_setup(o, group);
+ResultFiles study_files(const MissionOptions& o, const Setup& setup, const StudyRequest& request,
+                        ProcessGroup& group) {
   const Cycle& cycle = setup.cycle;
   P2Solver solver(setup.vehicle, cycle, setup.options, solve_settings(o, group));
   std::string factors_from = "tuned in this run (see tuning)";
@@ -85,7 +85,7 @@ int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup
     counter.finished(strategies[i].name);
     return nlohmann::ordered_json{{"summary", summary_json(run.summary)}, {"trajectory", trajectory_csv(run)}}.dump();
   });
-  if (!group.is_root()) return 0;
+  if (!group.is_root()) return {};
   end_progress_line();  // the tables on stdout start on a line of their own
   std::vector<P2Summary> summaries;
   std::vector<std::string> trajectories;
@@ -112,22 +112,28 @@ int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup
   study["factors_from"] = factors_from;
   if (request.tune) study["tuning"] = tuning;
   study["paper"] = paper_tables_json();
-  const std::string table2 = performance_table_markdown(summaries);
-  const std::string table3 = mode_share_table_markdown(summaries);
-  OutputDir out = result_folder(o, setup);
-  out.add("study.json", study.dump(2) + "\n");
-  out.add("table_performance.md", table2);
-  out.add("table_performance.csv", performance_table_csv(summaries));
-  out.add("table_mode_shares.md", table3);
-  out.add("table_mode_shares.csv", mode_share_table_csv(summaries));
-  for (size_t i = 0; i < summaries.size(); ++i) out.add("trajectory_" + summaries[i].name + ".csv", trajectories[i]);
-  out.commit();
+  ResultFiles files = result_files(setup);
+  files.add("study.json", study.dump(2) + "\n");
+  files.add("table_performance.md", performance_table_markdown(summaries));
+  files.add("table_performance.csv", performance_table_csv(summaries));
+  files.add("table_mode_shares.md", mode_share_table_markdown(summaries));
+  files.add("table_mode_shares.csv", mode_share_table_csv(summaries));
+  for (size_t i = 0; i < summaries.size(); ++i) files.add("trajectory_" + summaries[i].name + ".csv", trajectories[i]);
+  return files;
+}
+
+int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup& group) {
+  const Setup setup = load_setup(o, group);
+  const ResultFiles files = study_files(o, setup, request, group);
+  if (!group.is_root()) return 0;
+  files.write(o.out);
   if (!o.quiet)
-    std::cout << "Vehicle " << setup.vehicle.name << ", factors " << factors_from << "\n\n"
+    std::cout << "Vehicle " << setup.vehicle.name << ", factors "
+              << nlohmann::ordered_json::parse(files.at("study.json")).at("factors_from").get<std::string>() << "\n\n"
               << "Fuel economy and driveability (Table 2 analogue)\n\n"
-              << table2 << "\nTime share of each operating mode (Table 3 analogue)\n\n"
-              << table3 << "\n"
-              << paper_tables_markdown(is_paper_mission(cycle));
+              << files.at("table_performance.md") << "\nTime share of each operating mode (Table 3 analogue)\n\n"
+              << files.at("table_mode_shares.md") << "\n"
+              << paper_tables_markdown(is_paper_mission(setup.cycle));
   if (request.report_dir.empty()) return 0;
   std::vector<std::string> args{"report", "--from", o.out, "--out", request.report_dir};
   for (const auto& d : request.sweep_dirs) args.insert(args.end(), {"--sweep", d});

@@ -17,11 +17,15 @@ int cmd_vehicle_list() {
 }
 
 int cmd_vehicle_export(const std::string& vehicle, const std::string& out_dir) {
-  const Vehicle v = choose_vehicle(vehicle, "--vehicle");
-  std::filesystem::create_directories(out_dir);
-  save_vehicle_json(v, (std::filesystem::path(out_dir) / "vehicle.json").string());
-  export_vehicle_maps_csv(v, (std::filesystem::path(out_dir) / "maps").string());
+  export_vehicle(choose_vehicle(vehicle, "--vehicle"), vehicle.empty() ? "built-in vehicle" : vehicle, out_dir);
   return 0;
+}
+
+void export_vehicle(const Vehicle& vehicle, const std::string& source, const std::string& out_dir) {
+  validate_vehicle(vehicle, source);
+  std::filesystem::create_directories(out_dir);
+  save_vehicle_json(vehicle, (std::filesystem::path(out_dir) / "vehicle.json").string());
+  export_vehicle_maps_csv(vehicle, (std::filesystem::path(out_dir) / "maps").string());
 }
 
 }  // namespace hevdp::cli

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "host/dp_memory_layout.hpp"
-#include "model/errors.hpp"
+#include "host/input_error.hpp"
 
 namespace hevdp::dp {
 

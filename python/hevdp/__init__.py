@@ -1,0 +1,35 @@
+"""hevdp from Python: dynamic programming for the energy management of hybrid
+electric vehicles under driveability constraints (docs/python.md).
+
+    import hevdp
+    r = hevdp.solve(mission="artemis", vehicle="p2-table1-em4hev", backend="cpu")
+    r.summary["fuel_l_per_100km"], r.trajectory["soc"]
+
+solve, study, sweep and tune take the options of the CLI's commands of the
+same name, with the same defaults (hevdp.options("solve") lists them).
+"""
+from ._hevdp import (
+    Cycle,
+    InputError,
+    Vehicle,
+    builtin_cycle,
+    builtin_cycles,
+    builtin_mission,
+    builtin_missions,
+    builtin_vehicle,
+    builtin_vehicles,
+    cycle_from_arrays,
+    join_mission,
+    load_cycle,
+    load_vehicle,
+    nedc,
+)
+from .commands import backends, devices, options, solve, study, sweep, tune
+from .results import Result
+
+__all__ = [
+    "Cycle", "InputError", "Result", "Vehicle", "backends", "builtin_cycle", "builtin_cycles", "builtin_mission",
+    "builtin_missions", "builtin_vehicle", "builtin_vehicles",
+    "cycle_from_arrays", "devices", "join_mission", "load_cycle", "load_vehicle", "nedc", "options",
+    "solve", "study", "sweep", "tune",
+]

@@ -1,0 +1,57 @@
+"""Errors arrive as Python exceptions carrying the CLI's messages; none
+crashes the interpreter."""
+import pytest
+
+import hevdp
+from conftest import COARSE, cli_arguments, run_cli
+
+
+def cli_error(*args):
+    code, _, err = run_cli(*args)
+    assert code == 2, err
+    return err.strip().splitlines()[0]
+
+
+def test_a_malformed_cycle_raises_the_cli_message(tmp_path):
+    bad = tmp_path / "bad.csv"
+    bad.write_text("time_s,speed_kmh\n0,0\n1,abc\n2,0\n")
+    message = cli_error("solve", "-q", "--cycle", bad, "--out", tmp_path / "out")
+    with pytest.raises(hevdp.InputError) as caught:
+        hevdp.solve(cycle=str(bad))
+    assert message == "hevdp: error: " + str(caught.value)
+    assert 'line 3: malformed number "abc" in column speed_kmh' in message
+    with pytest.raises(hevdp.InputError, match="malformed number"):
+        hevdp.load_cycle(str(bad))
+
+
+def test_a_missing_file_and_bad_options_raise_the_cli_messages(tmp_path):
+    missing = tmp_path / "none.csv"
+    message = cli_error("solve", "--cycle", missing, "--out", tmp_path / "out")
+    with pytest.raises(hevdp.InputError, match="no such file") as caught:
+        hevdp.solve(cycle=str(missing))
+    assert message == "hevdp: error: " + str(caught.value)
+    message = cli_error("solve", "--backend", "gpu", "--out", tmp_path / "out")
+    with pytest.raises(hevdp.InputError) as caught:
+        hevdp.solve(backend="gpu")
+    assert message == str(caught.value)
+    message = cli_error("solve", "--soc-grid", "0.8:0.1:0.4", "--out", tmp_path / "out")
+    with pytest.raises(hevdp.InputError) as caught:
+        hevdp.solve(soc_grid="0.8:0.1:0.4")
+    assert message == "hevdp: error: " + str(caught.value)
+    with pytest.raises(TypeError, match="soc_grd"):
+        hevdp.solve(soc_grd="0.4:0.1:0.8")
+
+
+def test_an_unreachable_final_window_raises(urban, tmp_path):
+    # From soc 0.41 to at least 0.79 in 15 s no strategy gets (tests/cli_test.cpp,
+    # AnUnreachableFinalWindowIsBadInputThatSaysWhy): exit 2 there, InputError here.
+    short = tmp_path / "short.csv"
+    speeds = [0, 5, 12, 20, 28, 35, 40, 40, 40, 38, 30, 20, 10, 3, 0, 0]
+    short.write_text("time_s,speed_kmh\n" + "".join(f"{t},{v}\n" for t, v in enumerate(speeds)))
+    options = dict(COARSE, soc_grid="0.4:0.01:0.8", soc_init=0.41, soc_final_min=0.79)
+    message = cli_error("solve", "-q", "--cycle", short, *cli_arguments(options), "--out", tmp_path / "out")
+    with pytest.raises(hevdp.InputError, match=r"final soc window \[0.79, 0.8\]") as caught:
+        hevdp.solve(cycle=str(short), **options)
+    assert message == "hevdp: error: " + str(caught.value)
+    with pytest.raises(hevdp.InputError, match=r"--initial-gear 9: the vehicle has gears 1 to \d"):
+        hevdp.solve(cycle=str(urban), initial_gear=9, **COARSE)
