@@ -14,7 +14,7 @@ c="$data/cycles"
 declare -A missions=(
   [artemis]="--cycle $c/artemis_urban.csv --cycle $c/artemis_rural_road.csv --cycle $c/artemis_motorway_130.csv"
   [udds]="--cycle $c/udds.csv"
-  [nedc]="")
+  [nedc]="--cycle nedc")
 steps=(0.01 0.005 0.0025 0.001 0.0005)
 for m in artemis udds nedc; do
   for s in "${steps[@]}"; do
