@@ -164,10 +164,11 @@ P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions
     // The level-set value says no strategy meets the constraints from here;
     // the forward pass followed the one that comes closest.
     const std::string closest =
-        sum.infeasibility == "leaves_soc_grid"
-            ? fmt::format("the strategy that comes closest leaves the soc grid [{}, {}] at step {} (t = {} s)",
-                          opt.soc_grid.lo, opt.soc_grid.values().back(), sum.first_infeasible_step,
-                          run.steps.at(sum.first_infeasible_step).time_s)
+        sum.soc_outside_grid > 0
+            ? fmt::format("the strategy that comes closest leaves the soc grid [{}, {}] by up to {:.4f} from step {} "
+                          "(t = {} s)",
+                          opt.soc_grid.lo, opt.soc_grid.values().back(), sum.soc_outside_grid,
+                          sum.first_step_outside_grid, run.steps.at(sum.first_step_outside_grid).time_s)
             : fmt::format("the strategy that comes closest ends at soc {:.4f}", sum.soc_final);
     throw InputError(fmt::format(
         "{}: no strategy on this mission keeps the soc within the grid [{}, {}] and ends in the final soc window {} "
@@ -176,10 +177,16 @@ P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions
   }
   if (!sum.feasible)
     throw std::runtime_error(fmt::format(
-        "{}: the forward pass {} at step {} of {} although the backward pass found the constraints can be met (the "
-        "grid's interpolation error); make --soc-grid finer",
-        name, sum.infeasibility == "leaves_soc_grid" ? "leaves the soc grid" : "reaches a state with no feasible control",
-        sum.first_infeasible_step, run.steps.size()));
+        "{}: the forward pass reaches a state with no feasible control at step {} of {} (soc {:.6f}) although the "
+        "backward pass found the constraints can be met; make --soc-grid finer",
+        name, sum.first_infeasible_step, run.steps.size(), run.steps.at(sum.first_infeasible_step).soc));
+  if (sum.soc_outside_grid > 0) {
+    end_progress_line();
+    fmt::print(stderr,
+               "hevdp: warning: {}: the soc leaves the grid [{}, {}] by up to {:.6f} from step {} (the grid's "
+               "interpolation error; a finer --soc-grid narrows it)\n",
+               name, opt.soc_grid.lo, opt.soc_grid.values().back(), sum.soc_outside_grid, sum.first_step_outside_grid);
+  }
   if (!run.summary.soc_final_in_window) {
     end_progress_line();
     fmt::print(stderr, "hevdp: warning: {}: final soc {:.6f} lies outside the final window {}\n", name, sum.soc_final,

@@ -34,6 +34,8 @@ nlohmann::ordered_json summary_json(const P2Summary& s) {
   j["braking_share"] = m.braking;
   j["standstill_share"] = m.standstill;
   j["total_cost_g"] = s.total_cost_g;
+  j["soc_outside_grid"] = s.soc_outside_grid;
+  j["first_step_outside_grid"] = s.first_step_outside_grid;
   j["clipped_steps"] = s.clipped_steps;
   j["wheel_energy_missed_kJ"] = s.wheel_energy_missed_kJ;
   j["brake_blending"] = s.brake_blending;
@@ -76,6 +78,8 @@ P2Summary summary_from_json(const nlohmann::ordered_json& j) {
   s.mode_shares.braking = j.at("braking_share").get<double>();
   s.mode_shares.standstill = j.at("standstill_share").get<double>();
   s.total_cost_g = j.at("total_cost_g").get<double>();
+  s.soc_outside_grid = j.at("soc_outside_grid").get<double>();
+  s.first_step_outside_grid = j.at("first_step_outside_grid").get<int>();
   s.clipped_steps = j.at("clipped_steps").get<int>();
   s.wheel_energy_missed_kJ = j.at("wheel_energy_missed_kJ").get<double>();
   s.brake_blending = j.at("brake_blending").get<bool>();

@@ -87,23 +87,13 @@ void check_initial_state(const Problem& problem, const std::vector<dp_real>& x0)
   }
 }
 
-// Whether x lies on the state grid as dp_interpolate sees it: continuous
-// values within the snap tolerance of the edges, discrete ones exact indices.
-bool on_grid(const dp_state_grid& g, const dp_real* x) {
-  for (int d = 0; d < g.n_dims; ++d) {
-    const bool on = g.kind[d] == DP_DISCRETE ? dp_is_index(x[d], g.size[d])
-                                             : dp_on_dimension((x[d] - g.lo[d]) * g.inv_step[d], g.size[d]) != 0;
-    if (!on) return false;
-  }
-  return true;
-}
-
 // Drives the model from x0, choosing each stage's control with `choose`
 // (-1: no control has a finite total there). The trajectory is infeasible
 // from the first stage where no control has a finite total, the chosen
-// control is infeasible, or the next state leaves the grid (where the value
-// functions are not defined). Whether its final state meets the terminal
-// constraint is final_violation's to say.
+// control is infeasible, or the next state is no state of the grid (a
+// discrete value that is not an index). How far it strays past the grid's
+// edges and whether its final state meets the terminal constraint are
+// max_outside_grid's and final_violation's to say.
 template <class Choose>
 ForwardResult simulate(const Problem& problem, const Model& model, const Solution& solution,
                        const std::vector<dp_real>& x0, Choose choose) {
@@ -143,11 +133,15 @@ ForwardResult simulate(const Problem& problem, const Model& model, const Solutio
     const dp_real partial =
         model.transition(problem.params.data(), exo, &inter[c * ni], sinter.data(), x, &u[c * nu], x_next.data());
     const dp_real cost = dp_add_memory_penalty(partial, model.memory_penalty(problem.params.data(), x, x_next.data()));
-    const bool infeasible = no_feasible_control || !(cost < INFINITY);
-    if ((infeasible || !on_grid(grid, x_next.data())) && r.feasible) {
+    dp_location next;
+    dp_locate(&grid, x_next.data(), &next);
+    if ((no_feasible_control || !(cost < INFINITY) || !next.valid) && r.feasible) {
       r.feasible = false;
       r.first_infeasible_stage = k;
-      r.infeasibility = infeasible ? Infeasibility::kNoFeasibleControl : Infeasibility::kLeavesGrid;
+    }
+    if (r.feasible && next.outside > r.max_outside_grid) {
+      if (r.first_outside_stage < 0) r.first_outside_stage = k;
+      r.max_outside_grid = next.outside;
     }
     if (!r.feasible) std::copy(x, x + nd, x_next.begin());  // hold the state: nothing after is meaningful
     r.controls.push_back(c);

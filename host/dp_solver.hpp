@@ -73,12 +73,6 @@ struct Solution {
 Solution solve_backward(const Problem& problem, const Model& model, BellmanStage& stage,
                         std::size_t memory_limit_bytes, const Progress& progress = {});
 
-// Why a forward trajectory is infeasible, from its first infeasible stage.
-enum class Infeasibility {
-  kNone,
-  kNoFeasibleControl,  // every control is infeasible at the state reached
-  kLeavesGrid,         // the next state lies past an edge of the state grid
-};
 
 struct ForwardResult {
   int n_dims = 0;
@@ -93,9 +87,16 @@ struct ForwardResult {
   // terminal constraint (by the grid's approximation error, when the
   // initial violation is <= 0).
   dp_real final_violation = 0;
+  // The grid's edges are constraints too: the largest distance of a
+  // continuous state past them along the trajectory (-INFINITY when it stays
+  // on the grid; > 0 by the grid's approximation error when the initial
+  // violation is <= 0), and the first stage whose next state lies past one.
+  dp_real max_outside_grid = -INFINITY;
+  int first_outside_stage = -1;
+  // Infeasible from the first stage where no control is feasible at the
+  // state reached (or the next state is not a state of the grid).
   bool feasible = true;
   int first_infeasible_stage = -1;
-  Infeasibility infeasibility = Infeasibility::kNone;
   const dp_real* state_at(int k) const { return states.data() + static_cast<size_t>(k) * n_dims; }
 };
 

@@ -38,8 +38,8 @@ P2Run describe_p2_run(const Vehicle& vehicle, const Cycle& cycle, const P2Option
   s.total_cost_g = fwd.total_cost;
   s.feasible = fwd.feasible;
   s.first_infeasible_step = fwd.first_infeasible_stage;
-  if (fwd.infeasibility == dp::Infeasibility::kNoFeasibleControl) s.infeasibility = "no_feasible_control";
-  if (fwd.infeasibility == dp::Infeasibility::kLeavesGrid) s.infeasibility = "leaves_soc_grid";
+  s.soc_outside_grid = fwd.max_outside_grid > 0 ? fwd.max_outside_grid : 0.0;
+  s.first_step_outside_grid = fwd.first_outside_stage;
   s.initial_violation = fwd.initial_violation;
 
   int reserve_steps = 0;

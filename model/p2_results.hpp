@@ -62,8 +62,11 @@ struct P2Summary {
   std::optional<double> final_soc_penalty_g;  // P2Options: unset, the final window is a constraint
   bool feasible = true;
   int first_infeasible_step = -1;  // when not feasible: the step where the trajectory leaves the feasible states
-  // Why (dp::Infeasibility): "no_feasible_control" or "leaves_soc_grid"; empty when feasible.
-  std::string infeasibility;
+  // How far the soc strays past the grid's bounds (0 when it stays within),
+  // from which step (-1: never): the grid's approximation error when the
+  // initial violation is <= 0.
+  double soc_outside_grid = 0;
+  int first_step_outside_grid = -1;
   // The DP's level-set value at the initial state (soc units): > 0 when the
   // backward pass found no strategy that keeps the soc grid and ends in the
   // final window (not written to summary.json: a solve refuses it).
