@@ -2,6 +2,7 @@
 // line and dispatches. Exit codes: 0 success, 2 bad input, 1 anything else.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,7 @@ struct StudyRequest {
   StudyFactors factors;
   StudyTargets targets;
   bool tune = false;                     // tune b-d to their targets first
-  std::string report_dir;                // empty: no report
+  std::optional<std::string> report_dir;  // unset: no report
   std::vector<std::string> sweep_dirs;   // sweep folders for the report's trade-off figure
 };
 int cmd_study(const MissionOptions& options, const StudyRequest& request, ProcessGroup& group);

@@ -1,3 +1,4 @@
+#include <csignal>
 #include <cstdlib>
 
 #include "cli/app.hpp"
@@ -17,6 +18,9 @@ bool launched_by_mpi() {
 #endif
 
 int main(int argc, char** argv) {
+  // Past a file size limit (ulimit -f) a write then fails with EFBIG instead of
+  // killing the process, so the output folder's staging is removed (cli/output_dir).
+  std::signal(SIGXFSZ, SIG_IGN);
 #ifdef HEVDP_WITH_MPI
   if (launched_by_mpi()) {
     auto world = hevdp::cli::mpi_world(argc, argv);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "cli/option_checks.hpp"
 #include "cli/progress.hpp"
 #include "model/default_vehicle.hpp"
 #include "model/errors.hpp"
@@ -20,8 +21,8 @@ P2Options p2_options(const MissionOptions& o, const Vehicle& vehicle) {
   p.soc_grid = dp::parse_range(o.soc_grid, "--soc-grid");
   p.alpha_grid = dp::parse_range(o.alpha_grid, "--alpha-grid");
   p.soc_init = o.soc_init;
-  if (o.soc_final_min >= 0) p.soc_final_min = o.soc_final_min;
-  if (o.soc_final_max >= 0) p.soc_final_max = o.soc_final_max;
+  p.soc_final_min = o.soc_final_min;
+  p.soc_final_max = o.soc_final_max;
   if (o.initial_gear < 1 || o.initial_gear > vehicle.n_gears())
     throw InputError(fmt::format("--initial-gear {}: the vehicle has gears 1 to {}", o.initial_gear, vehicle.n_gears()));
   p.initial_gear = o.initial_gear - 1;
@@ -41,17 +42,28 @@ void add_mission_options(CLI::App* cmd, MissionOptions& o) {
   cmd->add_option("--soc-grid", o.soc_grid, "State-of-charge grid LO:STEP:HI")->capture_default_str();
   cmd->add_option("--alpha-grid", o.alpha_grid, "Torque-split grid LO:STEP:HI (alpha = T_eng / T_d)")
       ->capture_default_str();
-  cmd->add_option("--soc-init", o.soc_init, "Initial state of charge")->capture_default_str();
-  cmd->add_option("--soc-final-min", o.soc_final_min, "Lowest final soc (default: --soc-init, charge-sustaining)");
-  cmd->add_option("--soc-final-max", o.soc_final_max, "Highest final soc (default: top of --soc-grid)");
+  const CLI::Validator soc = finite_within(0, 1, "within [0, 1]");
+  cmd->add_option("--soc-init", o.soc_init, "Initial state of charge")->check(soc)->capture_default_str();
+  cmd->add_option("--soc-final-min", o.soc_final_min, "Lowest final soc (default: --soc-init, charge-sustaining)")
+      ->check(soc);
+  cmd->add_option("--soc-final-max", o.soc_final_max, "Highest final soc (default: top of --soc-grid)")->check(soc);
   cmd->add_option("--initial-gear", o.initial_gear, "Gear engaged before the first step")->capture_default_str();
-  cmd->add_option("--memory-limit-mib", o.memory_limit_mib, "Memory the solve may use (default: what is available)");
+  // From 1 MiB (less cannot hold a solve) to 2^40 MiB (beyond, bytes overflow 64 bits).
+  cmd->add_option("--memory-limit-mib", o.memory_limit_mib, "Memory the solve may use (default: what is available)")
+      ->check(finite_within(1, 1099511627776.0, "from 1 to 2^40 MiB"));
   cmd->add_flag("--stored-policy", o.stored_policy,
                 "Forward pass with the stored policy of the nearest grid state instead of re-evaluating controls");
   cmd->add_option("--backend", o.backend.kind, "auto (OpenCL if usable, else CPU), opencl, cpu or reference")
       ->check(CLI::IsMember({"auto", "opencl", "cpu", "reference"}))
       ->capture_default_str();
-  cmd->add_option("--device", o.backend.device, "OpenCL device number from `hevdp devices` (default: first with fp64)");
+  cmd->add_option("--device", o.backend.device, "OpenCL device number from `hevdp devices` (default: first with fp64)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            return text.find_first_not_of("0123456789") == std::string::npos && !text.empty()
+                       ? std::string()
+                       : "'" + text + "' is not a device number (0, 1, ...: see `hevdp devices`)";
+          },
+          "N"));
   cmd->add_option("--work-group-size", o.backend.opencl.local_size,
                   "OpenCL work-group size (0: the runtime's choice; default: 64 on GPUs, 2 on CPU devices)")
       ->check(CLI::NonNegativeNumber);
@@ -74,6 +86,7 @@ Cycle load_mission(const MissionOptions& o) {
 }
 
 Setup load_setup(const MissionOptions& o, const ProcessGroup& group) {
+  check_output_location(o.out, "--out");
   Setup s{load_vehicle(o), load_mission(o), {}};
   s.options = p2_options(o, s.vehicle);
   if (talks(o, group))
@@ -85,7 +98,7 @@ Setup load_setup(const MissionOptions& o, const ProcessGroup& group) {
 
 SolveSettings solve_settings(const MissionOptions& o, const ProcessGroup& group) {
   SolveSettings s;
-  s.memory_limit_bytes = static_cast<std::size_t>(o.memory_limit_mib * 1024 * 1024);
+  if (o.memory_limit_mib) s.memory_limit_bytes = static_cast<std::size_t>(*o.memory_limit_mib * 1024 * 1024);
   s.stored_policy = o.stored_policy;
   s.backend = o.backend;
   const bool talk = talks(o, group);

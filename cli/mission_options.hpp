@@ -4,6 +4,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,10 +20,10 @@ struct MissionOptions {
   std::string soc_grid = "0.4:0.001:0.8";
   std::string alpha_grid = "0:0.05:2";
   double soc_init = 0.6;
-  double soc_final_min = -1;  // negative: charge-sustaining (soc_init)
-  double soc_final_max = -1;  // negative: top of the grid
+  std::optional<double> soc_final_min;  // unset: charge-sustaining (soc_init)
+  std::optional<double> soc_final_max;  // unset: top of the grid
   int initial_gear = 1;
-  double memory_limit_mib = 0;
+  std::optional<double> memory_limit_mib;  // unset: what is available
   bool stored_policy = false;
   dp::BackendChoice backend;
   bool quiet = false;

@@ -1,5 +1,8 @@
-// Writes a result folder completely or not at all: every file goes to a
-// temporary sibling first and is renamed into place only once all are written.
+// Writes a result folder completely or not at all: every file is written into
+// a hidden staging folder beside the target first (`.NAME.partial-PID`), and
+// only once all are written does the staging folder become the target (one
+// rename, when the target does not exist yet) or its files are renamed into
+// the existing target. A failed write removes the staging folder.
 #pragma once
 
 #include <string>
@@ -8,18 +11,24 @@
 
 namespace hevdp::cli {
 
+// Throws InputError naming `option` when `dir` cannot become an output folder:
+// empty, an existing file, below a file, or where no folder can be created
+// (it tries one). Called before solving, so that a long run does not end on it.
+void check_output_location(const std::string& dir, const std::string& option);
+
 class OutputDir {
  public:
   explicit OutputDir(std::string dir);
   OutputDir(OutputDir&&) = default;
-  ~OutputDir();  // removes staged files that were never committed
+  ~OutputDir();  // removes the staging folder of a commit that did not finish
+  // `file_name` may contain '/' for a file in a subfolder.
   void add(const std::string& file_name, const std::string& content);
-  void commit();  // creates the folder, writes every file, renames them into place
+  void commit();
 
  private:
   std::string dir_;
   std::vector<std::pair<std::string, std::string>> files_;
-  std::vector<std::string> staged_;
+  std::string staging_;  // set while a commit is under way
 };
 
 }  // namespace hevdp::cli

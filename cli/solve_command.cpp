@@ -29,6 +29,7 @@ int cmd_solve(const MissionOptions& o, const Penalties& penalties, const std::st
 }
 
 int cmd_plot(const std::vector<std::string>& from_dirs, const std::string& out_dir) {
+  check_output_location(out_dir, "--out");
   std::vector<std::string> args{"figures"};
   for (const auto& d : from_dirs) args.insert(args.end(), {"--from", d});
   args.insert(args.end(), {"--out", out_dir});
@@ -36,6 +37,7 @@ int cmd_plot(const std::vector<std::string>& from_dirs, const std::string& out_d
 }
 
 int cmd_vehicle_export(const std::string& vehicle_file, const std::string& out_dir) {
+  check_output_location(out_dir, "--out");
   const Vehicle vehicle = vehicle_file.empty() ? default_vehicle() : load_vehicle_json(vehicle_file);
   validate_vehicle(vehicle, vehicle_file.empty() ? "built-in vehicle" : vehicle_file);
   std::filesystem::create_directories(out_dir);

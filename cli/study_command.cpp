@@ -39,6 +39,7 @@ nlohmann::ordered_json tune_strategies(std::vector<Strategy>& strategies, P2Solv
 }  // namespace
 
 int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup& group) {
+  if (request.report_dir) check_output_location(*request.report_dir, "--report");
   const Setup setup = load_setup(o, group);
   const Cycle& cycle = setup.cycle;
   P2Solver solver(setup.vehicle, cycle, setup.options, solve_settings(o, group));
@@ -91,8 +92,8 @@ int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup
               << table2 << "\nTime share of each operating mode (Table 3 analogue)\n\n"
               << table3 << "\n"
               << paper_tables_markdown();
-  if (request.report_dir.empty()) return 0;
-  std::vector<std::string> args{"report", "--from", o.out, "--out", request.report_dir};
+  if (!request.report_dir) return 0;
+  std::vector<std::string> args{"report", "--from", o.out, "--out", *request.report_dir};
   for (const auto& d : request.sweep_dirs) args.insert(args.end(), {"--sweep", d});
   return run_plot_script(args);
 }

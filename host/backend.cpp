@@ -22,8 +22,10 @@ std::unique_ptr<BellmanStage> make_bellman_stage(const Problem& problem, const M
   }
   if (choice.kind != "auto" && choice.kind != "opencl")
     throw InputError(fmt::format("--backend {}: expected auto, opencl, cpu or reference", choice.kind));
+  if (choice.device && *choice.device < 0)
+    throw InputError(fmt::format("--device {}: device numbers start at 0 (see `hevdp devices`)", *choice.device));
   try {
-    const OpenClDevice device = select_opencl_device(choice.device);
+    const OpenClDevice device = select_opencl_device(choice.device.value_or(-1));
     auto stage = std::make_unique<OpenClBellmanStage>(problem, model, device, choice.opencl);
     say(fmt::format("backend: opencl on device {} '{}' ({})", device.index, device.name, device.platform));
     return stage;

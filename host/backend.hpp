@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "host/dp_model.hpp"
@@ -15,7 +16,7 @@ namespace hevdp::dp {
 
 struct BackendChoice {
   std::string kind = "auto";  // auto | opencl | cpu | reference
-  int device = -1;            // OpenCL device number; -1: the first with fp64, GPUs first
+  std::optional<int> device;  // OpenCL device number; unset: the first with fp64, GPUs first
   OpenClOptions opencl;
 };
 

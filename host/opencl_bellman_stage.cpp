@@ -17,6 +17,16 @@ cl::Buffer upload(const cl::Context& context, const std::vector<T>& data) {
   return cl::Buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, copy.size() * sizeof(T), copy.data());
 }
 
+// An error path must leave no command in flight on host memory that is freed
+// as the exception unwinds (the solution's rows, the caller's arrays): wait for
+// everything queued. A queue that cannot even finish has nothing more to give.
+void drain(cl::CommandQueue& queue) noexcept {
+  try {
+    if (queue()) queue.finish();
+  } catch (...) {
+  }
+}
+
 std::vector<dp_real> memory_penalty_table(const Problem& problem, const Model& model, const MemoryLayout& layout) {
   return layout.penalty_table(problem.states.to_shared(), [&](const dp_real* xm, const dp_real* xk) {
     return model.memory_penalty(problem.params.data(), xm, xk);
@@ -51,6 +61,7 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
         "grid too large for OpenCL device '{}': needs {:.1f} MiB (largest buffer {:.1f} MiB), the device has "
         "{:.1f} MiB (largest buffer {:.1f} MiB)",
         device.name, need / MiB, ring / MiB, device.global_memory_bytes / MiB, device.max_allocation_bytes / MiB));
+  check_work_group_size(device, options_.local_size);
   try {
     context_ = cl::Context(device.device);
     queue_ = cl::CommandQueue(context_, device.device);
@@ -71,6 +82,7 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
                                     : options.structure_aware ? "dp_bellman_stage_structured"
                                                               : "dp_bellman_stage");
     prepare_states_ = cl::Kernel(program_, "dp_prepare_states");
+    check_kernel_work_group_size(bellman_, device, options_.local_size);
 
     const dp_state_grid grid = problem.states.to_shared();
     params_ = upload(context_, problem.params);
@@ -135,6 +147,7 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
     }
     queue_.finish();
   } catch (const cl::Error& e) {
+    drain(queue_);
     throw OpenClUnavailable(fmt::format("OpenCL device '{}': {}", device.name, describe_cl_error(e)));
   }
 }
@@ -166,6 +179,7 @@ void OpenClBellmanStage::params_changed() {
     }
     queue_.finish();
   } catch (const cl::Error& e) {
+    drain(queue_);
     throw std::runtime_error(describe_cl_error(e));
   }
 }
@@ -178,6 +192,7 @@ void OpenClBellmanStage::run(int stage, const dp_real* cost_to_go_next, dp_real*
     queue_.enqueueReadBuffer(cost_to_go_ring_, CL_FALSE, 0, row, cost_to_go);
     queue_.enqueueReadBuffer(policy_ring_, CL_TRUE, 0, sizeof(cl_uint) * n_states_, policy);
   } catch (const cl::Error& e) {
+    drain(queue_);
     throw std::runtime_error(describe_cl_error(e));
   }
 }
@@ -203,6 +218,7 @@ void OpenClBellmanStage::run_backward(Solution& sol, const Progress& progress) {
       n = next_n;
     }
   } catch (const cl::Error& e) {
+    drain(queue_);
     throw std::runtime_error(describe_cl_error(e));
   }
 }

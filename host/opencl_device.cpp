@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
+#include "model/errors.hpp"
+
 namespace hevdp::dp {
 namespace {
 
@@ -56,6 +60,9 @@ std::vector<OpenClDevice> list_opencl_devices() {
       info.is_gpu = (d.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_GPU) != 0;
       info.global_memory_bytes = d.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
       info.max_allocation_bytes = d.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>();
+      const std::vector<std::size_t> item_sizes = d.getInfo<CL_DEVICE_MAX_WORK_ITEM_SIZES>();
+      info.max_work_group_size = d.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
+      if (!item_sizes.empty()) info.max_work_group_size = std::min(info.max_work_group_size, item_sizes[0]);
       info.device = d;
       out.push_back(info);
     }
@@ -63,8 +70,26 @@ std::vector<OpenClDevice> list_opencl_devices() {
   return out;
 }
 
+void check_work_group_size(const OpenClDevice& device, int local_size) {
+  if (local_size > 0 && static_cast<std::size_t>(local_size) > device.max_work_group_size)
+    throw InputError(fmt::format("--work-group-size {}: OpenCL device {} '{}' takes at most {}", local_size,
+                                 device.index, device.name, device.max_work_group_size));
+}
+
+void check_kernel_work_group_size(const cl::Kernel& kernel, const OpenClDevice& device, int local_size) {
+  const std::size_t kernel_max = kernel.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(device.device);
+  if (local_size > 0 && static_cast<std::size_t>(local_size) > kernel_max)
+    throw InputError(fmt::format("--work-group-size {}: the Bellman kernel on OpenCL device {} '{}' takes at most {}",
+                                 local_size, device.index, device.name, kernel_max));
+}
+
 OpenClDevice select_opencl_device(int index) {
-  const std::vector<OpenClDevice> devices = list_opencl_devices();
+  std::vector<OpenClDevice> devices;
+  try {
+    devices = list_opencl_devices();
+  } catch (const cl::Error& e) {  // a device that fails a query: `auto` falls back to the CPU
+    throw OpenClUnavailable(fmt::format("OpenCL device discovery failed: {}", describe_cl_error(e)));
+  }
   if (devices.empty()) throw OpenClUnavailable("no OpenCL platform or device is installed");
   if (index >= 0) {
     if (index >= static_cast<int>(devices.size()))

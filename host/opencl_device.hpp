@@ -17,6 +17,7 @@ struct OpenClDevice {
   bool is_gpu = false;
   unsigned long long global_memory_bytes = 0;
   unsigned long long max_allocation_bytes = 0;
+  std::size_t max_work_group_size = 0;  // the smaller of the device's and its first dimension's limit
   cl::Device device;
 };
 
@@ -32,6 +33,12 @@ class OpenClUnavailable : public std::runtime_error {
 
 // The device numbered `index`, or (index < 0) the first with fp64, GPUs first.
 OpenClDevice select_opencl_device(int index);
+
+// Throw InputError naming --work-group-size and the limit when `local_size`
+// (> 0) exceeds what the device, or the built kernel on it, can take: a
+// usage error, found before anything is queued.
+void check_work_group_size(const OpenClDevice& device, int local_size);
+void check_kernel_work_group_size(const cl::Kernel& kernel, const OpenClDevice& device, int local_size);
 
 // "clEnqueueNDRangeKernel failed: CL_OUT_OF_RESOURCES (-5)"
 std::string describe_cl_error(const cl::Error& e);

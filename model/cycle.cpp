@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "model/errors.hpp"
+#include "model/input_file.hpp"
 
 namespace hevdp {
 namespace {
@@ -23,6 +24,12 @@ namespace {
 constexpr double kKmhPerMps = 3.6;
 constexpr double kStepTol = 1e-9;              // relative, on the time step
 constexpr double kStandstillMps = 0.1 / 3.6;  // joins are allowed only below this
+// Bounds that keep every later size and cast defined: a mission of up to 1e6 s
+// (11.6 days; the paper's is 3143 s) and road-vehicle speeds. The file cap
+// holds 1e6 s at 1 s steps several times over.
+constexpr double kMaxDurationS = 1e6;
+constexpr double kMaxSpeedKmh = 1000;
+constexpr std::size_t kMaxCycleFileBytes = 64u << 20;
 
 using CsvReader = io::CSVReader<2, io::trim_chars<' ', '\t'>, io::no_quote_escape<','>,
                                 io::throw_on_overflow, io::empty_line_comment>;
@@ -111,13 +118,12 @@ double Cycle::distance_m() const {
 }
 
 Cycle load_cycle_csv(const std::string& path) {
-  std::unique_ptr<CsvReader> csv;
-  try {
-    csv = std::make_unique<CsvReader>(path);
-  } catch (const io::error::can_not_open_file& e) {
-    throw InputError(path + ": cannot open file" +
-                     (e.errno_value ? std::string(" (") + std::strerror(e.errno_value) + ")" : ""));
-  }
+  const std::string text = read_input_file(path, kMaxCycleFileBytes, "cycle CSV");
+  // The parser hands out NUL-terminated fields, so a NUL byte would silently cut one short.
+  if (const auto nul = text.find('\0'); nul != std::string::npos)
+    throw error_at(path, 1 + static_cast<unsigned>(std::count(text.begin(), text.begin() + nul, '\n')),
+                   "NUL byte in the file (a CSV cycle is text)");
+  auto csv = std::make_unique<CsvReader>(path, text.data(), text.data() + text.size());
   try {
     csv->read_header(io::ignore_extra_column, "time_s", "speed_kmh");
   } catch (const io::error::base& e) {
@@ -138,6 +144,10 @@ Cycle load_cycle_csv(const std::string& path) {
         throw error_at(path, line,
                        "time " + num(ti) + " s does not increase (previous " + num(t.back()) + " s)");
       if (vi < 0) throw error_at(path, line, "negative speed " + num(vi) + " km/h");
+      if (vi > kMaxSpeedKmh)
+        throw error_at(path, line, "speed " + num(vi) + " km/h is above " + num(kMaxSpeedKmh) + " km/h");
+      if (ti > kMaxDurationS)
+        throw error_at(path, line, "time " + num(ti) + " s is beyond " + num(kMaxDurationS) + " s, the longest mission");
       t.push_back(ti);
       v.push_back(vi / kKmhPerMps);
       lines.push_back(line);
@@ -176,8 +186,14 @@ Cycle load_cycle_csv(const std::string& path) {
 
 Cycle concatenate(const std::vector<Cycle>& parts, const std::string& name) {
   if (parts.empty()) throw InputError("cycle \"" + name + "\": no cycles to concatenate");
-  for (const Cycle& p : parts)
+  double duration = 0;
+  for (const Cycle& p : parts) {
     if (p.speed_mps.empty()) throw InputError("cycle \"" + p.name + "\" has no samples");
+    duration += p.duration_s();
+  }
+  if (duration > kMaxDurationS)
+    throw InputError("mission \"" + name + "\": " + num(duration) + " s in all, beyond " + num(kMaxDurationS) +
+                     " s, the longest mission");
   if (parts.size() == 1) {
     Cycle c = parts.front();
     c.name = name;

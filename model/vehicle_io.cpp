@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "model/errors.hpp"
+#include "model/input_file.hpp"
 #include "p2_physics.h"  // P2_MAX_GEARS: the kernels' parameter layout has that many gear slots
 
 namespace hevdp {
@@ -486,16 +487,8 @@ class Validator : PathWalker {
 // ---------------------------------------------------------------------------
 // Files
 
-std::string read_text_file(const std::string& path) {
-  std::error_code ignored;
-  // An ifstream opens a directory without complaint and then reads nothing.
-  if (fs::is_directory(path, ignored)) fail(path, "", "cannot read: is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "", fmt::format("cannot open for reading: {}", std::strerror(errno)));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) fail(path, "", fmt::format("cannot read: {}", std::strerror(errno)));
-  return text;
-}
+// The built-in vehicle's JSON is 60 kB; maps a hundred times finer still fit.
+constexpr std::size_t kMaxVehicleFileBytes = 16u << 20;
 
 struct TextPosition {
   std::size_t line;
@@ -607,7 +600,7 @@ void validate_vehicle(const Vehicle& vehicle, const std::string& source_name) {
 }
 
 Vehicle load_vehicle_json(const std::string& path) {
-  const std::string text = read_text_file(path);
+  const std::string text = read_input_file(path, kMaxVehicleFileBytes, "vehicle JSON");
   Json json;
   try {
     json = Json::parse(text);

@@ -1,0 +1,14 @@
+// Checks of numeric options. CLI11's Range lets NaN through (every comparison
+// with it is false) and prints its bounds with six decimals, so these state
+// the accepted range in the option's own terms and refuse NaN and infinity.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace hevdp::cli {
+
+// A finite number in [lo, hi]; `range` says it in words ("within [0, 1]").
+CLI::Validator finite_within(double lo, double hi, const std::string& range);
+
+}  // namespace hevdp::cli
