@@ -89,6 +89,10 @@ Setup load_setup(const MissionOptions& o, const ProcessGroup& group) {
   check_output_location(o.out, "--out");
   Setup s{load_vehicle(o), load_mission(o), {}};
   s.options = p2_options(o, s.vehicle);
+  // Fuel per 100 km and the per-distance figures of a summary need a distance.
+  if (!(s.cycle.distance_m() >= 1))
+    throw InputError(fmt::format("mission {} covers {:.3g} m; a solve needs one that covers at least 1 m",
+                                 s.cycle.name, s.cycle.distance_m()));
   if (talks(o, group))
     fmt::print(stderr, "mission {}: {} intervals, {:.0f} s, {:.2f} km{}\n", s.cycle.name, s.cycle.n_intervals(),
                s.cycle.duration_s(), s.cycle.distance_m() / 1000.0,

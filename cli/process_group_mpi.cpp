@@ -1,6 +1,7 @@
 // The MPI implementation of ProcessGroup; built only with HEVDP_WITH_MPI.
 #include <mpi.h>
 
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -17,10 +18,18 @@ int checked_count(std::size_t n) {
 
 class MpiWorld : public ProcessGroup {
  public:
+  // OpenMP and PoCL run threads of their own, but only the main thread calls
+  // MPI: FUNNELED is the level needed, and a library that grants less is refused.
   MpiWorld(int& argc, char**& argv) {
-    MPI_Init(&argc, &argv);
+    int provided = MPI_THREAD_SINGLE;
+    MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
     MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &size_);
+    if (provided < MPI_THREAD_FUNNELED) {
+      if (rank_ == 0)
+        std::fputs("hevdp: failed: the MPI library grants no thread support (MPI_THREAD_FUNNELED is needed)\n", stderr);
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    }
   }
   ~MpiWorld() override { MPI_Finalize(); }
   int rank() const override { return rank_; }

@@ -93,7 +93,8 @@ nlohmann::ordered_json tuning_json(const TuneResult& r) {
   for (const Target& t : r.targets)
     j["resolved_targets"].push_back({{"text", t.text}, {"metric", t.metric}, {"op", t.op}, {"value", t.value}});
   j["penalties"] = penalties_json(r.penalties);
-  j["fuel_increase"] = r.fuel_increase;
+  j["fuel_increase"] = r.fuel_increase ? nlohmann::ordered_json(*r.fuel_increase) : nlohmann::ordered_json();
+  if (!r.fuel_increase) j["fuel_increase_note"] = "undefined: the fuel-optimal run uses no fuel";
   j["solves"] = r.solves;
   j["summary"] = summary_json(r.summary);
   j["fuel_optimal"] = summary_json(r.fuel_optimal);
@@ -128,7 +129,15 @@ namespace {
 
 std::string fuel_cell(const P2Summary& s, const P2Summary& ref, bool first) {
   if (first) return fmt::format("{:.2f} l/100km", s.fuel_l_per_100km);
-  return fmt::format("{:+.1f} % ({:.2f} l/100km)", 100.0 * (s.fuel_g / ref.fuel_g - 1.0), s.fuel_l_per_100km);
+  const std::optional<double> increase = relative_fuel_increase(s.fuel_g, ref.fuel_g);
+  if (!increase) return fmt::format("{:.1f} g, a uses none ({:.2f} l/100km)", s.fuel_g, s.fuel_l_per_100km);
+  return fmt::format("{:+.1f} % ({:.2f} l/100km)", 100.0 * *increase, s.fuel_l_per_100km);
+}
+
+// Empty where undefined (a CSV reader's missing value).
+std::string increase_csv(double fuel_g, double reference_fuel_g) {
+  const std::optional<double> increase = relative_fuel_increase(fuel_g, reference_fuel_g);
+  return increase ? fmt::format("{}", *increase) : std::string();
 }
 
 }  // namespace
@@ -165,7 +174,7 @@ std::string performance_table_csv(const std::vector<P2Summary>& runs) {
       "gear_shifts_per_min,engine_starts_per_min,torque_reserve_mean,soc_final\n";
   for (const P2Summary& s : runs)
     out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", s.name, s.penalties.gear_g, s.penalties.start_g,
-                       s.penalties.reserve_g, s.fuel_g, s.fuel_l_per_100km, s.fuel_g / runs[0].fuel_g - 1.0,
+                       s.penalties.reserve_g, s.fuel_g, s.fuel_l_per_100km, increase_csv(s.fuel_g, runs[0].fuel_g),
                        s.gear_shifts_per_min, s.engine_starts_per_min, s.torque_reserve_mean, s.soc_final);
   return out;
 }
@@ -189,7 +198,7 @@ std::string sweep_csv(const std::vector<P2Summary>& points) {
   for (const P2Summary& s : points) {
     const ModeShares& m = s.mode_shares;
     out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.penalties.gear_g, s.penalties.start_g,
-                       s.penalties.reserve_g, s.fuel_g, s.fuel_l_per_100km, s.fuel_g / base - 1.0, s.soc_final,
+                       s.penalties.reserve_g, s.fuel_g, s.fuel_l_per_100km, increase_csv(s.fuel_g, base), s.soc_final,
                        s.gear_shifts_per_min, s.engine_starts_per_min, s.torque_reserve_mean, m.pure_electric,
                        m.pure_thermal, m.power_split, m.battery_charging);
   }

@@ -67,8 +67,10 @@ int cmd_tune(const MissionOptions& o, const std::vector<std::string>& target_tex
   out.add("tune.json", j.dump(2) + "\n");
   out.commit();
   if (!o.quiet)
-    fmt::print("penalties (gear, start, reserve) = ({}, {}, {}) g: fuel {:+.2f} % against fuel-optimal, {} solves\n",
-               r.penalties.gear_g, r.penalties.start_g, r.penalties.reserve_g, 100 * r.fuel_increase, r.solves);
+    fmt::print("penalties (gear, start, reserve) = ({}, {}, {}) g: fuel {} against fuel-optimal, {} solves\n",
+               r.penalties.gear_g, r.penalties.start_g, r.penalties.reserve_g,
+               r.fuel_increase ? fmt::format("{:+.2f} %", 100 * *r.fuel_increase) : "undefined (it uses no fuel)",
+               r.solves);
   return 0;
 }
 

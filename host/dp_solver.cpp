@@ -12,39 +12,17 @@
 
 namespace hevdp::dp {
 
-MemoryEstimate estimate_memory(const Problem& problem, const Model& model) {
-  const std::size_t states = static_cast<std::size_t>(problem.states.n_states());
-  const std::size_t controls = static_cast<std::size_t>(problem.controls.n_controls());
-  MemoryEstimate m;
-  m.cost_to_go_bytes = (static_cast<std::size_t>(problem.n_stages) + 1) * states * sizeof(dp_real);
-  m.policy_bytes = static_cast<std::size_t>(problem.n_stages) * states * PolicyStore::bytes_per_entry(controls);
-  m.working_bytes = states * sizeof(uint32_t) + controls * (model.n_intermediate() + problem.controls.n_dims()) * sizeof(dp_real);
-  return m;
-}
-
-std::size_t available_memory_bytes() {
-  std::ifstream meminfo("/proc/meminfo");
-  std::string key;
-  std::size_t kib = 0;
-  std::string unit;
-  while (meminfo >> key >> kib >> unit)
-    if (key == "MemAvailable:") return kib * 1024;
-  return static_cast<std::size_t>(sysconf(_SC_PHYS_PAGES)) * static_cast<std::size_t>(sysconf(_SC_PAGE_SIZE));
-}
-
-void check_memory(const MemoryEstimate& e, std::size_t limit_bytes) {
-  if (e.total() <= limit_bytes) return;
-  constexpr double MiB = 1024.0 * 1024.0;
-  throw InputError(fmt::format(
-      "grid too large: the solve needs an estimated {:.1f} MiB (cost-to-go {:.1f} MiB, policy {:.1f} MiB, "
-      "working {:.1f} MiB) but only {:.1f} MiB are available; coarsen --soc-grid or --alpha-grid, or shorten the cycle",
-      e.total() / MiB, e.cost_to_go_bytes / MiB, e.policy_bytes / MiB, e.working_bytes / MiB, limit_bytes / MiB));
+StageKind stage_kind(const BellmanStage& stage) {
+  const std::string name = stage.backend_name();
+  return name == "reference" ? StageKind::reference : name == "opencl" ? StageKind::opencl : StageKind::structure_aware;
 }
 
 Solution solve_backward(const Problem& problem, const Model& model, BellmanStage& stage,
                         std::size_t memory_limit_bytes, const Progress& progress) {
   problem.check();
-  check_memory(estimate_memory(problem, model), memory_limit_bytes);
+  const ProblemShape shape = shape_of(problem);
+  check_index_range(shape, model, stage_kind(stage), kDefaultOpenClBatch);
+  check_memory(estimate_memory(shape, model, stage_kind(stage), kDefaultOpenClBatch), memory_limit_bytes);
   Solution sol;
   sol.n_stages = problem.n_stages;
   sol.n_states = problem.states.n_states();

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "host/dp_memory_estimate.hpp"
 #include "host/dp_model.hpp"
 #include "host/dp_policy_store.hpp"
 #include "host/dp_problem.hpp"
@@ -32,17 +33,8 @@ class BellmanStage {
   virtual void run_backward(Solution& solution, const Progress& progress);
 };
 
-struct MemoryEstimate {
-  std::size_t cost_to_go_bytes = 0;  // every stage, kept for the value-based forward pass
-  std::size_t policy_bytes = 0;
-  std::size_t working_bytes = 0;
-  std::size_t total() const { return cost_to_go_bytes + policy_bytes + working_bytes; }
-};
-MemoryEstimate estimate_memory(const Problem& problem, const Model& model);
-// Bytes the solver may use: MemAvailable of /proc/meminfo, or physical memory.
-std::size_t available_memory_bytes();
-// Throws InputError with the estimate when it exceeds the limit.
-void check_memory(const MemoryEstimate& estimate, std::size_t limit_bytes);
+// The stage's kind for the memory estimate (host/dp_memory_estimate.hpp), from its backend_name().
+StageKind stage_kind(const BellmanStage& stage);
 
 struct Solution {
   int n_stages = 0;
@@ -52,7 +44,9 @@ struct Solution {
   const dp_real* cost_to_go_at(int stage) const { return cost_to_go.data() + stage * n_states; }
 };
 
-// Estimates memory, refuses what will not fit, then runs the stages from last to first.
+// Refuses what will not fit (the estimate of host/dp_memory_estimate.hpp, which
+// a caller should also check before building the problem), then runs the
+// stages from last to first.
 Solution solve_backward(const Problem& problem, const Model& model, BellmanStage& stage,
                         std::size_t memory_limit_bytes, const Progress& progress = {});
 

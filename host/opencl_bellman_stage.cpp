@@ -36,11 +36,7 @@ std::vector<dp_real> memory_penalty_table(const Problem& problem, const Model& m
 }  // namespace
 
 std::size_t OpenClBellmanStage::device_bytes(const Problem& p, const Model& model, int batch) {
-  const std::size_t s = static_cast<std::size_t>(p.states.n_states());
-  const std::size_t c = static_cast<std::size_t>(p.controls.n_controls());
-  return sizeof(dp_real) * (p.params.size() + p.exo.size() + c * (p.controls.n_dims() + model.n_intermediate()) +
-                            s * (DP_MAX_DIMS + model.n_state_intermediate()) + (batch + 1) * s) +
-         sizeof(cl_uint) * batch * s + sizeof(dp_state_grid);
+  return estimate_device_bytes(shape_of(p), model, batch);  // the one estimate (host/dp_memory_estimate.cpp)
 }
 
 OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& model, const OpenClDevice& device,

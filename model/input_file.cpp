@@ -17,15 +17,17 @@ std::string read_input_file(const std::string& path, std::size_t max_bytes, cons
   if (std::filesystem::is_directory(path, ignored)) throw InputError(path + ": cannot read: is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot open for reading: {}", path, std::strerror(errno)));
-  // Read one byte past the cap, whatever the file claims to be (devices and
-  // FIFOs report no size).
-  std::string text(max_bytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  // In chunks up to one byte past the cap, whatever the file claims to be
+  // (devices and FIFOs report no size), so memory grows only with what is there.
+  std::string text;
+  char chunk[1 << 16];
+  while (in && text.size() <= max_bytes) {
+    in.read(chunk, sizeof chunk);
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) throw InputError(fmt::format("{}: cannot read: {}", path, std::strerror(errno)));
-  const auto n = static_cast<std::size_t>(in.gcount());
-  if (n > max_bytes)
+  if (text.size() > max_bytes)
     throw InputError(fmt::format("{}: more than {} MiB, the limit for a {}", path, max_bytes >> 20, kind));
-  text.resize(n);
   return text;
 }
 

@@ -4,6 +4,11 @@
 
 namespace hevdp {
 
+std::optional<double> relative_fuel_increase(double fuel_g, double reference_fuel_g) {
+  if (!(reference_fuel_g > 0)) return std::nullopt;
+  return fuel_g / reference_fuel_g - 1.0;
+}
+
 const char* p2_mode_name(int mode) {
   switch (mode) {
     case P2_MODE_PURE_ELECTRIC: return "pure_electric";

@@ -2,6 +2,7 @@
 // the paper's Tables 2 and 3.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -70,5 +71,9 @@ P2Run describe_p2_run(const Vehicle& vehicle, const Cycle& cycle, const P2Option
                       const dp::ForwardResult& forward);
 
 const char* p2_mode_name(int mode);
+
+// fuel / reference - 1; undefined (nullopt) when the reference run uses no
+// fuel (a short mission driven electrically), where any increase is infinite.
+std::optional<double> relative_fuel_increase(double fuel_g, double reference_fuel_g);
 
 }  // namespace hevdp

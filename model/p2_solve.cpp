@@ -1,6 +1,11 @@
 #include "p2_solve.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
+#include <thread>
+
+#include "p2_problem.hpp"
 
 namespace hevdp {
 namespace {
@@ -9,11 +14,48 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// `auto` counts as OpenCL: on a CPU device its buffers and runtime are host
+// memory, which is more than the cpu fallback needs.
+dp::StageKind stage_kind_of(const dp::BackendChoice& choice) {
+  if (choice.kind == "reference") return dp::StageKind::reference;
+  if (choice.kind == "cpu") return dp::StageKind::structure_aware;
+  return dp::StageKind::opencl;
+}
+
 }  // namespace
+
+dp::ProblemShape p2_problem_shape(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options) {
+  dp::ProblemShape s;
+  s.state_grid.add_continuous("soc", options.soc_grid);
+  s.state_grid.add_discrete("previous_gear", vehicle.n_gears(), /*memory=*/true);
+  s.state_grid.add_discrete("previous_engine_on", 2, /*memory=*/true);
+  s.control_sizes = {options.alpha_grid.count(), vehicle.n_gears()};
+  s.n_stages = cycle.n_intervals();
+  s.n_exo = P2_N_EXO;
+  s.n_params = pack_p2_params(vehicle, options.penalties, cycle.dt_s).size();
+  // A P2Step, and its trajectory.csv row and JSON text (a study holds four).
+  s.result_bytes_per_stage = sizeof(P2Step) + 4 * 512;
+  return s;
+}
 
 P2Solver::P2Solver(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options, SolveSettings settings)
     : vehicle_(vehicle), cycle_(cycle), options_(options), settings_(std::move(settings)) {
   const auto start = std::chrono::steady_clock::now();
+  const dp::ProblemShape shape = p2_problem_shape(vehicle_, cycle_, options_);
+  const dp::StageKind kind = stage_kind_of(settings_.backend);
+  const int batch = settings_.backend.opencl.batch_stages;
+  dp::check_index_range(shape, model_, kind, batch);
+  estimate_ = dp::estimate_memory(shape, model_, kind, batch);
+  dp::check_memory(estimate_, settings_.memory_limit_bytes ? settings_.memory_limit_bytes : dp::available_memory_bytes());
+  if (settings_.notice) {
+    const double evaluations = dp::backward_evaluations(shape, kind);
+    const double seconds = dp::rough_backward_seconds(evaluations, kind, std::thread::hardware_concurrency());
+    settings_.notice(fmt::format("memory estimate: {:.1f} MiB ({}); backward pass: {:.3g} (state, control) "
+                                 "evaluations per solve, roughly {:.2g} s on {} cores",
+                                 estimate_.total() / 1048576.0, estimate_.breakdown(), evaluations, seconds,
+                                 std::thread::hardware_concurrency()),
+                     false);
+  }
   problem_ = build_p2_problem(vehicle_, cycle_, options_);
   stage_ = dp::make_bellman_stage(problem_, model_, settings_.backend, settings_.notice);
   setup_seconds_ = seconds_since(start);

@@ -34,6 +34,8 @@ class P2Solver {
   // `progress`, when set, replaces the settings' progress for this solve.
   P2Run solve(const Penalties& penalties, const std::string& name, const dp::Progress& progress = {});
   double setup_seconds() const { return setup_seconds_; }
+  // Made from the sizes and checked against the limit before the problem was built.
+  const dp::MemoryEstimate& memory_estimate() const { return estimate_; }
   const P2Options& options() const { return options_; }
 
  private:
@@ -43,9 +45,14 @@ class P2Solver {
   SolveSettings settings_;
   dp::Problem problem_;
   P2Model model_;
+  dp::MemoryEstimate estimate_;
   std::unique_ptr<dp::BellmanStage> stage_;
   double setup_seconds_ = 0;
 };
+
+// The sizes build_p2_problem will give (tests/memory_estimate_test.cpp checks
+// that they agree), for the estimate made before anything is allocated.
+dp::ProblemShape p2_problem_shape(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options);
 
 // One solve at options.penalties; its solve_seconds include the setup.
 P2Run solve_p2(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options, const SolveSettings& settings,

@@ -206,7 +206,7 @@ TuneResult tune_penalties(const std::vector<Target>& given_targets, const SolveF
   if (!all_met(at_current)) throw std::runtime_error("tune: the targets could not all be met together");
   r.penalties = current;
   r.summary = at_current;
-  r.fuel_increase = at_current.fuel_g / r.fuel_optimal.fuel_g - 1.0;
+  r.fuel_increase = relative_fuel_increase(at_current.fuel_g, r.fuel_optimal.fuel_g);
   return r;
 }
 

@@ -40,7 +40,7 @@ struct TuneResult {
   Penalties penalties;
   P2Summary summary;       // at the tuned factors
   P2Summary fuel_optimal;  // all penalties zero
-  double fuel_increase = 0;  // fraction
+  std::optional<double> fuel_increase;  // fraction; unset when the fuel-optimal run uses no fuel
   int solves = 0;
   std::vector<Target> targets;  // resolved against the fuel-optimal run
   std::vector<std::pair<Penalties, P2Summary>> history;  // every solve, in order

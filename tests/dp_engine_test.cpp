@@ -120,7 +120,7 @@ TEST(DpEngine, RefusesAGridThatDoesNotFitWithTheEstimate) {
   const Problem p = integrator_problem({1, 2}, 0);
   const IntegratorModel model;
   auto stage = model.make_reference_stage(p);
-  const MemoryEstimate e = estimate_memory(p, model);
+  const MemoryEstimate e = estimate_memory(shape_of(p), model, StageKind::reference, kDefaultOpenClBatch);
   EXPECT_EQ(e.cost_to_go_bytes, 3 * 18 * sizeof(dp_real));
   EXPECT_EQ(e.policy_bytes, 2u * 18u * 1u);
   try {

@@ -65,7 +65,8 @@ TEST(Tuning, BracketsAndBisectsToTheSmallestFactor) {
   EXPECT_LT(r.penalties.gear_g, 4.75 * 1.011);
   EXPECT_EQ(r.penalties.start_g, 0);
   EXPECT_EQ(r.solves, calls);
-  EXPECT_NEAR(r.fuel_increase, r.penalties.gear_g / 100.0, 1e-12);
+  ASSERT_TRUE(r.fuel_increase.has_value());
+  EXPECT_NEAR(*r.fuel_increase, r.penalties.gear_g / 100.0, 1e-12);
   EXPECT_LT(r.summary.gear_shifts_per_min, 1.0);
 }
 

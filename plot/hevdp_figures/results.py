@@ -393,7 +393,8 @@ def _read_sweep(res, folder, path):
     if os.path.isfile(cpath):
         cols = read_csv_columns(cpath, ("fuel_increase",))
         if len(cols["fuel_increase"]) == len(points):
-            csv_fi = [float(x) for x in cols["fuel_increase"]]
+            # Empty where undefined: the reference point uses no fuel.
+            csv_fi = [float(x) if x else float("nan") for x in cols["fuel_increase"]]
     name = os.path.basename(os.path.normpath(folder))
     res.sweeps.append(Sweep(name, folder, path, points, pareto, _varying_penalties(points), csv_fi))
 
@@ -433,7 +434,9 @@ def baseline_strategy(res):
 
 
 def fuel_increase(summary, base_summary):
-    return summary["fuel_g"] / base_summary["fuel_g"] - 1.0
+    """NaN where undefined: a base that uses no fuel."""
+    base = base_summary["fuel_g"]
+    return summary["fuel_g"] / base - 1.0 if base > 0 else float("nan")
 
 
 def sweep_fuel_increase(sweep, res=None):

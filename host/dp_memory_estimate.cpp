@@ -1,0 +1,190 @@
+#include "host/dp_memory_estimate.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <climits>
+#include <cstdint>
+#include <fstream>
+
+#include "host/dp_memory_layout.hpp"
+#include "host/dp_model.hpp"
+#include "host/dp_policy_store.hpp"
+#include "host/dp_problem.hpp"
+#include "model/errors.hpp"
+
+namespace hevdp::dp {
+namespace {
+
+constexpr double kMiB = 1024.0 * 1024.0;
+constexpr std::size_t kReal = sizeof(dp_real);
+constexpr std::size_t kForwardBlockStages = 64;  // dp_solver.cpp's kBlockStages
+// The process besides the arrays: the binary, its libraries, OpenMP threads,
+// the built-in vehicle, allocator slack. The OpenCL runtime (PoCL with LLVM,
+// the built program, its worker threads) adds its own. Measured peak RSS of a
+// tiny solve here: 8 MiB on cpu and reference, 85 MiB on PoCL (`/usr/bin/time -f %M
+// hevdp solve --cycle TINY.csv --soc-grid 0.5:0.05:0.7 --backend B`).
+constexpr std::size_t kProcessBytes = 16u << 20;
+constexpr std::size_t kOpenClRuntimeBytes = 128u << 20;
+
+std::size_t z(long long n) { return static_cast<std::size_t>(std::max(0LL, n)); }
+
+}  // namespace
+
+long long ProblemShape::n_controls() const {
+  long long n = 1;
+  for (long long s : control_sizes) n *= s;
+  return n;
+}
+
+long long ProblemShape::n_groups() const {
+  long long n = 1;
+  for (const StateDim& d : state_grid.dims())
+    if (d.memory) n *= d.size;
+  return n;
+}
+
+ProblemShape shape_of(const Problem& p) {
+  ProblemShape s;
+  s.state_grid = p.states;
+  for (const ControlDim& d : p.controls.dims()) s.control_sizes.push_back(static_cast<long long>(d.values.size()));
+  s.n_stages = p.n_stages;
+  s.n_exo = p.n_exo;
+  s.n_params = p.params.size();
+  return s;
+}
+
+std::size_t MemoryEstimate::total() const {
+  return problem_bytes + cost_to_go_bytes + violation_bytes + policy_bytes + stage_bytes + device_bytes +
+         forward_bytes + runtime_bytes;
+}
+
+std::string MemoryEstimate::breakdown() const {
+  return fmt::format(
+      "cost-to-go {:.1f} MiB, constraint violation {:.1f} MiB, policy {:.1f} MiB, problem {:.1f} MiB, "
+      "stage {:.1f} MiB, OpenCL buffers {:.1f} MiB, forward pass {:.1f} MiB, runtime {:.1f} MiB",
+      cost_to_go_bytes / kMiB, violation_bytes / kMiB, policy_bytes / kMiB, problem_bytes / kMiB, stage_bytes / kMiB,
+      device_bytes / kMiB, forward_bytes / kMiB, runtime_bytes / kMiB);
+}
+
+int opencl_batch(const ProblemShape& shape, int batch_stages) {
+  return std::max(1, std::min(batch_stages, shape.n_stages));
+}
+
+std::size_t estimate_device_bytes(const ProblemShape& shape, const Model& model, int batch) {
+  const std::size_t s = z(shape.n_states()), c = z(shape.n_controls()), g = z(shape.n_groups());
+  const std::size_t rows = static_cast<std::size_t>(batch) + 1;
+  return kReal * (shape.n_params + z(shape.n_stages) * shape.n_exo + c * shape.control_sizes.size() +
+                  c * model.n_intermediate() + s * (DP_MAX_DIMS + model.n_state_intermediate()) +
+                  2 * rows * s  // the cost-to-go ring and the violation ring
+                  + 2 * c + g * g) +
+         sizeof(uint32_t) * (static_cast<std::size_t>(batch) * s + z(shape.n_base()) + 4 * g + 16) +
+         sizeof(dp_state_grid);
+}
+
+MemoryEstimate estimate_memory(const ProblemShape& shape, const Model& model, StageKind kind, int batch_stages) {
+  const std::size_t s = z(shape.n_states()), c = z(shape.n_controls()), g = z(shape.n_groups());
+  const std::size_t base = z(shape.n_base()), stages = z(shape.n_stages);
+  const std::size_t nu = shape.control_sizes.size(), ni = model.n_intermediate(), nsi = model.n_state_intermediate();
+  std::size_t control_values = 0;
+  for (long long n : shape.control_sizes) control_values += z(n);
+  const std::size_t control_table = kReal * c * (nu + ni);  // values and intermediates (PreparedControls)
+  const std::size_t layout = base * (sizeof(int) + kReal * DP_MAX_DIMS) + g * sizeof(int);
+
+  MemoryEstimate m;
+  m.problem_bytes = kReal * (stages * shape.n_exo + s + control_values + shape.n_params + stages + 1);
+  m.cost_to_go_bytes = kReal * (stages + 1) * s;
+  m.violation_bytes = m.cost_to_go_bytes;
+  m.policy_bytes = stages * s * static_cast<std::size_t>(PolicyStore::bytes_per_entry(shape.n_controls()));
+  m.forward_bytes = kReal * c * (nu + kForwardBlockStages * ni) +
+                    stages * (kReal * (shape.state_grid.n_dims() + 1) + sizeof(long long) + shape.result_bytes_per_stage);
+  m.runtime_bytes = kProcessBytes;
+  switch (kind) {
+    case StageKind::reference:
+      m.stage_bytes = kReal * s * (DP_MAX_DIMS + nsi) + control_table + sizeof(uint32_t) * s;
+      break;
+    case StageKind::structure_aware: {
+      m.stage_bytes = control_table + layout + kReal * base * nsi + sizeof(uint32_t) * s;
+      if (model.has_line_form() && line_dimension(shape.state_grid) >= 0) {
+        const std::size_t row = (base + kLineLanes - 1) / kLineLanes * kLineLanes;
+        m.stage_bytes += kReal * (row * (1 + nsi) + 2 * g * row + g * g)  // line values, rows, penalty table
+                         + 2 * control_table                                // the two stages in flight
+                         + 5 * c * kLineControlBytes                         // selected controls
+                         + 2 * sizeof(uint32_t) * s + stages * kStageCounterBytes;
+      }
+      break;
+    }
+    case StageKind::opencl: {
+      const int batch = opencl_batch(shape, batch_stages);
+      // The layout, the policy of one batch, and the temporaries of the uploads.
+      m.stage_bytes = layout + sizeof(uint32_t) * static_cast<std::size_t>(batch) * s +
+                      2 * kReal * c * nu + kReal * stages * shape.n_exo + kReal * g * g;
+      m.device_bytes = estimate_device_bytes(shape, model, batch);
+      m.runtime_bytes += kOpenClRuntimeBytes;
+      break;
+    }
+  }
+  return m;
+}
+
+std::size_t available_memory_bytes() {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  std::size_t kib = 0;
+  std::string unit;
+  while (meminfo >> key >> kib >> unit)
+    if (key == "MemAvailable:") return kib * 1024;
+  return static_cast<std::size_t>(sysconf(_SC_PHYS_PAGES)) * static_cast<std::size_t>(sysconf(_SC_PAGE_SIZE));
+}
+
+void check_memory(const MemoryEstimate& e, std::size_t limit_bytes) {
+  if (e.total() <= limit_bytes) return;
+  throw InputError(fmt::format(
+      "grid too large: the solve needs an estimated {:.1f} MiB ({}) but only {:.1f} MiB are available; coarsen "
+      "--soc-grid or --alpha-grid, or shorten the cycle",
+      e.total() / kMiB, e.breakdown(), limit_bytes / kMiB));
+}
+
+void check_index_range(const ProblemShape& shape, const Model& model, StageKind kind, int batch_stages) {
+  const long long s = shape.n_states(), c = shape.n_controls(), g = shape.n_groups();
+  const long long per_control = std::max<long long>({static_cast<long long>(shape.control_sizes.size()),
+                                                     model.n_intermediate(), 2});
+  const long long rows = kind == StageKind::opencl ? opencl_batch(shape, batch_stages) + 1LL : 1LL;
+  struct Extent {
+    const char* what;
+    long long n;  // its largest flat index + 1; products checked for overflow first
+  };
+  const auto product = [](long long a, long long b) {
+    return (a > 0 && b > LLONG_MAX / b) ? LLONG_MAX : a * b;
+  };
+  const Extent extents[] = {
+      {"states x state dimensions", product(s, DP_MAX_DIMS)},
+      {"states x state intermediates", product(s, model.n_state_intermediate())},
+      {"states x transfer rows", product(s, rows)},
+      {"controls x intermediates", product(c, per_control)},
+      {"memory combinations squared", product(g, g)},
+      {"stages x exogenous inputs", product(shape.n_stages, shape.n_exo)},
+  };
+  for (const Extent& e : extents)
+    if (e.n > INT32_MAX)
+      throw InputError(fmt::format("grid too large: {} ({} states, {} controls, {} stages) makes a flat index of "
+                                   "{}, beyond the 32-bit indices of the stages (at most {}); coarsen --soc-grid or "
+                                   "--alpha-grid",
+                                   e.what, s, c, shape.n_stages, e.n, INT32_MAX));
+}
+
+double backward_evaluations(const ProblemShape& shape, StageKind kind) {
+  const double per_stage = static_cast<double>(kind == StageKind::reference ? shape.n_states() : shape.n_base()) *
+                           static_cast<double>(shape.n_controls());
+  return per_stage * shape.n_stages;
+}
+
+double rough_backward_seconds(double evaluations, StageKind kind, unsigned threads) {
+  // Pairs per second per core, 2-core CI-class machine, paper grid on Artemis
+  // (docs/performance.md: reference 13.1 s, cpu 0.43 s, opencl 0.48 s).
+  const double per_core = kind == StageKind::reference ? 1.4e8 : kind == StageKind::opencl ? 3.2e8 : 3.6e8;
+  return evaluations / (per_core * std::max(1u, threads));
+}
+
+}  // namespace hevdp::dp

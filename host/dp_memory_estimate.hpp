@@ -1,0 +1,83 @@
+// What a solve will take, from the sizes alone, before anything proportional
+// to them is allocated: the memory of every array of every backend (host and
+// device), the number of (state, control) evaluations and whether every flat
+// index fits the 32-bit ints of the kernels and stages. Generic in the model.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "host/dp_grid.hpp"
+
+namespace hevdp::dp {
+
+class Model;
+struct Problem;
+
+// The sizes a problem will have. `state_grid` holds no per-state arrays, so
+// it is cheap to build before the problem itself.
+struct ProblemShape {
+  StateGrid state_grid;
+  std::vector<long long> control_sizes;  // values per control dimension
+  int n_stages = 0;
+  int n_exo = 0;
+  std::size_t n_params = 0;
+  std::size_t result_bytes_per_stage = 0;  // the caller's description of a trajectory (rows, text)
+
+  long long n_states() const { return state_grid.n_states(); }
+  long long n_controls() const;
+  long long n_groups() const;  // combinations of the memory dimensions
+  long long n_base() const { return n_states() / n_groups(); }
+};
+ProblemShape shape_of(const Problem& problem);
+
+enum class StageKind { reference, structure_aware, opencl };
+
+struct MemoryEstimate {
+  std::size_t problem_bytes = 0;     // exogenous inputs, terminal cost, control values, parameters
+  std::size_t cost_to_go_bytes = 0;  // every stage, kept for the value-based forward pass
+  // The level-set method's constraint-violation value function, the same size
+  // as the cost-to-go (counted ahead of its arrival in dp::Solution).
+  std::size_t violation_bytes = 0;
+  std::size_t policy_bytes = 0;
+  std::size_t stage_bytes = 0;    // the backend's own host arrays: per-state tables, control tables, line rows
+  std::size_t device_bytes = 0;   // OpenCL buffers, rings included; in host memory on a CPU device (PoCL)
+  std::size_t forward_bytes = 0;  // forward pass (block of prepared controls) and the described trajectory
+  std::size_t runtime_bytes = 0;  // what the process holds besides: libraries, threads, the OpenCL runtime
+  std::size_t total() const;      // host memory, counting device buffers as host memory (exact on CPU devices)
+  std::string breakdown() const;  // "cost-to-go 12.0 MiB, ..."
+};
+
+// sizeof(line::Control) and sizeof(StageCounters) of fallback/ and line::kLanes
+// (tests/memory_estimate_test.cpp checks them), so that the engine need not
+// include its backends.
+constexpr std::size_t kLineControlBytes = 32;
+constexpr std::size_t kStageCounterBytes = 64;
+constexpr std::size_t kLineLanes = 32;
+
+// OpenClOptions::batch_stages's default, for callers that do not know the stage's.
+constexpr int kDefaultOpenClBatch = 64;
+// Stages per transfer of the OpenCL backend (OpenClOptions::batch_stages, capped by the stages).
+int opencl_batch(const ProblemShape& shape, int batch_stages);
+MemoryEstimate estimate_memory(const ProblemShape& shape, const Model& model, StageKind kind, int opencl_batch_stages);
+// OpenCL buffers alone (what the device must hold).
+std::size_t estimate_device_bytes(const ProblemShape& shape, const Model& model, int batch);
+
+// Bytes the solver may use: MemAvailable of /proc/meminfo, or physical memory.
+std::size_t available_memory_bytes();
+// Throws InputError with the breakdown when the estimate exceeds the limit.
+void check_memory(const MemoryEstimate& estimate, std::size_t limit_bytes);
+
+// Throws InputError when a flat index (state x dimension, control x
+// intermediate, on OpenCL ring row x state, ...) would pass INT32_MAX.
+void check_index_range(const ProblemShape& shape, const Model& model, StageKind kind, int opencl_batch_stages);
+
+// (state, control) pairs the backward pass evaluates: every pair on the
+// reference, each non-memory state's pairs once on the structure-aware stages.
+double backward_evaluations(const ProblemShape& shape, StageKind kind);
+// A rough duration of the backward pass on `threads` cores, from the rates
+// measured on a CI-class machine (docs/performance.md).
+double rough_backward_seconds(double evaluations, StageKind kind, unsigned threads);
+
+}  // namespace hevdp::dp

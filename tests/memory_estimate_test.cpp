@@ -1,0 +1,185 @@
+// The memory estimate (host/dp_memory_estimate.hpp) against what a solve
+// really takes: the peak RSS of the hevdp process (wait4's ru_maxrss) on each
+// backend stays within the estimate it printed before solving; refusals come
+// before anything proportional is allocated; flat indices are refused at the
+// 32-bit boundary.
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <climits>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "fallback/line_lanes.hpp"
+#include "fallback/stage_counters.hpp"
+#include "host/dp_memory_estimate.hpp"
+#include "model/default_vehicle.hpp"
+#include "model/errors.hpp"
+#include "model/p2_problem.hpp"
+#include "test_support.hpp"
+
+namespace fs = std::filesystem;
+using namespace hevdp;
+
+namespace {
+
+static_assert(sizeof(dp::line::Control) == dp::kLineControlBytes);
+static_assert(sizeof(dp::StageCounters) == dp::kStageCounterBytes);
+static_assert(dp::line::kLanes == static_cast<int>(dp::kLineLanes));
+
+struct Measured {
+  int exit_code = -1;
+  double peak_mib = 0;      // ru_maxrss of the process
+  double estimate_mib = 0;  // from its "memory estimate: X MiB" notice
+  std::string stderr_text;
+};
+
+// Runs hevdp with `args` (split at spaces) as a child and takes its own peak RSS.
+Measured run_measured(const std::string& args, const fs::path& scratch) {
+  std::vector<std::string> words{HEVDP_BINARY};
+  std::istringstream in(args);
+  for (std::string w; in >> w;) words.push_back(w);
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  const fs::path err = scratch / "stderr.txt";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (!std::freopen(err.c_str(), "w", stderr) || !std::freopen("/dev/null", "w", stdout)) _exit(127);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  Measured m;
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  m.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  m.peak_mib = usage.ru_maxrss / 1024.0;  // KiB on Linux
+  std::ifstream text(err);
+  std::stringstream ss;
+  ss << text.rdbuf();
+  m.stderr_text = ss.str();
+  std::smatch match;
+  if (std::regex_search(m.stderr_text, match, std::regex("memory estimate: ([0-9.]+) MiB")))
+    m.estimate_mib = std::stod(match[1]);
+  return m;
+}
+
+class MemoryEstimate : public ::testing::Test {
+ protected:
+  fs::path dir;
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("hevdp_memory_" + std::to_string(::getpid()) + "_" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  // The estimate covers the peak, and is no more than twice it: the cost-to-go
+  // dominates these grids, and the estimate counts it twice until the
+  // constraint-violation value function is in dp::Solution (then the ratio
+  // nears 1). The margin in the estimate itself is its runtime allowance:
+  // 16 MiB for the process, 128 MiB more for the OpenCL runtime.
+  void expect_within(const std::string& backend, const std::string& grid) {
+    const std::string cycle = std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv";
+    const Measured m =
+        run_measured("solve --backend " + backend + " --cycle " + cycle + " " + grid + " --out " + (dir / "o").string(),
+                     dir);
+    ASSERT_EQ(m.exit_code, 0) << m.stderr_text;
+    ASSERT_GT(m.estimate_mib, 0) << m.stderr_text;
+    RecordProperty("peak_rss_mib_" + backend, std::to_string(m.peak_mib));
+    RecordProperty("estimate_mib_" + backend, std::to_string(m.estimate_mib));
+    std::printf("%s: peak RSS %.1f MiB, estimate %.1f MiB (%.0f %%)\n", backend.c_str(), m.peak_mib, m.estimate_mib,
+                100 * m.peak_mib / m.estimate_mib);
+    EXPECT_LE(m.peak_mib, m.estimate_mib) << m.stderr_text;
+    EXPECT_LE(m.estimate_mib, 2 * m.peak_mib) << m.stderr_text;
+  }
+};
+
+TEST_F(MemoryEstimate, PeakRssOfTheCpuBackendStaysWithinTheEstimate) {
+  expect_within("cpu", "--soc-grid 0.4:0.0002:0.8 --alpha-grid 0:0.1:2");  // 20 010 states: 152 MiB of cost-to-go
+}
+
+TEST_F(MemoryEstimate, PeakRssOfTheOpenClBackendStaysWithinTheEstimate) {
+  expect_within("opencl", "--soc-grid 0.4:0.0002:0.8 --alpha-grid 0:0.1:2");
+}
+
+TEST_F(MemoryEstimate, PeakRssOfTheReferenceBackendStaysWithinTheEstimate) {
+  expect_within("reference", "--soc-grid 0.4:0.0008:0.8 --alpha-grid 0:1:2");  // 5010 states, 15 controls
+}
+
+// The grids of the issue that allocated gigabytes before the refusal: now the
+// refusal comes from the sizes, with the process still small.
+TEST_F(MemoryEstimate, RefusalsComeBeforeTheAllocation) {
+  const std::string cycle = std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv";
+  for (const std::string& args : {std::string("--backend cpu --soc-grid 0.4:4e-8:0.8 --memory-limit-mib 1000"),
+                                  std::string("--backend cpu --alpha-grid 0:2e-7:2 --memory-limit-mib 1000"),
+                                  std::string("--soc-grid 0:1e-8:0.999")}) {
+    const Measured m = run_measured("solve --cycle " + cycle + " " + args + " --out " + (dir / "o").string(), dir);
+    EXPECT_EQ(m.exit_code, 2) << args << "\n" << m.stderr_text;
+    EXPECT_NE(m.stderr_text.find("grid too large"), std::string::npos) << m.stderr_text;
+    EXPECT_LT(m.peak_mib, 64) << args;
+    EXPECT_FALSE(fs::exists(dir / "o"));
+  }
+}
+
+TEST_F(MemoryEstimate, TheRefusalGivesTheBreakdown) {
+  const Measured m = run_measured("solve --backend cpu --memory-limit-mib 20 --out " + (dir / "o").string(), dir);
+  EXPECT_EQ(m.exit_code, 2);
+  for (const char* part : {"cost-to-go", "constraint violation", "policy", "stage", "forward pass", "--soc-grid"})
+    EXPECT_NE(m.stderr_text.find(part), std::string::npos) << part << "\n" << m.stderr_text;
+}
+
+// The shape estimated from the options is the shape of the problem built from them.
+TEST(ProblemShape, P2ShapeAgreesWithTheBuiltProblem) {
+  const Vehicle v = default_vehicle();
+  const Cycle c = nedc();
+  const P2Options o = hevdp::testing::coarse_p2_options();
+  const dp::ProblemShape expected = p2_problem_shape(v, c, o);
+  const dp::ProblemShape built = dp::shape_of(build_p2_problem(v, c, o));
+  EXPECT_EQ(expected.n_states(), built.n_states());
+  EXPECT_EQ(expected.n_controls(), built.n_controls());
+  EXPECT_EQ(expected.n_groups(), built.n_groups());
+  EXPECT_EQ(expected.control_sizes, built.control_sizes);
+  EXPECT_EQ(expected.n_stages, built.n_stages);
+  EXPECT_EQ(expected.n_exo, built.n_exo);
+  EXPECT_EQ(expected.n_params, built.n_params);
+  // By hand: 0.4:0.00125:0.8 has 321 soc nodes, times gears and 2 engine states; 21 alphas x gears.
+  EXPECT_EQ(expected.n_states(), 321LL * v.n_gears() * 2);
+  EXPECT_EQ(expected.n_controls(), 21LL * v.n_gears());
+}
+
+// One continuous dimension of n nodes, one control of one value.
+dp::ProblemShape line_of(long long n, int n_stages) {
+  dp::ProblemShape s;
+  s.state_grid.add_continuous("x", {0, 1, static_cast<double>(n - 1)});
+  s.control_sizes = {1};
+  s.n_stages = n_stages;
+  s.n_exo = 1;
+  return s;
+}
+
+// DP_MAX_DIMS (4) values per state: 2^29 - 1 states is the last that fits an int.
+TEST(IndexRange, StatesTimesDimensionsAtTheBoundary) {
+  const P2Model model;
+  const long long last = (static_cast<long long>(INT32_MAX) + 1) / DP_MAX_DIMS - 1;
+  EXPECT_NO_THROW(dp::check_index_range(line_of(last, 10), model, dp::StageKind::structure_aware, 64));
+  EXPECT_THROW(dp::check_index_range(line_of(last + 1, 10), model, dp::StageKind::structure_aware, 64), InputError);
+}
+
+// On OpenCL the ring of 65 rows is indexed with int offsets.
+TEST(IndexRange, OpenClRingRowsAtTheBoundary) {
+  const P2Model model;
+  const long long last = INT32_MAX / 65;
+  EXPECT_NO_THROW(dp::check_index_range(line_of(last, 100), model, dp::StageKind::opencl, 64));
+  EXPECT_THROW(dp::check_index_range(line_of(last + 1, 100), model, dp::StageKind::opencl, 64), InputError);
+  EXPECT_NO_THROW(dp::check_index_range(line_of(last + 1, 100), model, dp::StageKind::structure_aware, 64));
+}
+
+}  // namespace
