@@ -8,6 +8,7 @@
 #include "cli/progress.hpp"
 #include "cli/report.hpp"
 #include "cli/summary_cache.hpp"
+#include "model/errors.hpp"
 #include "model/p2_tuning.hpp"
 
 namespace hevdp::cli {
@@ -40,6 +41,15 @@ nlohmann::ordered_json tune_strategies(std::vector<Strategy>& strategies, P2Solv
 
 int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup& group) {
   if (request.report_dir) check_output_location(*request.report_dir, "--report");
+  // The targets are recorded in study.json even when not tuned to: a bad one is refused either way.
+  const StudyTargets& t = request.targets;
+  for (const auto& [option, text] : {std::pair{"--target-b", &t.gear}, {"--target-c", &t.start}, {"--target-d", &t.reserve}}) {
+    try {
+      parse_target(*text);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}", option, e.what()));
+    }
+  }
   const Setup setup = load_setup(o, group);
   const Cycle& cycle = setup.cycle;
   P2Solver solver(setup.vehicle, cycle, setup.options, solve_settings(o, group));

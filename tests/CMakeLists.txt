@@ -26,3 +26,10 @@ endforeach()
 add_test(NAME plot_unittests
          COMMAND ${plot_python} -m unittest discover -s ${CMAKE_SOURCE_DIR}/plot/tests -t ${CMAKE_SOURCE_DIR}/plot)
 set_tests_properties(plot_unittests PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+# The bad-input corpus against the built binary (tests/bad_inputs/cases.txt).
+add_test(NAME bad_input_corpus
+         COMMAND ${plot_python} ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_corpus.py
+                 --hevdp $<TARGET_FILE:hevdp> --cases ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/cases.txt
+                 --data ${HEVDP_SHARED_DATA}/cycles --vehicle ${CMAKE_SOURCE_DIR}/model/vehicles/default_p2.json)
+set_tests_properties(bad_input_corpus PROPERTIES TIMEOUT 600 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")

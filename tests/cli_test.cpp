@@ -284,7 +284,7 @@ TEST_F(Cli, BadOptionsAndGridsAreRefused) {
   expect_bad("solve --soc-grid 0.4:abc -q", "--soc-grid");
   expect_bad("solve --no-such-option 1 -q", "no-such-option");
   expect_bad("solve --soc-init 0.95 -q", "--soc-init");
-  expect_bad("solve --cycle " + good_cycle() + " --soc-grid 0.4:0.0001:0.8 --memory-limit-mib 0.5 -q",
+  expect_bad("solve --cycle " + good_cycle() + " --soc-grid 0.4:0.0001:0.8 --memory-limit-mib 2 -q",
              "grid too large");
 }
 
