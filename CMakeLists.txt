@@ -52,7 +52,10 @@ add_library(hevdp_model STATIC ${MODEL_SOURCES})
 # floating-point traps assumed (the code never reads the flags), no jump
 # threading (it turns selects back into branches). None of these changes a
 # result bit: IEEE + - * / sqrt and comparisons give the same values.
-set(HEVDP_LINE_LANES_FLAGS -fno-math-errno -fno-trapping-math -fno-thread-jumps)
+set(HEVDP_LINE_LANES_FLAGS -fno-math-errno -fno-trapping-math)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # clang (the sanitizer and fuzz builds) has no such flag
+  list(APPEND HEVDP_LINE_LANES_FLAGS -fno-thread-jumps)
+endif()
 set_source_files_properties(model/p2_line_lanes.cpp PROPERTIES COMPILE_OPTIONS "${HEVDP_LINE_LANES_FLAGS}")
 target_include_directories(hevdp_model PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/model)
 target_link_libraries(hevdp_model PUBLIC hevdp_dp Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
@@ -113,6 +116,12 @@ option(HEVDP_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(HEVDP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# libFuzzer targets of the cycle and vehicle loaders: clang only (scripts/fuzz.sh).
+option(HEVDP_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(HEVDP_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 option(HEVDP_BUILD_BENCH "Build the Google Benchmark programs" ON)

@@ -130,7 +130,7 @@ namespace {
 std::string fuel_cell(const P2Summary& s, const P2Summary& ref, bool first) {
   if (first) return fmt::format("{:.2f} l/100km", s.fuel_l_per_100km);
   const std::optional<double> increase = relative_fuel_increase(s.fuel_g, ref.fuel_g);
-  if (!increase) return fmt::format("{:.1f} g, a uses none ({:.2f} l/100km)", s.fuel_g, s.fuel_l_per_100km);
+  if (!increase) return fmt::format("{:.1f} g, the first row none ({:.2f} l/100km)", s.fuel_g, s.fuel_l_per_100km);
   return fmt::format("{:+.1f} % ({:.2f} l/100km)", 100.0 * *increase, s.fuel_l_per_100km);
 }
 

@@ -1,11 +1,9 @@
 #include "host/dp_solver.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <string>
 
 #include "model/errors.hpp"

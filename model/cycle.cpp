@@ -3,7 +3,9 @@
 // The header-only parser copies file names with strncpy into fixed buffers,
 // which GCC flags once inlined here; the truncation is its documented behaviour.
 #pragma GCC diagnostic push
+#ifndef __clang__  // a GCC warning; clang would warn about the unknown name
 #pragma GCC diagnostic ignored "-Wstringop-truncation"
+#endif
 #include <libfccp/csv.h>
 #pragma GCC diagnostic pop
 
@@ -118,7 +120,10 @@ double Cycle::distance_m() const {
 }
 
 Cycle load_cycle_csv(const std::string& path) {
-  const std::string text = read_input_file(path, kMaxCycleFileBytes, "cycle CSV");
+  return parse_cycle_csv(read_input_file(path, kMaxCycleFileBytes, "cycle CSV"), path);
+}
+
+Cycle parse_cycle_csv(const std::string& text, const std::string& path) {
   // The parser hands out NUL-terminated fields, so a NUL byte would silently cut one short.
   if (const auto nul = text.find('\0'); nul != std::string::npos)
     throw error_at(path, 1 + static_cast<unsigned>(std::count(text.begin(), text.begin() + nul, '\n')),

@@ -28,7 +28,10 @@ struct Cycle {
 // start at 0 and increase strictly; steps other than 1 s are resampled to 1 s by
 // linear interpolation when the times are integral multiples of a constant
 // step, refused otherwise. Throws InputError naming the file and line.
+// Files over 64 MiB are refused before parsing.
 Cycle load_cycle_csv(const std::string& path);
+// The same from the file's text (the fuzz target's entry); `path` names it in messages.
+Cycle parse_cycle_csv(const std::string& text, const std::string& path);
 
 // Drives the cycles back to back: the last sample of one and the first of the
 // next are joined into one (both must be standstill, within 0.1 km/h, or the

@@ -600,7 +600,10 @@ void validate_vehicle(const Vehicle& vehicle, const std::string& source_name) {
 }
 
 Vehicle load_vehicle_json(const std::string& path) {
-  const std::string text = read_input_file(path, kMaxVehicleFileBytes, "vehicle JSON");
+  return parse_vehicle_json(read_input_file(path, kMaxVehicleFileBytes, "vehicle JSON"), path);
+}
+
+Vehicle parse_vehicle_json(const std::string& text, const std::string& path) {
   Json json;
   try {
     json = Json::parse(text);

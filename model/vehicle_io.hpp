@@ -14,7 +14,10 @@ namespace hevdp {
 
 // Reads, checks the structure (required keys, types, no unknown keys outside
 // "assumptions") and then validate_vehicle()s.
+// Files over 16 MiB are refused before parsing.
 Vehicle load_vehicle_json(const std::string& path);
+// The same from the file's text (the fuzz target's entry); `source_name` names it in messages.
+Vehicle parse_vehicle_json(const std::string& text, const std::string& source_name);
 
 // Ordered JSON so that the file keeps the schema's key order and the
 // assumptions keep theirs; a plain nlohmann::json converts implicitly both ways
