@@ -43,10 +43,15 @@ int run(int argc, char** argv, ProcessGroup& group) {
   std::string name = "solve";
   auto* solve = app.add_subcommand("solve", "Solve one strategy and write summary.json and trajectory.csv");
   add_mission_options(solve, solve_opts);
-  solve->add_option("--gear-penalty", penalties.gear_g, "phi_gear: g of fuel per gear shift")->check(penalty_value())->capture_default_str();
-  solve->add_option("--start-penalty", penalties.start_g, "phi_start: g per engine start")->check(penalty_value())->capture_default_str();
+  solve->add_option("--gear-penalty", penalties.gear_g, "phi_gear: g of fuel per gear shift")
+      ->check(penalty_value())
+      ->capture_default_str();
+  solve->add_option("--start-penalty", penalties.start_g, "phi_start: g per engine start")
+      ->check(penalty_value())
+      ->capture_default_str();
   solve->add_option("--reserve-penalty", penalties.reserve_g, "phi_reserve: g per step at full torque use")
-      ->check(penalty_value())->capture_default_str();
+      ->check(penalty_value())
+      ->capture_default_str();
   solve->add_option("--name", name, "Name recorded in the summary")->capture_default_str();
 
   MissionOptions study_opts;
@@ -56,9 +61,15 @@ int run(int argc, char** argv, ProcessGroup& group) {
   auto* study = app.add_subcommand("study", "The paper's four strategies a-d; writes study.json, both tables and "
                                             "the trajectories");
   add_mission_options(study, study_opts);
-  study->add_option("--study-gear-penalty", factors.gear_g, "phi_gear of strategy b")->check(penalty_value())->capture_default_str();
-  study->add_option("--study-start-penalty", factors.start_g, "phi_start of strategy c")->check(penalty_value())->capture_default_str();
-  study->add_option("--study-reserve-penalty", factors.reserve_g, "phi_reserve of strategy d")->check(penalty_value())->capture_default_str();
+  study->add_option("--study-gear-penalty", factors.gear_g, "phi_gear of strategy b")
+      ->check(penalty_value())
+      ->capture_default_str();
+  study->add_option("--study-start-penalty", factors.start_g, "phi_start of strategy c")
+      ->check(penalty_value())
+      ->capture_default_str();
+  study->add_option("--study-reserve-penalty", factors.reserve_g, "phi_reserve of strategy d")
+      ->check(penalty_value())
+      ->capture_default_str();
   // Not `--tune`: Open MPI's mpirun takes `--tune` for itself wherever it appears.
   study->add_flag("--tune-penalties", study_request.tune,
                   "Tune b, c and d to their targets on this mission first (instead of the --study-*-penalty factors)");

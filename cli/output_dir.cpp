@@ -55,7 +55,9 @@ OutputDir::~OutputDir() {
   if (!staging_.empty()) fs::remove_all(staging_, ec);
 }
 
-void OutputDir::add(const std::string& file_name, const std::string& content) { files_.emplace_back(file_name, content); }
+void OutputDir::add(const std::string& file_name, const std::string& content) {
+  files_.emplace_back(file_name, content);
+}
 
 void OutputDir::commit() {
   const fs::path target = target_path(dir_);

@@ -43,7 +43,9 @@ int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup
   if (request.report_dir) check_output_location(*request.report_dir, "--report");
   // The targets are recorded in study.json even when not tuned to: a bad one is refused either way.
   const StudyTargets& t = request.targets;
-  for (const auto& [option, text] : {std::pair{"--target-b", &t.gear}, {"--target-c", &t.start}, {"--target-d", &t.reserve}}) {
+  const std::pair<const char*, const std::string*> given[] = {
+      {"--target-b", &t.gear}, {"--target-c", &t.start}, {"--target-d", &t.reserve}};
+  for (const auto& [option, text] : given) {
     try {
       parse_target(*text);
     } catch (const InputError& e) {

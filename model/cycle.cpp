@@ -152,7 +152,8 @@ Cycle parse_cycle_csv(const std::string& text, const std::string& path) {
       if (vi > kMaxSpeedKmh)
         throw error_at(path, line, "speed " + num(vi) + " km/h is above " + num(kMaxSpeedKmh) + " km/h");
       if (ti > kMaxDurationS)
-        throw error_at(path, line, "time " + num(ti) + " s is beyond " + num(kMaxDurationS) + " s, the longest mission");
+        throw error_at(path, line,
+                       "time " + num(ti) + " s is beyond " + num(kMaxDurationS) + " s, the longest mission");
       t.push_back(ti);
       v.push_back(vi / kKmhPerMps);
       lines.push_back(line);

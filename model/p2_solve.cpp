@@ -46,7 +46,8 @@ P2Solver::P2Solver(const Vehicle& vehicle, const Cycle& cycle, const P2Options& 
   const int batch = settings_.backend.opencl.batch_stages;
   dp::check_index_range(shape, model_, kind, batch);
   estimate_ = dp::estimate_memory(shape, model_, kind, batch);
-  dp::check_memory(estimate_, settings_.memory_limit_bytes ? settings_.memory_limit_bytes : dp::available_memory_bytes());
+  memory_limit_ = settings_.memory_limit_bytes ? settings_.memory_limit_bytes : dp::available_memory_bytes();
+  dp::check_memory(estimate_, memory_limit_);
   if (settings_.notice) {
     const double evaluations = dp::backward_evaluations(shape, kind);
     const double seconds = dp::rough_backward_seconds(evaluations, kind, std::thread::hardware_concurrency());
@@ -66,9 +67,8 @@ P2Run P2Solver::solve(const Penalties& penalties, const std::string& name, const
   set_p2_penalties(problem_.params, penalties);
   options_.penalties = penalties;
   stage_->params_changed();
-  const std::size_t limit = settings_.memory_limit_bytes ? settings_.memory_limit_bytes : dp::available_memory_bytes();
   const dp::Solution solution =
-      dp::solve_backward(problem_, model_, *stage_, limit, progress ? progress : settings_.progress);
+      dp::solve_backward(problem_, model_, *stage_, memory_limit_, progress ? progress : settings_.progress);
   const std::vector<dp_real> x0 = p2_initial_state(options_);
   const dp::ForwardResult forward = settings_.stored_policy ? dp::forward_stored_policy(problem_, model_, solution, x0)
                                                             : dp::forward_value_based(problem_, model_, solution, x0);

@@ -46,6 +46,7 @@ class P2Solver {
   dp::Problem problem_;
   P2Model model_;
   dp::MemoryEstimate estimate_;
+  std::size_t memory_limit_ = 0;  // bytes, as the settings give it or available at construction
   std::unique_ptr<dp::BellmanStage> stage_;
   double setup_seconds_ = 0;
 };

@@ -3,34 +3,37 @@
 # AddressSanitizer and UndefinedBehaviorSanitizer (float-cast-overflow
 # included, every report fatal) into build-asan/, and run.
 #
-# What runs here, to fit CI's time: cycle_test, vehicle_io_test, dp_engine_test,
-# structure_aware_test, the index and shape tests of memory_estimate_test and
-# the OpenCL tests on PoCL (the stage's error paths and transfers). What does
-# not: the CLI, study, tuning and p2 solve suites and the peak-RSS tests (the
-# sanitizers' own memory would fail those), which the release build runs.
-# The whole suite under the sanitizers: bash scripts/sanitize.sh --all
+# What runs here, to fit CI's time: cycle_test, vehicle_io_test and
+# dp_engine_test whole; structure_aware_test and opencl_test on the tiny model
+# (the OpenCL tests on PoCL: batched transfers, work-group sizes, fallbacks,
+# refusals); the index and shape tests of memory_estimate_test. What does not:
+# the p2 comparisons of the fast stages with the full-grid reference (minutes
+# under the sanitizers), the CLI, study, tuning and p2 solve suites and the
+# peak-RSS tests (the sanitizers' own memory would fail those); the release
+# build runs all of them. The whole suite under the sanitizers (about 40
+# minutes on 2 cores): bash scripts/sanitize.sh --all
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tests=(cycle_test vehicle_io_test dp_engine_test structure_aware_test memory_estimate_test opencl_test)
-filter='-MemoryEstimate.*'
-if [ "${1:-}" = "--all" ]; then
-  tests=()
-  filter='-MemoryEstimate.*'
-fi
+# program:gtest filter
+runs=(cycle_test:'*' vehicle_io_test:'*' dp_engine_test:'*'
+      structure_aware_test:'*Tiny*:*Ties*'
+      opencl_test:'*Tiny*:*DeviceWith*:*NoPlatform*:*UnknownDevice*:*GridTooLarge*'
+      memory_estimate_test:'IndexRange.*:ProblemShape.*')
 flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all"
 CC=clang CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DHEVDP_MPI=OFF -DHEVDP_BUILD_BENCH=OFF \
   "-DCMAKE_CXX_FLAGS=$flags" > /dev/null
-if [ ${#tests[@]} -eq 0 ]; then
+if [ "${1:-}" = "--all" ]; then
   cmake --build build-asan -j "$(nproc)"
-  mapfile -t tests < <(cd build-asan/tests && find . -maxdepth 1 -name '*_test' -type f -printf '%f\n' | sort)
+  mapfile -t runs < <(cd build-asan/tests && find . -maxdepth 1 -name '*_test' -type f -printf '%f:-MemoryEstimate.*\n' |
+                      sort)
 else
-  cmake --build build-asan -j "$(nproc)" --target "${tests[@]}"
+  cmake --build build-asan -j "$(nproc)" --target "${runs[@]%%:*}"
 fi
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-for t in "${tests[@]}"; do
-  echo "sanitize: $t"
-  "build-asan/tests/$t" --gtest_filter="$filter" --gtest_brief=1
+for run in "${runs[@]}"; do
+  echo "sanitize: ${run%%:*} --gtest_filter=${run#*:}"
+  "build-asan/tests/${run%%:*}" --gtest_filter="${run#*:}" --gtest_brief=1
 done
-echo "sanitize: ${#tests[@]} test programs clean under ASan + UBSan"
+echo "sanitize: ${#runs[@]} test programs clean under ASan + UBSan"
