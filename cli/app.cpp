@@ -16,6 +16,10 @@ const CLI::Validator& penalty_value() {
   return v;
 }
 
+void add_penalty(CLI::App* cmd, const std::string& name, double& value, const std::string& what) {
+  cmd->add_option(name, value, what)->check(penalty_value())->capture_default_str();
+}
+
 void add_penalty_list(CLI::App* cmd, const std::string& name, std::vector<double>& values, const std::string& what) {
   cmd->add_option(name, values, what + " values, comma-separated")->delimiter(',')->check(penalty_value());
 }
@@ -43,15 +47,9 @@ int run(int argc, char** argv, ProcessGroup& group) {
   std::string name = "solve";
   auto* solve = app.add_subcommand("solve", "Solve one strategy and write summary.json and trajectory.csv");
   add_mission_options(solve, solve_opts);
-  solve->add_option("--gear-penalty", penalties.gear_g, "phi_gear: g of fuel per gear shift")
-      ->check(penalty_value())
-      ->capture_default_str();
-  solve->add_option("--start-penalty", penalties.start_g, "phi_start: g per engine start")
-      ->check(penalty_value())
-      ->capture_default_str();
-  solve->add_option("--reserve-penalty", penalties.reserve_g, "phi_reserve: g per step at full torque use")
-      ->check(penalty_value())
-      ->capture_default_str();
+  add_penalty(solve, "--gear-penalty", penalties.gear_g, "phi_gear: g of fuel per gear shift");
+  add_penalty(solve, "--start-penalty", penalties.start_g, "phi_start: g per engine start");
+  add_penalty(solve, "--reserve-penalty", penalties.reserve_g, "phi_reserve: g per step at full torque use");
   solve->add_option("--name", name, "Name recorded in the summary")->capture_default_str();
 
   MissionOptions study_opts;
@@ -61,15 +59,9 @@ int run(int argc, char** argv, ProcessGroup& group) {
   auto* study = app.add_subcommand("study", "The paper's four strategies a-d; writes study.json, both tables and "
                                             "the trajectories");
   add_mission_options(study, study_opts);
-  study->add_option("--study-gear-penalty", factors.gear_g, "phi_gear of strategy b")
-      ->check(penalty_value())
-      ->capture_default_str();
-  study->add_option("--study-start-penalty", factors.start_g, "phi_start of strategy c")
-      ->check(penalty_value())
-      ->capture_default_str();
-  study->add_option("--study-reserve-penalty", factors.reserve_g, "phi_reserve of strategy d")
-      ->check(penalty_value())
-      ->capture_default_str();
+  add_penalty(study, "--study-gear-penalty", factors.gear_g, "phi_gear of strategy b");
+  add_penalty(study, "--study-start-penalty", factors.start_g, "phi_start of strategy c");
+  add_penalty(study, "--study-reserve-penalty", factors.reserve_g, "phi_reserve of strategy d");
   // Not `--tune`: Open MPI's mpirun takes `--tune` for itself wherever it appears.
   study->add_flag("--tune-penalties", study_request.tune,
                   "Tune b, c and d to their targets on this mission first (instead of the --study-*-penalty factors)");

@@ -19,16 +19,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class Cli : public ::testing::Test {
+class Cli : public hevdp::testing::ScratchDirTest {
  protected:
-  fs::path dir;
-  void SetUp() override {
-    dir = fs::temp_directory_path() / ("hevdp_cli_" + std::to_string(::getpid()) + "_" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
+  Cli() : ScratchDirTest("hevdp_cli") {}
 
   hevdp::testing::ProgramRun hevdp(const std::string& args) { return hevdp::testing::run_hevdp("", args, dir); }
   std::string write(const std::string& name, const std::string& content) {

@@ -70,16 +70,9 @@ Measured run_measured(const std::string& args, const fs::path& scratch) {
   return m;
 }
 
-class MemoryEstimate : public ::testing::Test {
+class MemoryEstimate : public hevdp::testing::ScratchDirTest {
  protected:
-  fs::path dir;
-  void SetUp() override {
-    dir = fs::temp_directory_path() / ("hevdp_memory_" + std::to_string(::getpid()) + "_" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
+  MemoryEstimate() : ScratchDirTest("hevdp_memory") {}
 
   // The estimate covers the peak, and is no more than twice it: the cost-to-go
   // dominates these grids, and the estimate counts it twice until the

@@ -12,6 +12,7 @@
 
 #include "cli/output_dir.hpp"
 #include "model/errors.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
 using hevdp::InputError;
@@ -19,16 +20,9 @@ using hevdp::cli::OutputDir;
 
 namespace {
 
-class OutputDirTest : public ::testing::Test {
+class OutputDirTest : public hevdp::testing::ScratchDirTest {
  protected:
-  fs::path dir;
-  void SetUp() override {
-    dir = fs::temp_directory_path() / ("hevdp_output_dir_" + std::to_string(::getpid()) + "_" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
+  OutputDirTest() : ScratchDirTest("hevdp_output_dir") {}
   std::vector<std::string> names(const fs::path& p) const {
     std::vector<std::string> out;
     for (const auto& e : fs::directory_iterator(p)) out.push_back(e.path().filename().string());

@@ -2,7 +2,9 @@
 // hevdp program with its stderr and exit code captured.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -21,6 +23,24 @@ inline SolveSettings cpu_backend() {
   s.backend.kind = "cpu";
   return s;
 }
+
+// A fresh folder per test, /tmp/PREFIX_PID_TESTNAME, removed afterwards.
+class ScratchDirTest : public ::testing::Test {
+ protected:
+  explicit ScratchDirTest(std::string prefix) : prefix_(std::move(prefix)) {}
+  std::filesystem::path dir;
+  void SetUp() override {
+    dir = std::filesystem::temp_directory_path() /
+          (prefix_ + "_" + std::to_string(::getpid()) + "_" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+
+ private:
+  std::string prefix_;
+};
 
 struct ProgramRun {
   int exit_code;

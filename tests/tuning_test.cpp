@@ -166,8 +166,8 @@ TEST(Tuning, AnUnreachableTargetStopsWhenTheMetricLevelsOff) {
 TEST(FuelIncrease, IsUndefinedAgainstAReferenceThatUsesNoFuel) {
   EXPECT_FALSE(relative_fuel_increase(12.5, 0).has_value());
   EXPECT_FALSE(relative_fuel_increase(0, 0).has_value());
-  ASSERT_TRUE(relative_fuel_increase(110, 100).has_value());
-  EXPECT_DOUBLE_EQ(*relative_fuel_increase(110, 100), 0.1);
+  ASSERT_TRUE(relative_fuel_increase(125, 100).has_value());
+  EXPECT_EQ(*relative_fuel_increase(125, 100), 0.25);  // 1.25 - 1, exact in binary
   const std::vector<P2Summary> runs{point(0, 3, 0.5), point(12.5, 1, 0.5)};
   const std::string csv = cli::sweep_csv(runs);
   EXPECT_EQ(csv.find("inf"), std::string::npos) << csv;
