@@ -57,13 +57,7 @@ void add_mission_options(CLI::App* cmd, MissionOptions& o) {
       ->check(CLI::IsMember({"auto", "opencl", "cpu", "reference"}))
       ->capture_default_str();
   cmd->add_option("--device", o.backend.device, "OpenCL device number from `hevdp devices` (default: first with fp64)")
-      ->check(CLI::Validator(
-          [](std::string& text) -> std::string {
-            return text.find_first_not_of("0123456789") == std::string::npos && !text.empty()
-                       ? std::string()
-                       : "'" + text + "' is not a device number (0, 1, ...: see `hevdp devices`)";
-          },
-          "N"));
+      ->check(device_number());
   cmd->add_option("--work-group-size", o.backend.opencl.local_size,
                   "OpenCL work-group size (0: the runtime's choice; default: 64 on GPUs, 2 on CPU devices)")
       ->check(CLI::NonNegativeNumber);

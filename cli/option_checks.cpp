@@ -17,4 +17,13 @@ CLI::Validator finite_within(double lo, double hi, const std::string& range) {
       "NUMBER " + range);
 }
 
+CLI::Validator device_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos) return {};
+        return "'" + text + "' is not a device number (0, 1, ...: see `hevdp devices`)";
+      },
+      "N");
+}
+
 }  // namespace hevdp::cli

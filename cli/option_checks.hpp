@@ -10,5 +10,7 @@ namespace hevdp::cli {
 
 // A finite number in [lo, hi]; `range` says it in words ("within [0, 1]").
 CLI::Validator finite_within(double lo, double hi, const std::string& range);
+// An OpenCL device number: digits only (0, 1, ...).
+CLI::Validator device_number();
 
 }  // namespace hevdp::cli

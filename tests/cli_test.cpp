@@ -239,11 +239,14 @@ TEST_F(Cli, MpiRanksGiveTheSingleProcessResults) {
   ASSERT_EQ(t.exit_code, 0) << t.stderr_text;
   EXPECT_EQ(without_timings(dir / "tune_two" / "tune.json"), without_timings(dir / "tune_one" / "tune.json"));
 
-  // A failure on the ranks ends the run with the error, not a hang.
-  const auto bad = hevdp::testing::run_hevdp(mpirun, "sweep " + mission + "--gear-penalty -1 --out " +
-                                                         (dir / "bad").string(), dir);
+  // A failure on the ranks ends the run with the error, not a hang: every point
+  // of this grid is infeasible (AnInfeasibleInitialStateIsAnErrorNotAResult).
+  const std::string urban = std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv";
+  const auto bad = hevdp::testing::run_hevdp(
+      mpirun, "sweep -q --cycle " + urban + " --soc-grid 0.4:0.002:0.8 --alpha-grid 0:0.5:2 --gear-penalty 0,1 --out " +
+                  (dir / "bad").string(), dir);
   EXPECT_NE(bad.exit_code, 0);
-  EXPECT_NE(bad.stderr_text.find("penalty factors must be finite"), std::string::npos) << bad.stderr_text;
+  EXPECT_NE(bad.stderr_text.find("no feasible strategy"), std::string::npos) << bad.stderr_text;
   EXPECT_FALSE(fs::exists(dir / "bad" / "sweep.json"));
 }
 #endif
