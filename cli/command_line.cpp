@@ -1,12 +1,22 @@
 #include "cli/command_line.hpp"
 
 #include "cli/build_info.hpp"
+#include "cli/option_checks.hpp"
 
 namespace hevdp::cli {
 namespace {
 
+const CLI::Validator& penalty_value() {
+  static const CLI::Validator v = finite_within(0, 1e12, "from 0 to 1e12 g");
+  return v;
+}
+
+void add_penalty(CLI::App* cmd, const std::string& name, double& value, const std::string& what) {
+  cmd->add_option(name, value, what)->check(penalty_value())->capture_default_str();
+}
+
 void add_penalty_list(CLI::App* cmd, const std::string& name, std::vector<double>& values, const std::string& what) {
-  cmd->add_option(name, values, what + " values, comma-separated")->delimiter(',');
+  cmd->add_option(name, values, what + " values, comma-separated")->delimiter(',')->check(penalty_value());
 }
 
 }  // namespace
@@ -17,10 +27,9 @@ CommandLine::CommandLine() {
 
   solve = app.add_subcommand("solve", "Solve one strategy and write summary.json and trajectory.csv");
   add_mission_options(solve, solve_options);
-  solve->add_option("--gear-penalty", penalties.gear_g, "phi_gear: g of fuel per gear shift")->capture_default_str();
-  solve->add_option("--start-penalty", penalties.start_g, "phi_start: g per engine start")->capture_default_str();
-  solve->add_option("--reserve-penalty", penalties.reserve_g, "phi_reserve: g per step at full torque use")
-      ->capture_default_str();
+  add_penalty(solve, "--gear-penalty", penalties.gear_g, "phi_gear: g of fuel per gear shift");
+  add_penalty(solve, "--start-penalty", penalties.start_g, "phi_start: g per engine start");
+  add_penalty(solve, "--reserve-penalty", penalties.reserve_g, "phi_reserve: g per step at full torque use");
   solve->add_option("--name", name, "Name recorded in the summary")->capture_default_str();
 
   StudyFactors& factors = study_request.factors;
@@ -29,10 +38,13 @@ CommandLine::CommandLine() {
                                       "the trajectories");
   add_mission_options(study, study_options);
   const std::string stored = " (default: the factor stored for the vehicle, model/vehicles/study_factors.json)";
-  auto* gear_factor = study->add_option("--study-gear-penalty", factors.gear_g, "phi_gear of strategy b" + stored);
-  auto* start_factor = study->add_option("--study-start-penalty", factors.start_g, "phi_start of strategy c" + stored);
+  auto* gear_factor = study->add_option("--study-gear-penalty", factors.gear_g, "phi_gear of strategy b" + stored)
+                          ->check(penalty_value());
+  auto* start_factor = study->add_option("--study-start-penalty", factors.start_g, "phi_start of strategy c" + stored)
+                           ->check(penalty_value());
   auto* reserve_factor =
-      study->add_option("--study-reserve-penalty", factors.reserve_g, "phi_reserve of strategy d" + stored);
+      study->add_option("--study-reserve-penalty", factors.reserve_g, "phi_reserve of strategy d" + stored)
+          ->check(penalty_value());
   // Runs after parsing, for the program and the Python module alike.
   study->callback([this, gear_factor, start_factor, reserve_factor] {
     study_request.given = {gear_factor->count() > 0, start_factor->count() > 0, reserve_factor->count() > 0};

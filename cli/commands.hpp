@@ -5,6 +5,7 @@
 // the root those return no files.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,7 @@ struct StudyRequest {
   } given;
   StudyTargets targets;
   bool tune = false;                     // tune b-d to their targets first
-  std::string report_dir;                // empty: no report
+  std::optional<std::string> report_dir;  // unset: no report
   std::vector<std::string> sweep_dirs;   // sweep folders for the report's trade-off figure
 };
 int cmd_study(const MissionOptions& options, const StudyRequest& request, ProcessGroup& group);

@@ -36,6 +36,7 @@ int cmd_solve(const MissionOptions& o, const Penalties& penalties, const std::st
 }
 
 int cmd_plot(const std::vector<std::string>& from_dirs, const std::string& out_dir) {
+  check_output_location(out_dir, "--out");
   std::vector<std::string> args{"figures"};
   for (const auto& d : from_dirs) args.insert(args.end(), {"--from", d});
   args.insert(args.end(), {"--out", out_dir});

@@ -11,6 +11,7 @@
 #include "cli/summary_cache.hpp"
 #include "model/builtin_cycles.hpp"
 #include "model/builtin_vehicles.hpp"
+#include "model/errors.hpp"
 #include "model/p2_tuning.hpp"
 
 namespace hevdp::cli {
@@ -64,10 +65,24 @@ StudyFactors study_factors(const StudyRequest& request, const Vehicle& vehicle, 
   return f;
 }
 
+// The targets are recorded in study.json even when not tuned to: a bad one is refused either way.
+void check_targets(const StudyTargets& t) {
+  const std::pair<const char*, const std::string*> given[] = {
+      {"--target-b", &t.gear}, {"--target-c", &t.start}, {"--target-d", &t.reserve}};
+  for (const auto& [option, text] : given) {
+    try {
+      parse_target(*text);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}", option, e.what()));
+    }
+  }
+}
+
 }  // namespace
 
 ResultFiles study_files(const MissionOptions& o, const Setup& setup, const StudyRequest& request,
                         ProcessGroup& group) {
+  check_targets(request.targets);
   const Cycle& cycle = setup.cycle;
   P2Solver solver(setup.vehicle, cycle, setup.options, solve_settings(o, group));
   std::string factors_from = "tuned in this run (see tuning)";
@@ -123,6 +138,8 @@ ResultFiles study_files(const MissionOptions& o, const Setup& setup, const Study
 }
 
 int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup& group) {
+  if (request.report_dir) check_output_location(*request.report_dir, "--report");
+  check_targets(request.targets);  // before the mission is loaded
   const Setup setup = load_setup(o, group);
   const ResultFiles files = study_files(o, setup, request, group);
   if (!group.is_root()) return 0;
@@ -134,8 +151,8 @@ int cmd_study(const MissionOptions& o, const StudyRequest& request, ProcessGroup
               << files.at("table_performance.md") << "\nTime share of each operating mode (Table 3 analogue)\n\n"
               << files.at("table_mode_shares.md") << "\n"
               << paper_tables_markdown(is_paper_mission(setup.cycle));
-  if (request.report_dir.empty()) return 0;
-  std::vector<std::string> args{"report", "--from", o.out, "--out", request.report_dir};
+  if (!request.report_dir) return 0;
+  std::vector<std::string> args{"report", "--from", o.out, "--out", *request.report_dir};
   for (const auto& d : request.sweep_dirs) args.insert(args.end(), {"--sweep", d});
   return run_plot_script(args);
 }

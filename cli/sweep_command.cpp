@@ -89,8 +89,11 @@ int cmd_tune(const MissionOptions& o, const std::vector<std::string>& targets, P
   if (!o.quiet) {
     const nlohmann::ordered_json j = nlohmann::ordered_json::parse(files.at("tune.json"));
     const Penalties p = penalties_from_json(j.at("penalties"));
-    fmt::print("penalties (gear, start, reserve) = ({}, {}, {}) g: fuel {:+.2f} % against fuel-optimal, {} solves\n",
-               p.gear_g, p.start_g, p.reserve_g, 100 * j.at("fuel_increase").get<double>(), j.at("solves").get<int>());
+    const nlohmann::ordered_json& increase = j.at("fuel_increase");
+    fmt::print("penalties (gear, start, reserve) = ({}, {}, {}) g: fuel {} against fuel-optimal, {} solves\n",
+               p.gear_g, p.start_g, p.reserve_g,
+               increase.is_number() ? fmt::format("{:+.2f} %", 100 * increase.get<double>()) : "undefined (it uses no fuel)",
+               j.at("solves").get<int>());
   }
   return 0;
 }

@@ -17,6 +17,7 @@ int cmd_vehicle_list() {
 }
 
 int cmd_vehicle_export(const std::string& vehicle, const std::string& out_dir) {
+  check_output_location(out_dir, "--out");
   export_vehicle(choose_vehicle(vehicle, "--vehicle"), vehicle.empty() ? "built-in vehicle" : vehicle, out_dir);
   return 0;
 }

@@ -17,6 +17,16 @@ cl::Buffer upload(const cl::Context& context, const std::vector<T>& data) {
   return cl::Buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, copy.size() * sizeof(T), copy.data());
 }
 
+// An error path must leave no command in flight on host memory that is freed
+// as the exception unwinds (the solution's rows, the caller's arrays): wait for
+// everything queued. A queue that cannot even finish has nothing more to give.
+void drain(cl::CommandQueue& queue) noexcept {
+  try {
+    if (queue()) queue.finish();
+  } catch (...) {
+  }
+}
+
 std::vector<dp_real> memory_penalty_table(const Problem& problem, const Model& model, const MemoryLayout& layout) {
   return layout.penalty_table(problem.states.to_shared(), [&](const dp_real* xm, const dp_real* xk) {
     return model.memory_penalty(problem.params.data(), xm, xk);
@@ -33,12 +43,7 @@ void bind(cl::Kernel& kernel, cl_uint first, const Args&... args) {
 }  // namespace
 
 std::size_t OpenClBellmanStage::device_bytes(const Problem& p, const Model& model, int batch) {
-  const std::size_t s = static_cast<std::size_t>(p.states.n_states());
-  const std::size_t c = static_cast<std::size_t>(p.controls.n_controls());
-  // Two rings (cost-to-go and violation) of batch + 1 rows.
-  return sizeof(dp_real) * (p.params.size() + p.exo.size() + c * (p.controls.n_dims() + model.n_intermediate()) +
-                            s * (DP_MAX_DIMS + model.n_state_intermediate()) + 2 * (batch + 1) * s) +
-         sizeof(cl_uint) * batch * s + sizeof(dp_state_grid);
+  return estimate_device_bytes(shape_of(p), model, batch);  // the one estimate (host/dp_memory_estimate.cpp)
 }
 
 OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& model, const OpenClDevice& device,
@@ -59,6 +64,7 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
         "grid too large for OpenCL device '{}': needs {:.1f} MiB (largest buffer {:.1f} MiB), the device has "
         "{:.1f} MiB (largest buffer {:.1f} MiB)",
         device.name, need / MiB, ring / MiB, device.global_memory_bytes / MiB, device.max_allocation_bytes / MiB));
+  check_work_group_size(device, options_.local_size);
   try {
     context_ = cl::Context(device.device);
     queue_ = cl::CommandQueue(context_, device.device);
@@ -79,6 +85,7 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
                                     : options.structure_aware ? "dp_bellman_stage_structured"
                                                               : "dp_bellman_stage");
     prepare_states_ = cl::Kernel(program_, "dp_prepare_states");
+    check_kernel_work_group_size(bellman_, device, options_.local_size);
 
     const dp_state_grid grid = problem.states.to_shared();
     params_ = upload(context_, problem.params);
@@ -129,6 +136,7 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
     }
     queue_.finish();
   } catch (const cl::Error& e) {
+    drain(queue_);
     throw OpenClUnavailable(fmt::format("OpenCL device '{}': {}", device.name, describe_cl_error(e)));
   }
 }
@@ -158,6 +166,7 @@ void OpenClBellmanStage::params_changed() {
     }
     queue_.finish();
   } catch (const cl::Error& e) {
+    drain(queue_);
     throw std::runtime_error(describe_cl_error(e));
   }
 }
@@ -172,6 +181,7 @@ void OpenClBellmanStage::run(int stage, const StageRows& rows) {
     queue_.enqueueReadBuffer(violation_ring_, CL_FALSE, 0, row, rows.violation);
     queue_.enqueueReadBuffer(policy_ring_, CL_TRUE, 0, sizeof(cl_uint) * n_states_, rows.policy);
   } catch (const cl::Error& e) {
+    drain(queue_);
     throw std::runtime_error(describe_cl_error(e));
   }
 }
@@ -202,6 +212,7 @@ void OpenClBellmanStage::run_backward(Solution& sol, const Progress& progress) {
       n = next_n;
     }
   } catch (const cl::Error& e) {
+    drain(queue_);
     throw std::runtime_error(describe_cl_error(e));
   }
 }

@@ -50,7 +50,7 @@ Vehicle builtin_vehicle(const std::string& name) {
 Vehicle choose_vehicle(const std::string& name_or_path, const std::string& option) {
   if (name_or_path.empty()) return builtin_vehicle(default_builtin_vehicle().name);
   if (find_builtin_vehicle(name_or_path) != nullptr) return builtin_vehicle(name_or_path);
-  if (!std::filesystem::is_regular_file(name_or_path))
+  if (!std::filesystem::exists(name_or_path))  // a folder or device: the loader says what it is
     throw InputError(option + " " + name_or_path + ": neither a built-in vehicle (" + names() + ") nor a file");
   return load_vehicle_json(name_or_path);
 }

@@ -3,7 +3,9 @@
 // The header-only parser copies file names with strncpy into fixed buffers,
 // which GCC flags once inlined here; the truncation is its documented behaviour.
 #pragma GCC diagnostic push
+#ifndef __clang__  // a GCC warning; clang would warn about the unknown name
 #pragma GCC diagnostic ignored "-Wstringop-truncation"
+#endif
 #include <libfccp/csv.h>
 #pragma GCC diagnostic pop
 
@@ -16,6 +18,7 @@
 #include <sstream>
 
 #include "model/errors.hpp"
+#include "model/input_file.hpp"
 #include "model/numeric_csv.hpp"
 
 namespace hevdp {
@@ -24,6 +27,12 @@ namespace {
 constexpr double kKmhPerMps = 3.6;
 constexpr double kStepTol = 1e-9;              // relative, on the time step
 constexpr double kStandstillMps = 0.1 / 3.6;  // joins are allowed only below this
+// Bounds that keep every later size and cast defined: a mission of up to 1e6 s
+// (11.6 days; the paper's is 3143 s) and road-vehicle speeds. The file cap
+// holds 1e6 s at 1 s steps several times over.
+constexpr double kMaxDurationS = 1e6;
+constexpr double kMaxSpeedKmh = 1000;
+constexpr std::size_t kMaxCycleFileBytes = 64u << 20;
 
 using CsvReader = io::CSVReader<2, io::trim_chars<' ', '\t'>, io::no_quote_escape<','>,
                                 io::throw_on_overflow, io::empty_line_comment>;
@@ -48,6 +57,10 @@ void check_next_sample(const std::vector<double>& t, double ti, double vi_kmh, c
   if (!t.empty() && ti <= t.back())
     throw InputError(where + ": time " + num(ti) + " s does not increase (previous " + num(t.back()) + " s)");
   if (vi_kmh < 0) throw InputError(where + ": negative speed " + num(vi_kmh) + " km/h");
+  if (vi_kmh > kMaxSpeedKmh)
+    throw InputError(where + ": speed " + num(vi_kmh) + " km/h is above " + num(kMaxSpeedKmh) + " km/h");
+  if (ti > kMaxDurationS)
+    throw InputError(where + ": time " + num(ti) + " s is beyond " + num(kMaxDurationS) + " s, the longest mission");
 }
 
 // The library's own messages repeat a truncated file name and its own line
@@ -194,25 +207,28 @@ Cycle cycle_from_samples(const std::string& name, const std::vector<double>& tim
 }
 
 Cycle load_cycle_csv(const std::string& path) {
-  std::unique_ptr<CsvReader> csv;
-  try {
-    csv = std::make_unique<CsvReader>(path);
-  } catch (const io::error::can_not_open_file& e) {
-    throw InputError(path + ": cannot open file" +
-                     (e.errno_value ? std::string(" (") + std::strerror(e.errno_value) + ")" : ""));
-  }
-  return read_cycle(csv, path);
+  return parse_cycle_csv(read_input_file(path, kMaxCycleFileBytes, "cycle CSV"), path);
 }
 
 Cycle parse_cycle_csv(const std::string& text, const std::string& path) {
+  // The parser hands out NUL-terminated fields, so a NUL byte would silently cut one short.
+  if (const auto nul = text.find('\0'); nul != std::string::npos)
+    throw csv_error_at(path, 1 + static_cast<unsigned>(std::count(text.begin(), text.begin() + nul, '\n')),
+                       "NUL byte in the file (a CSV cycle is text)");
   const auto csv = std::make_unique<CsvReader>(path, text.data(), text.data() + text.size());
   return read_cycle(csv, path);
 }
 
 Cycle concatenate(const std::vector<Cycle>& parts, const std::string& name) {
   if (parts.empty()) throw InputError("cycle \"" + name + "\": no cycles to concatenate");
-  for (const Cycle& p : parts)
+  double duration = 0;
+  for (const Cycle& p : parts) {
     if (p.speed_mps.empty()) throw InputError("cycle \"" + p.name + "\" has no samples");
+    duration += p.duration_s();
+  }
+  if (duration > kMaxDurationS)
+    throw InputError("mission \"" + name + "\": " + num(duration) + " s in all, beyond " + num(kMaxDurationS) +
+                     " s, the longest mission");
   if (parts.size() == 1) {
     Cycle c = parts.front();
     c.name = name;

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <thread>
+
+#include "p2_problem.hpp"
 
 #include "errors.hpp"
 #include "p2_impossible_stages.hpp"
@@ -14,11 +17,49 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// `auto` counts as OpenCL: on a CPU device its buffers and runtime are host
+// memory, which is more than the cpu fallback needs.
+dp::StageKind stage_kind_of(const dp::BackendChoice& choice) {
+  if (choice.kind == "reference") return dp::StageKind::reference;
+  if (choice.kind == "cpu") return dp::StageKind::structure_aware;
+  return dp::StageKind::opencl;
+}
+
 }  // namespace
+
+dp::ProblemShape p2_problem_shape(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options) {
+  dp::ProblemShape s;
+  s.state_grid.add_continuous("soc", options.soc_grid);
+  s.state_grid.add_discrete("previous_gear", vehicle.n_gears(), /*memory=*/true);
+  s.state_grid.add_discrete("previous_engine_on", 2, /*memory=*/true);
+  s.control_sizes = {options.alpha_grid.count(), vehicle.n_gears()};
+  s.n_stages = cycle.n_intervals();
+  s.n_exo = P2_N_EXO;
+  s.n_params = pack_p2_params(vehicle, options.penalties, cycle.dt_s).size();
+  // A P2Step, and its trajectory.csv row and JSON text (a study holds four).
+  s.result_bytes_per_stage = sizeof(P2Step) + 4 * 512;
+  return s;
+}
 
 P2Solver::P2Solver(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options, SolveSettings settings)
     : vehicle_(vehicle), cycle_(cycle), options_(options), settings_(std::move(settings)) {
   const auto start = std::chrono::steady_clock::now();
+  const dp::ProblemShape shape = p2_problem_shape(vehicle_, cycle_, options_);
+  const dp::StageKind kind = stage_kind_of(settings_.backend);
+  const int batch = settings_.backend.opencl.batch_stages;
+  dp::check_index_range(shape, model_, kind, batch);
+  estimate_ = dp::estimate_memory(shape, model_, kind, batch);
+  memory_limit_ = settings_.memory_limit_bytes ? settings_.memory_limit_bytes : dp::available_memory_bytes();
+  dp::check_memory(estimate_, memory_limit_);
+  if (settings_.notice) {
+    const double evaluations = dp::backward_evaluations(shape, kind);
+    const double seconds = dp::rough_backward_seconds(evaluations, kind, std::thread::hardware_concurrency());
+    settings_.notice(fmt::format("memory estimate: {:.1f} MiB ({}); backward pass: {:.3g} (state, control) "
+                                 "evaluations per solve, roughly {:.2g} s on {} cores",
+                                 estimate_.total() / 1048576.0, estimate_.breakdown(), evaluations, seconds,
+                                 std::thread::hardware_concurrency()),
+                     false);
+  }
   problem_ = build_p2_problem(vehicle_, cycle_, options_);
   const std::vector<ImpossibleStage> impossible = find_impossible_stages(problem_, model_);
   if (!impossible.empty() && !options_.clip_impossible_stages)
@@ -39,9 +80,8 @@ P2Run P2Solver::solve(const Penalties& penalties, const std::string& name, const
   set_p2_penalties(problem_.params, penalties);
   options_.penalties = penalties;
   stage_->params_changed();
-  const std::size_t limit = settings_.memory_limit_bytes ? settings_.memory_limit_bytes : dp::available_memory_bytes();
   const dp::Solution solution =
-      dp::solve_backward(problem_, model_, *stage_, limit, progress ? progress : settings_.progress);
+      dp::solve_backward(problem_, model_, *stage_, memory_limit_, progress ? progress : settings_.progress);
   const std::vector<dp_real> x0 = p2_initial_state(options_);
   const dp::ForwardResult forward = settings_.stored_policy ? dp::forward_stored_policy(problem_, model_, solution, x0)
                                                             : dp::forward_value_based(problem_, model_, solution, x0);

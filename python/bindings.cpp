@@ -61,7 +61,7 @@ Files run_command(const std::string& command, std::vector<std::string> args, con
   }
   if (cycles && !options->mission.empty())
     throw InputError("--mission " + options->mission + ": not together with cycles given as objects");
-  if (!cl.study_request.report_dir.empty() || !cl.study_request.sweep_dirs.empty())
+  if (cl.study_request.report_dir || !cl.study_request.sweep_dirs.empty())
     throw InputError("--report: not from Python; save() the study and run `hevdp plot` on its folder");
   cli::ResultFiles files;
   python::call_released(

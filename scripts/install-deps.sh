@@ -9,6 +9,7 @@ packages=(
   libopenmpi-dev openmpi-bin
   python3 python3-matplotlib python3-markdown
   python3-dev python3-venv python3-pybind11 pybind11-dev python3-numpy python3-pandas python3-pytest
+  clang libclang-rt-14-dev libomp-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds (MPI and the Python module required, so that
-# their tests run), runs the whole test suite (GoogleTest, plot and the Python
-# module's pytest suite), checks the installed package with the examples, and
-# the build without MPI. Needs ../shared/data.
+# their tests run), runs the whole test suite (GoogleTest with the bad-input
+# corpus, plot and the Python module's pytest suite), checks the installed
+# package with the examples and the build without MPI, runs the loaders' and
+# engine's tests under ASan + UBSan and fuzzes both loaders for 20 s each.
+# Needs ../shared/data.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -10,3 +12,5 @@ bash scripts/build.sh -DHEVDP_MPI=ON -DHEVDP_PYTHON_MODULE=ON
 ctest --test-dir build --output-on-failure -j 2
 bash scripts/check-install.sh
 bash scripts/check-without-mpi.sh
+bash scripts/sanitize.sh
+bash scripts/fuzz.sh 20

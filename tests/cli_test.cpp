@@ -20,16 +20,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class Cli : public ::testing::Test {
+class Cli : public hevdp::testing::ScratchDirTest {
  protected:
-  fs::path dir;
-  void SetUp() override {
-    dir = fs::temp_directory_path() / ("hevdp_cli_" + std::to_string(::getpid()) + "_" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override { fs::remove_all(dir); }
+  Cli() : ScratchDirTest("hevdp_cli") {}
 
   hevdp::testing::ProgramRun hevdp(const std::string& args) { return hevdp::testing::run_hevdp("", args, dir); }
   std::string write(const std::string& name, const std::string& content) {
@@ -272,11 +265,13 @@ TEST_F(Cli, MpiRanksGiveTheSingleProcessResults) {
   ASSERT_EQ(t.exit_code, 0) << t.stderr_text;
   EXPECT_EQ(without_timings(dir / "tune_two" / "tune.json"), without_timings(dir / "tune_one" / "tune.json"));
 
-  // A failure on the ranks ends the run with the error, not a hang.
-  const auto bad = hevdp::testing::run_hevdp(mpirun, "sweep " + mission + "--gear-penalty -1 --out " +
-                                                         (dir / "bad").string(), dir);
+  // A failure on the ranks ends the run with the error, not a hang: no point
+  // of this sweep reaches its final window (AnUnreachableFinalWindowIsBadInputThatSaysWhy).
+  const auto bad = hevdp::testing::run_hevdp(
+      mpirun, "sweep -q --cycle " + good_cycle() + " --soc-grid 0.4:0.01:0.8 --alpha-grid 0:0.25:2 --soc-init 0.41 "
+              "--soc-final-min 0.79 --gear-penalty 0,1 --out " + (dir / "bad").string(), dir);
   EXPECT_NE(bad.exit_code, 0);
-  EXPECT_NE(bad.stderr_text.find("penalty factors must be finite"), std::string::npos) << bad.stderr_text;
+  EXPECT_NE(bad.stderr_text.find("no strategy on this mission"), std::string::npos) << bad.stderr_text;
   EXPECT_FALSE(fs::exists(dir / "bad" / "sweep.json"));
 }
 #endif
@@ -373,7 +368,7 @@ TEST_F(Cli, BadOptionsAndGridsAreRefused) {
   expect_bad("solve --soc-grid 0.4:abc -q", "--soc-grid");
   expect_bad("solve --no-such-option 1 -q", "no-such-option");
   expect_bad("solve --soc-init 0.95 -q", "--soc-init");
-  expect_bad("solve --cycle " + good_cycle() + " --soc-grid 0.4:0.0001:0.8 --memory-limit-mib 0.5 -q",
+  expect_bad("solve --cycle " + good_cycle() + " --soc-grid 0.4:0.0001:0.8 --memory-limit-mib 2 -q",
              "grid too large");
 }
 

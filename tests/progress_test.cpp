@@ -105,5 +105,6 @@ TEST_F(ProgramProgress, ALogGetsAPlainLineEveryFiveSecondsAtMost) {
   const std::string text = hevdp::testing::file_text(log);
   EXPECT_EQ(text.find('\r'), std::string::npos) << text;      // no redrawing in a file
   EXPECT_EQ(text.find("\x1b["), std::string::npos) << text;   // nor terminal escapes
-  EXPECT_LE(count_of(text, "backward pass"), static_cast<int>(seconds / 5)) << text;
+  // The progress lines ("solve: backward pass N/M ..."), not the estimate said before solving.
+  EXPECT_LE(count_of(text, "solve: backward pass "), static_cast<int>(seconds / 5)) << text;
 }

@@ -26,6 +26,25 @@ inline SolveSettings cpu_backend() {
   return s;
 }
 
+// An empty folder of its own for each test (`dir`), /tmp/PREFIX_PID_TESTNAME,
+// removed afterwards.
+class ScratchDirTest : public ::testing::Test {
+ protected:
+  explicit ScratchDirTest(std::string prefix = "hevdp") : prefix_(std::move(prefix)) {}
+  std::filesystem::path dir;
+  void SetUp() override {
+    dir = std::filesystem::temp_directory_path() /
+          (prefix_ + "_" + std::to_string(::getpid()) + "_" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+
+ private:
+  std::string prefix_;
+};
+
 struct ProgramRun {
   int exit_code;
   std::string stderr_text;
@@ -53,19 +72,6 @@ inline std::string file_text(const std::filesystem::path& path) {
   ss << in.rdbuf();
   return ss.str();
 }
-
-// An empty folder of its own for each test (`dir`), removed after it.
-class ScratchDirTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir = std::filesystem::temp_directory_path() /
-          ("hevdp_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir); }
-  std::filesystem::path dir;
-};
 
 // Runs `env HEVDP_BINARY args`, stdout discarded; stderr goes through a file in `scratch_dir`.
 inline ProgramRun run_hevdp(const std::string& env, const std::string& args, const std::filesystem::path& scratch_dir) {
