@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Grid convergence of the fuel-optimal solve (docs/dp_engine.md): the paper's
-# Artemis mission, UDDS and the built-in NEDC at soc steps from 0.01 to
+# Artemis mission, UDDS and the built-in NEDC (parametric vehicle, as the
+# table in docs/dp_engine.md) at soc steps from 0.01 to
 # 0.0005 (alpha step 0.05, cpu backend), each against its 0.0005 result.
 # Writes a markdown table to stdout.
 # Usage: bash bench/grid_convergence.sh [shared-data-dir] [hevdp binary]
@@ -20,7 +21,7 @@ for m in artemis udds nedc; do
   for s in "${steps[@]}"; do
     out="$work/${m}_$s"
     # shellcheck disable=SC2086
-    if ! "$bin" solve ${missions[$m]} --soc-grid "0.4:$s:0.8" --alpha-grid 0:0.05:2 --backend cpu -q \
+    if ! "$bin" solve ${missions[$m]} --vehicle p2-table1-parametric --soc-grid "0.4:$s:0.8" --alpha-grid 0:0.05:2 --backend cpu -q \
         --out "$out" 2> "$out.err"; then
       echo "$m at $s failed: $(cat "$out.err")" >&2
     fi

@@ -171,9 +171,15 @@ P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions
   const P2Summary& sum = run.summary;
   const P2Options& opt = solver.options();
   const std::string window = fmt::format("[{}, {}]", opt.final_soc_min(), opt.final_soc_max());
-  if (sum.initial_violation > 0) {
-    // The level-set value says no strategy meets the constraints from here;
-    // the forward pass followed the one that comes closest.
+  // The level-set value says no strategy meets the constraints from here,
+  // and the one that comes closest (the forward pass followed it) misses
+  // them too.
+  // Violations below a millionth of a soc step are rounding (lerps of a zero
+  // and a tiny value, stage after stage), not a constraint missed.
+  const bool unreachable = sum.initial_violation > 1e-6 * opt.soc_grid.step;
+  const bool window_is_constraint = !opt.final_soc_penalty_g.has_value();
+  const bool misses = sum.soc_outside_grid > 0 || (window_is_constraint && !sum.soc_final_in_window);
+  if (unreachable && misses) {
     const std::string closest =
         sum.soc_outside_grid > 0
             ? fmt::format("the strategy that comes closest leaves the soc grid [{}, {}] by up to {:.4f} from step {} "
@@ -191,6 +197,16 @@ P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions
         "{}: the forward pass reaches a state with no feasible control at step {} of {} (soc {:.6f}) although the "
         "backward pass found the constraints can be met; make --soc-grid finer",
         name, sum.first_infeasible_step, run.steps.size(), run.steps.at(sum.first_infeasible_step).soc));
+  if (unreachable) {
+    // The strategy that comes closest meets every constraint after all: the
+    // level-set value erred on the safe side by the grid's interpolation.
+    end_progress_line();
+    fmt::print(stderr,
+               "hevdp: warning: {}: the backward pass found no strategy within the constraints from the initial soc "
+               "(level-set value {:.3g}), yet the one that comes closest meets them (the grid's interpolation error); "
+               "it was chosen for least violation first, so its fuel need not be optimal: a finer --soc-grid helps\n",
+               name, sum.initial_violation);
+  }
   if (sum.soc_outside_grid > 0) {
     end_progress_line();
     fmt::print(stderr,

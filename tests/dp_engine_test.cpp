@@ -94,17 +94,27 @@ TEST(DpEngine, NextStatesOffTheGridAreInfeasible) {
   EXPECT_LT(sol.cost_to_go_at(0)[state_index(p, -4.0, 0)], INFINITY);  // -4 + 2 + 3 = 1
 }
 
-TEST(DpEngine, ForwardPassesThatLeaveTheGridAreInfeasible) {
-  const Problem p = integrator_problem({3, 0}, 0.0);  // from x = 4 every control lands at 5..9
+// From x = 4 every control lands at 5..9, past the grid's top (4), where
+// the terminal window |x| <= 1 is out of reach: the value-based pass finds
+// no control with a finite total and ends there; the stored policy (the
+// nearest node's) strays past the grid, which is measured, not an end.
+TEST(DpEngine, ForwardPassesReportNoFeasibleControlAndStraysPastTheGrid) {
+  const Problem p = integrator_problem({3, 0}, 0.0);
   const Solution sol = solve(p);
   const IntegratorModel model;
+  const ForwardResult r = forward_value_based(p, model, sol, {4.0, 0.0});
+  EXPECT_FALSE(r.feasible);
+  EXPECT_EQ(r.first_infeasible_stage, 0);
+  EXPECT_EQ(r.state_at(2)[0], 4.0);  // held from there on
+  const ForwardResult stored = forward_stored_policy(p, model, sol, {4.0, 0.0});
+  EXPECT_TRUE(stored.feasible);
+  EXPECT_EQ(stored.first_outside_stage, 0);
+  EXPECT_GE(stored.max_outside_grid, 1.0);  // at least 4 - 2 + 3 = 5, one past the top
   for (auto forward : {forward_value_based, forward_stored_policy}) {
-    const ForwardResult r = forward(p, model, sol, {4.0, 0.0});
-    EXPECT_FALSE(r.feasible);
-    EXPECT_EQ(r.first_infeasible_stage, 0);  // value-based: no finite total; stored policy: leaves the grid
-    EXPECT_EQ(r.state_at(2)[0], 4.0);  // held from there on
     const ForwardResult ok = forward(p, model, sol, {-4.0, 0.0});  // -4 + 2 + 3 = 1, then stay
     EXPECT_TRUE(ok.feasible);
+    EXPECT_EQ(ok.max_outside_grid, -INFINITY);
+    EXPECT_EQ(ok.first_outside_stage, -1);
   }
 }
 
