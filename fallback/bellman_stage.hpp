@@ -77,6 +77,31 @@ class ReferenceBellmanStage : public BellmanStage {
   std::vector<dp_real> sinter_;
 };
 
+// The struct of static functions that SharedHeaderModel adapts, for a model
+// whose shared header names its four functions PREFIX_prepare_control,
+// PREFIX_prepare_state, PREFIX_transition and PREFIX_memory_penalty, with
+// `header` the header's file name and `embedded` a function returning its
+// text (hevdp_embed_sources). A model with the line form writes its struct
+// by hand (model/p2_model.hpp).
+#define HEVDP_SHARED_HEADER_FUNCTIONS(Struct, PREFIX, n_intermediate, n_state_intermediate, header, embedded)        \
+  struct Struct {                                                                                                   \
+    static ::hevdp::dp::KernelSource kernel_source() { return {header, embedded()}; }                              \
+    static constexpr const char* kName = #PREFIX;                                                                   \
+    static constexpr int kIntermediate = n_intermediate;                                                            \
+    static constexpr int kStateIntermediate = n_state_intermediate;                                                 \
+    static void prepare_control(const dp_real* p, const dp_real* e, const dp_real* u, dp_real* i) {                  \
+      PREFIX##_prepare_control(p, e, u, i);                                                                         \
+    }                                                                                                               \
+    static void prepare_state(const dp_real* p, const dp_real* x, dp_real* s) { PREFIX##_prepare_state(p, x, s); }   \
+    static dp_real transition(const dp_real* p, const dp_real* e, const dp_real* i, const dp_real* s,                \
+                              const dp_real* x, const dp_real* u, dp_real* xn) {                                    \
+      return PREFIX##_transition(p, e, i, s, x, u, xn);                                                             \
+    }                                                                                                               \
+    static dp_real memory_penalty(const dp_real* p, const dp_real* x, const dp_real* xn) {                           \
+      return PREFIX##_memory_penalty(p, x, xn);                                                                     \
+    }                                                                                                               \
+  }
+
 template <class Functions>
 class SharedHeaderModel : public Model {
   static_assert(Functions::kIntermediate <= DP_MAX_INTERMEDIATE, "too many intermediates");

@@ -156,7 +156,7 @@ void check_index_range(const ProblemShape& shape, const Model& model, StageKind 
     long long n;  // its largest flat index + 1; products checked for overflow first
   };
   const auto product = [](long long a, long long b) {
-    return (a > 0 && b > LLONG_MAX / b) ? LLONG_MAX : a * b;
+    return (a > 0 && b > LLONG_MAX / a) ? LLONG_MAX : a * b;  // a problem may have no exogenous inputs (b = 0)
   };
   const Extent extents[] = {
       {"states x state dimensions", product(s, DP_MAX_DIMS)},

@@ -19,23 +19,9 @@ const char* hevdp_embedded_min_energy_model_h();
 namespace hevdp::dp {
 namespace {
 
-struct MinEnergyFunctions {
-  static KernelSource kernel_source() { return {"min_energy_model.h", hevdp_embedded_min_energy_model_h()}; }
-  static constexpr const char* kName = "min_energy";
-  static constexpr int kIntermediate = MIN_ENERGY_N_INTERMEDIATE;
-  static constexpr int kStateIntermediate = MIN_ENERGY_N_STATE_INTERMEDIATE;
-  static void prepare_control(const dp_real* p, const dp_real* e, const dp_real* u, dp_real* i) {
-    min_energy_prepare_control(p, e, u, i);
-  }
-  static void prepare_state(const dp_real* p, const dp_real* x, dp_real* s) { min_energy_prepare_state(p, x, s); }
-  static dp_real transition(const dp_real* p, const dp_real* e, const dp_real* i, const dp_real* s, const dp_real* x,
-                            const dp_real* u, dp_real* xn) {
-    return min_energy_transition(p, e, i, s, x, u, xn);
-  }
-  static dp_real memory_penalty(const dp_real* p, const dp_real* x, const dp_real* xn) {
-    return min_energy_memory_penalty(p, x, xn);
-  }
-};
+HEVDP_SHARED_HEADER_FUNCTIONS(MinEnergyFunctions, min_energy, MIN_ENERGY_N_INTERMEDIATE,
+                              MIN_ENERGY_N_STATE_INTERMEDIATE, "min_energy_model.h",
+                              hevdp_embedded_min_energy_model_h);
 using MinEnergyModel = SharedHeaderModel<MinEnergyFunctions>;
 
 constexpr int kStages = 10;

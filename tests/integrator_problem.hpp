@@ -11,23 +11,9 @@ const char* hevdp_embedded_integrator_model_h();
 
 namespace hevdp::dp {
 
-struct IntegratorFunctions {
-  static KernelSource kernel_source() { return {"integrator_model.h", hevdp_embedded_integrator_model_h()}; }
-  static constexpr const char* kName = "integrator";
-  static constexpr int kIntermediate = INTEGRATOR_N_INTERMEDIATE;
-  static constexpr int kStateIntermediate = INTEGRATOR_N_STATE_INTERMEDIATE;
-  static void prepare_control(const dp_real* p, const dp_real* e, const dp_real* u, dp_real* i) {
-    integrator_prepare_control(p, e, u, i);
-  }
-  static void prepare_state(const dp_real* p, const dp_real* x, dp_real* s) { integrator_prepare_state(p, x, s); }
-  static dp_real transition(const dp_real* p, const dp_real* e, const dp_real* i, const dp_real* s, const dp_real* x,
-                            const dp_real* u, dp_real* xn) {
-    return integrator_transition(p, e, i, s, x, u, xn);
-  }
-  static dp_real memory_penalty(const dp_real* p, const dp_real* x, const dp_real* xn) {
-    return integrator_memory_penalty(p, x, xn);
-  }
-};
+HEVDP_SHARED_HEADER_FUNCTIONS(IntegratorFunctions, integrator, INTEGRATOR_N_INTERMEDIATE,
+                              INTEGRATOR_N_STATE_INTERMEDIATE, "integrator_model.h",
+                              hevdp_embedded_integrator_model_h);
 using IntegratorModel = SharedHeaderModel<IntegratorFunctions>;
 
 // Positions -4..4, controls -2..2, terminal window |x| <= 1.

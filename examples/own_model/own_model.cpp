@@ -20,23 +20,8 @@ namespace {
 namespace dp = hevdp::dp;
 
 // The shared header's functions, as the engine's SharedHeaderModel takes them.
-struct TankFunctions {
-  static dp::KernelSource kernel_source() { return {"tank_model.h", hevdp_embedded_tank_model_h()}; }
-  static constexpr const char* kName = "tank";  // the prefix of the header's function names
-  static constexpr int kIntermediate = TANK_N_INTERMEDIATE;
-  static constexpr int kStateIntermediate = TANK_N_STATE_INTERMEDIATE;
-  static void prepare_control(const dp_real* p, const dp_real* e, const dp_real* u, dp_real* i) {
-    tank_prepare_control(p, e, u, i);
-  }
-  static void prepare_state(const dp_real* p, const dp_real* x, dp_real* s) { tank_prepare_state(p, x, s); }
-  static dp_real transition(const dp_real* p, const dp_real* e, const dp_real* i, const dp_real* s, const dp_real* x,
-                            const dp_real* u, dp_real* xn) {
-    return tank_transition(p, e, i, s, x, u, xn);
-  }
-  static dp_real memory_penalty(const dp_real* p, const dp_real* x, const dp_real* xn) {
-    return tank_memory_penalty(p, x, xn);
-  }
-};
+HEVDP_SHARED_HEADER_FUNCTIONS(TankFunctions, tank, TANK_N_INTERMEDIATE, TANK_N_STATE_INTERMEDIATE, "tank_model.h",
+                              hevdp_embedded_tank_model_h);
 using TankModel = dp::SharedHeaderModel<TankFunctions>;
 
 // 24 hourly stages: demand peaks in the morning and evening, energy is cheap at night.
