@@ -11,13 +11,6 @@
 namespace hevdp {
 namespace {
 
-double tractive_force_N(const dp_real* p, double speed_mps, double accel_mps2) {
-  double road_load_N = 0;
-  if (speed_mps > 0)
-    road_load_N = p[P2_ROAD_F0_N] + p[P2_ROAD_F1_N_PER_MPS] * speed_mps + p[P2_ROAD_F2_N_PER_MPS2] * speed_mps * speed_mps;
-  return road_load_N + p[P2_MASS_KG] * accel_mps2;
-}
-
 // Engine and e-machine at their full-load torque in the gear that gives the
 // most, at the wheels (through the gear's efficiency).
 double wheel_power_max_W(const dp_real* p, double speed_mps) {
@@ -43,7 +36,7 @@ std::vector<ImpossibleStage> find_impossible_stages(const dp::Problem& problem, 
     s.time_s = k * p[P2_DT_S];
     s.speed_mps = problem.exo_at(k)[P2_EXO_SPEED_MPS];
     s.accel_mps2 = problem.exo_at(k)[P2_EXO_ACCEL_MPS2];
-    s.wheel_power_demand_W = tractive_force_N(p, s.speed_mps, s.accel_mps2) * s.speed_mps;
+    s.wheel_power_demand_W = p2_tractive_force_N(p, s.speed_mps, s.accel_mps2) * s.speed_mps;
     s.wheel_power_max_W = wheel_power_max_W(p, s.speed_mps);
     out.push_back(s);
   }
@@ -69,7 +62,7 @@ double clip_impossible_stages(dp::Problem& problem, const dp::Model& model, cons
   for (const ImpossibleStage& s : stages) {
     dp_real& accel = problem.exo[static_cast<std::size_t>(s.stage) * problem.n_exo + P2_EXO_ACCEL_MPS2];
     // No tractive force at all (the wheels coast) is the floor to search from.
-    double feasible = -tractive_force_N(p, s.speed_mps, 0.0) / p[P2_MASS_KG];
+    double feasible = -p2_tractive_force_N(p, s.speed_mps, 0.0) / p[P2_MASS_KG];
     double infeasible = s.accel_mps2;
     accel = feasible;
     if (!check.stage_has_feasible_control(s.stage))

@@ -169,17 +169,21 @@ DP_INLINE dp_real p2_engine_torque_available(DP_GLOBAL const dp_real* p, dp_real
   return p2_lookup1(p, P2_TAB_ENG_TORQUE_MAX, speed);
 }
 
+/* Road load plus inertia at the wheels; no road load at standstill. */
+DP_INLINE dp_real p2_tractive_force_N(DP_GLOBAL const dp_real* p, dp_real speed_mps, dp_real accel_mps2) {
+  dp_real road_load_N = (dp_real)0;
+  if (speed_mps > (dp_real)0)
+    road_load_N = p[P2_ROAD_F0_N] + p[P2_ROAD_F1_N_PER_MPS] * speed_mps +
+                  p[P2_ROAD_F2_N_PER_MPS2] * speed_mps * speed_mps;
+  return road_load_N + p[P2_MASS_KG] * accel_mps2;
+}
+
 /* Everything about one stage and one control that does not depend on the
  * battery's state of charge. Backward-facing: the cycle fixes speed and
  * acceleration, the controls split the resulting torque demand. */
 DP_INLINE void p2_operating_point_at(DP_GLOBAL const dp_real* p, dp_real speed_mps, dp_real accel_mps2,
                                      dp_real alpha, int gear, p2_operating_point* op) {
-  dp_real road_load_N = (dp_real)0;
-  if (speed_mps > (dp_real)0)
-    road_load_N = p[P2_ROAD_F0_N] + p[P2_ROAD_F1_N_PER_MPS] * speed_mps +
-                  p[P2_ROAD_F2_N_PER_MPS2] * speed_mps * speed_mps;
-  dp_real tractive_force_N = road_load_N + p[P2_MASS_KG] * accel_mps2;
-  dp_real wheel_torque_Nm = tractive_force_N * p[P2_WHEEL_RADIUS_M];
+  dp_real wheel_torque_Nm = p2_tractive_force_N(p, speed_mps, accel_mps2) * p[P2_WHEEL_RADIUS_M];
   dp_real wheel_speed = speed_mps / p[P2_WHEEL_RADIUS_M];
   dp_real ratio = p[P2_FINAL_DRIVE_RATIO] * p[P2_GEAR_RATIO_0 + gear];
   dp_real efficiency = p[P2_GEAR_EFFICIENCY_0 + gear];
