@@ -10,6 +10,10 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh -DHEVDP_MPI=ON -DHEVDP_PYTHON_MODULE=ON
 ctest --test-dir build --output-on-failure -j 2
+# Which vector builds of the cpu backend the bit-identity test compared on this
+# CPU (the others cannot run here): said in the CI log, not skipped silently.
+grep -h '^\[ instruction sets \]' build/Testing/Temporary/LastTest.log ||
+  { echo "run-tests.sh: the instruction-set test did not report" >&2; exit 1; }
 bash scripts/check-install.sh
 bash scripts/check-without-mpi.sh
 bash scripts/sanitize.sh

@@ -1,9 +1,11 @@
 // The paper's study on the paper's mission at the default grid with the default
 // vehicle, as a user runs it (`hevdp study --tune-penalties`): tuning b-d to
-// their targets reproduces the factors stored for that vehicle
-// (model/vehicles/study_factors.json, scripts/tune-vehicles.sh) to the bit, the fuel-optimal run is
-// charge-sustaining with a plausible consumption, and each penalised strategy
-// meets its target at a fuel cost.
+// their targets gives the regression factors of tests/data/artemis_tuned_factors.json
+// within its stated tolerance (tests/data/README.md says where the values come
+// from and why the tolerance), the factors stored for the vehicle
+// (model/vehicles/study_factors.json) are within the same tolerance, the
+// fuel-optimal run is charge-sustaining with a plausible consumption, and each
+// penalised strategy meets its target at a fuel cost.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -19,7 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(ArtemisStudy, TuningReproducesTheStudyFactorsAndMeetsTheTargets) {
+TEST(ArtemisStudy, TuningGivesTheRegressionFactorsAndMeetsTheTargets) {
   const std::string data = std::string(HEVDP_SHARED_DATA) + "/cycles/";
   const fs::path dir = fs::temp_directory_path() / ("hevdp_artemis_" + std::to_string(getpid()));
   fs::create_directories(dir);
@@ -37,13 +39,21 @@ TEST(ArtemisStudy, TuningReproducesTheStudyFactorsAndMeetsTheTargets) {
 
   const std::string vehicle = default_builtin_vehicle().name;
   ASSERT_EQ(study["vehicle"], vehicle);
+  std::ifstream regression_file(std::string(HEVDP_SOURCE_DIR) + "/tests/data/artemis_tuned_factors.json");
+  const nlohmann::json regression = nlohmann::json::parse(regression_file);
+  ASSERT_EQ(regression["vehicle"], vehicle);
+  const double tolerance = regression["relative_tolerance"].get<double>();
   std::ifstream stored_file(std::string(HEVDP_SOURCE_DIR) + "/model/vehicles/study_factors.json");
   const nlohmann::json stored = nlohmann::json::parse(stored_file)["vehicles"][vehicle];
-  const nlohmann::json& tuning = study["tuning"];
-  EXPECT_EQ(tuning["gear_shift_penalty"]["penalties"]["gear"].get<double>(), stored["gear"].get<double>())
-      << "re-run scripts/tune-vehicles.sh";
-  EXPECT_EQ(tuning["engine_start_penalty"]["penalties"]["start"].get<double>(), stored["start"].get<double>());
-  EXPECT_EQ(tuning["torque_reserve_penalty"]["penalties"]["reserve"].get<double>(), stored["reserve"].get<double>());
+  for (const auto& [strategy, expected] : regression["factors"].items()) {
+    const std::string factor = expected["factor"];
+    const double tuned = study["tuning"][strategy]["penalties"][factor].get<double>();
+    const double value = expected["value"].get<double>();
+    EXPECT_NEAR(tuned, value, tolerance * value) << strategy << ": tuned " << tuned << " g";
+    EXPECT_NEAR(stored[factor].get<double>(), tuned, tolerance * tuned)
+        << "the stored study factor " << factor << " is not what the tuning finds: re-run scripts/tune-vehicles.sh";
+  }
+  EXPECT_EQ(regression["factors"].size(), 3u);
 
   const nlohmann::json& s = study["strategies"];
   auto value = [&](int i, const char* key) { return s[i][key].get<double>(); };

@@ -198,6 +198,46 @@ TEST_F(Cli, StudyTunesStrategiesBToDToTheirTargets) {
   expect_bad("study --tune-penalties --cycle " + good_cycle() + kFast + "--target-b 'fuel_g<1'", "--target");
 }
 
+// The paper's Tables 2 and 3 as published (tests/data/paper_tables.csv,
+// transcribed from the paper): study.json carries them, and the report,
+// on a mission that is not the paper's, shows Table 2 apart, in its own
+// section, cell for cell as the paper prints it.
+void expect_paper_tables_as_published(const nlohmann::json& paper, const std::string& report_md) {
+  std::ifstream in(std::string(HEVDP_SOURCE_DIR) + "/tests/data/paper_tables.csv");
+  std::string line;
+  std::getline(in, line);  // header
+  const std::string heading = "## The paper's results, on another mission";
+  const size_t apart = report_md.find(heading);
+  ASSERT_NE(apart, std::string::npos) << "no section for the paper's results";
+  const std::string section = report_md.substr(apart);
+  size_t i = 0;
+  for (; std::getline(in, line); ++i) {
+    std::vector<std::string> cell;
+    std::stringstream row(line);
+    for (std::string c; std::getline(row, c, ',');) cell.push_back(c);
+    ASSERT_EQ(cell.size(), 9u) << line;
+    ASSERT_LT(i, paper.size());
+    const nlohmann::json& p = paper[i];
+    EXPECT_EQ(p["name"], cell[0]);
+    auto number = [](const std::string& text) { return std::stod(text); };
+    if (cell[1].find("l/100km") != std::string::npos)
+      EXPECT_NEAR(p["fuel_l_per_100km"].get<double>(), number(cell[1]), 1e-12) << cell[0];
+    else
+      EXPECT_NEAR(p["fuel_increase"].get<double>(), number(cell[1]) / 100, 1e-12) << cell[0];
+    EXPECT_NEAR(p["gear_shifts_per_min"].get<double>(), number(cell[2]), 1e-12) << cell[0];
+    EXPECT_NEAR(p["engine_starts_per_min"].get<double>(), number(cell[3]), 1e-12) << cell[0];
+    EXPECT_NEAR(p["torque_reserve_mean"].get<double>(), number(cell[4]) / 100, 1e-12) << cell[0];
+    const char* shares[] = {"pure_electric", "pure_thermal", "power_split", "battery_charging"};
+    for (int k = 0; k < 4; ++k)
+      EXPECT_NEAR(p["mode_shares"][shares[k]].get<double>(), number(cell[5 + k]) / 100, 1e-12) << cell[0];
+    const std::string table2_row = fmt::format("| {} | {} | {} | {} | {} |", p["label"].get<std::string>(), cell[1],
+                                               cell[2], cell[3], cell[4]);
+    EXPECT_NE(section.find(table2_row), std::string::npos) << table2_row << " not in\n" << section;
+  }
+  EXPECT_EQ(i, 4u);
+  EXPECT_EQ(paper.size(), 4u);
+}
+
 bool is_png(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   char sig[8] = {};
@@ -224,7 +264,7 @@ TEST_F(Cli, PlotAndReportFromRealResults) {
   const std::string md = file_text(dir / "report" / "report.md");
   EXPECT_NE(md.find(fmt::format("{:.2f} l/100km", study["strategies"][0]["fuel_l_per_100km"].get<double>())),
             std::string::npos);
-  EXPECT_NE(md.find("4.58 l/100km"), std::string::npos);
+  expect_paper_tables_as_published(study["paper"], md);
   EXPECT_NE(file_text(dir / "report" / "report.html").find("<table"), std::string::npos);
   EXPECT_TRUE(is_png(dir / "report" / "fig_tradeoff.png"));
   // Bad input: a folder without results.

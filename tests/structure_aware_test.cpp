@@ -6,6 +6,9 @@
 #include <omp.h>
 
 #include <cstring>
+#include <iostream>
+#include <string>
+#include <utility>
 
 #include "integrator_problem.hpp"
 #include "model/builtin_vehicles.hpp"
@@ -59,17 +62,32 @@ TEST(StructureAware, P2DefaultGridIdenticalToTheFullGrid) { expect_p2_identical(
 
 TEST(StructureAware, P2IdenticalOnEveryInstructionSet) {
   // The vectorized loops exist once per instruction set; CI may run only the
-  // SSE2 build, so every build this CPU can run is compared here.
+  // SSE2 build, so every build this CPU can run is compared here, and the
+  // test says which ran and which this CPU lacks (stdout and the ctest/XML
+  // property "instruction_sets"), so that a CPU without AVX-512 shows as such
+  // rather than as a silent pass.
   const Problem p = urban_coarse_problem();
   const P2Model model;
   auto reference = model.make_reference_stage(p);
   const Solution a = solve_backward(p, model, *reference, std::size_t(1) << 34);
-  for (line::Isa isa : {line::Isa::kBaseline, line::Isa::kAvx2, line::Isa::kAvx512}) {
-    if (!line::supported(isa)) continue;
+  const std::pair<line::Isa, const char*> builds[] = {
+      {line::Isa::kBaseline, "SSE2"}, {line::Isa::kAvx2, "AVX2"}, {line::Isa::kAvx512, "AVX-512"}};
+  std::string ran, not_on_this_cpu;
+  for (const auto& [isa, name] : builds) {
+    if (!line::supported(isa)) {
+      not_on_this_cpu += std::string(not_on_this_cpu.empty() ? "" : " ") + name;
+      continue;
+    }
     StructureAwareBellmanStage<P2Functions> stage(p, isa);
     const Solution b = solve_backward(p, model, stage, std::size_t(1) << 34);
-    ASSERT_TRUE(hevdp::testing::same_solution_bits(a, b)) << "instruction set " << static_cast<int>(isa);
+    EXPECT_TRUE(hevdp::testing::same_solution_bits(a, b)) << "instruction set " << name;
+    ran += std::string(ran.empty() ? "" : " ") + name;
   }
+  const std::string report =
+      "ran: " + ran + "; not on this CPU: " + (not_on_this_cpu.empty() ? "none" : not_on_this_cpu);
+  std::cout << "[ instruction sets ] " << report << std::endl;
+  ::testing::Test::RecordProperty("instruction_sets", report);
+  EXPECT_NE(ran.find("SSE2"), std::string::npos);  // the baseline runs on every x86-64 CPU
 }
 
 TEST(StructureAware, IdenticalWhateverTheThreadCount) {
