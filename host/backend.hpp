@@ -26,5 +26,14 @@ struct BackendChoice {
 std::unique_ptr<BellmanStage> make_bellman_stage(const Problem& problem, const Model& model,
                                                  const BackendChoice& choice,
                                                  const std::function<void(const std::string& message, bool warning)>& notice);
+// The stage refers to the problem and the model, so both must outlive it: a
+// temporary for either does not compile (tests/ownership_test.cpp).
+using StageNotice = std::function<void(const std::string& message, bool warning)>;
+std::unique_ptr<BellmanStage> make_bellman_stage(const Problem&& problem, const Model& model,
+                                                 const BackendChoice& choice, const StageNotice& notice) = delete;
+std::unique_ptr<BellmanStage> make_bellman_stage(const Problem& problem, const Model&& model,
+                                                 const BackendChoice& choice, const StageNotice& notice) = delete;
+std::unique_ptr<BellmanStage> make_bellman_stage(const Problem&& problem, const Model&& model,
+                                                 const BackendChoice& choice, const StageNotice& notice) = delete;
 
 }  // namespace hevdp::dp

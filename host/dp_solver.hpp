@@ -100,6 +100,10 @@ struct ForwardResult {
 class FeasibilityCheck {
  public:
   FeasibilityCheck(const Problem& problem, const Model& model);
+  // It refers to both: temporaries would dangle, so they do not compile.
+  FeasibilityCheck(const Problem&& problem, const Model& model) = delete;
+  FeasibilityCheck(const Problem& problem, const Model&& model) = delete;
+  FeasibilityCheck(const Problem&& problem, const Model&& model) = delete;
   bool stage_has_feasible_control(int stage) const;
   std::vector<int> stages_without_feasible_control() const;  // on all cores
 

@@ -41,8 +41,9 @@ dp::ProblemShape p2_problem_shape(const Vehicle& vehicle, const Cycle& cycle, co
   return s;
 }
 
-P2Solver::P2Solver(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options, SolveSettings settings)
-    : vehicle_(vehicle), cycle_(cycle), options_(options), settings_(std::move(settings)) {
+P2Solver::P2Solver(Vehicle vehicle, Cycle cycle, P2Options options, SolveSettings settings)
+    : vehicle_(std::move(vehicle)), cycle_(std::move(cycle)), options_(std::move(options)),
+      settings_(std::move(settings)) {
   const auto start = std::chrono::steady_clock::now();
   const dp::ProblemShape shape = p2_problem_shape(vehicle_, cycle_, options_);
   const dp::StageKind kind = stage_kind_of(settings_.backend);

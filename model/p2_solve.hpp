@@ -25,12 +25,19 @@ struct SolveSettings {
 // stage with its prepared states (and, on OpenCL, the context, the built
 // program and the device buffers). Each solve() gives the same bits as a fresh
 // solver would (tests/p2_solve_test.cpp).
+//
+// Ownership: the solver keeps its own copy of the vehicle, the cycle and the
+// options (taken by value; pass std::move to avoid the copy), and owns the
+// problem, the model and the stage, which refers to those two. So
+// `P2Solver s(load_vehicle_json(f), nedc(), options, settings)` is safe: no
+// argument needs to outlive the constructor (tests/ownership_test.cpp). It
+// can be neither copied nor moved, since the stage refers to its members.
 class P2Solver {
  public:
   // Throws InputError when some stage cannot be driven at any soc, unless
   // options.clip_impossible_stages.
-  P2Solver(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options, SolveSettings settings);
-  P2Solver(const P2Solver&) = delete;  // the stage refers to problem_
+  P2Solver(Vehicle vehicle, Cycle cycle, P2Options options, SolveSettings settings);
+  P2Solver(const P2Solver&) = delete;  // the stage refers to problem_ and model_
   P2Solver& operator=(const P2Solver&) = delete;
 
   // `progress`, when set, replaces the settings' progress for this solve.
@@ -39,11 +46,13 @@ class P2Solver {
   // Made from the sizes and checked against the limit before the problem was built.
   const dp::MemoryEstimate& memory_estimate() const { return estimate_; }
   const P2Options& options() const { return options_; }
+  const Vehicle& vehicle() const { return vehicle_; }
+  const Cycle& cycle() const { return cycle_; }
   int n_stages() const { return problem_.n_stages; }
 
  private:
-  const Vehicle& vehicle_;
-  const Cycle& cycle_;
+  Vehicle vehicle_;
+  Cycle cycle_;
   P2Options options_;
   SolveSettings settings_;
   dp::Problem problem_;

@@ -3,8 +3,8 @@
 # AddressSanitizer and UndefinedBehaviorSanitizer (float-cast-overflow
 # included, every report fatal) into build-asan/, and run.
 #
-# What runs here, to fit CI's time: cycle_test, vehicle_io_test and
-# dp_engine_test whole; structure_aware_test and opencl_test on the tiny model
+# What runs here, to fit CI's time: cycle_test, vehicle_io_test,
+# dp_engine_test and ownership_test (P2Solver built from temporaries) whole; structure_aware_test and opencl_test on the tiny model
 # (the OpenCL tests on PoCL: batched transfers, work-group sizes, fallbacks,
 # refusals); the index and shape tests of memory_estimate_test. What does not:
 # the p2 comparisons of the fast stages with the full-grid reference (minutes
@@ -15,7 +15,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # program:gtest filter
-runs=(cycle_test:'*' vehicle_io_test:'*' dp_engine_test:'*'
+runs=(cycle_test:'*' vehicle_io_test:'*' dp_engine_test:'*' ownership_test:'*'
       structure_aware_test:'*Tiny*:*Ties*'
       opencl_test:'*Tiny*:*DeviceWith*:*NoPlatform*:*UnknownDevice*:*GridTooLarge*'
       memory_estimate_test:'IndexRange.*:ProblemShape.*')
