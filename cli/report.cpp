@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include "model/builtin_cycles.hpp"
-#include "model/p2_physics.h"
 
 namespace hevdp::cli {
 

@@ -5,9 +5,13 @@
 #include <cmath>
 
 #include "errors.hpp"
+#include "p2_gear_slots.hpp"
 #include "p2_physics.h"
 
 namespace hevdp {
+
+static_assert(kP2MaxGears == P2_MAX_GEARS, "the vehicle loader checks gears against the parameter layout");
+
 namespace {
 
 // Appends a table and records its offset in `slot`.

@@ -16,7 +16,7 @@
 
 #include "model/errors.hpp"
 #include "model/input_file.hpp"
-#include "p2_physics.h"  // P2_MAX_GEARS: the kernels' parameter layout has that many gear slots
+#include "model/p2_gear_slots.hpp"  // kP2MaxGears: the parameter layout has that many gear slots
 
 namespace hevdp {
 namespace {
@@ -415,8 +415,8 @@ class Validator : PathWalker {
   void check_consistency(const Vehicle& v) const {
     const Transmission& t = v.transmission;
     const auto n_gears = static_cast<Eigen::Index>(t.gear_ratios.size());
-    if (n_gears < 1 || n_gears > P2_MAX_GEARS)
-      fail(source_, "transmission.gear_ratios", fmt::format("expected 1 to {} gears, got {}", P2_MAX_GEARS, n_gears));
+    if (n_gears < 1 || n_gears > kP2MaxGears)
+      fail(source_, "transmission.gear_ratios", fmt::format("expected 1 to {} gears, got {}", kP2MaxGears, n_gears));
     check_count("transmission.gear_efficiencies", static_cast<Eigen::Index>(t.gear_efficiencies.size()), n_gears,
                 "values", "gear_ratios");
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds (MPI and the Python module required, so that
 # their tests run), runs the whole test suite (GoogleTest with the bad-input
-# corpus, plot and the Python module's pytest suite), checks the installed
+# corpus, plot and the Python module's pytest suite), builds the engine from
+# its own folders alone (check-engine-includes.sh), checks the installed
 # package with the examples and the build without MPI, runs the loaders' and
 # engine's tests under ASan + UBSan and fuzzes both loaders for 20 s each.
 # Needs ../shared/data.
@@ -14,6 +15,7 @@ ctest --test-dir build --output-on-failure -j 2
 # CPU (the others cannot run here): said in the CI log, not skipped silently.
 grep -h '^\[ instruction sets \]' build/Testing/Temporary/LastTest.log ||
   { echo "run-tests.sh: the instruction-set test did not report" >&2; exit 1; }
+bash scripts/check-engine-includes.sh
 bash scripts/check-install.sh
 bash scripts/check-without-mpi.sh
 bash scripts/sanitize.sh

@@ -8,8 +8,8 @@
 
 #include "fallback/bellman_stage.hpp"
 #include "host/dp_solver.hpp"
+#include "host/input_error.hpp"
 #include "integrator_problem.hpp"
-#include "model/errors.hpp"
 #include "solution_bits.hpp"
 
 namespace hevdp::dp {

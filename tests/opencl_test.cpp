@@ -13,7 +13,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/report.hpp"
 #include "host/opencl_bellman_stage.hpp"
 #include "integrator_problem.hpp"
 #include "model/builtin_vehicles.hpp"
@@ -21,6 +20,7 @@
 #include "model/p2_model.hpp"
 #include "model/p2_solve.hpp"
 #include "model/p2_study.hpp"
+#include "run_bits.hpp"
 #include "test_support.hpp"
 
 namespace hevdp::dp {
@@ -153,7 +153,7 @@ TEST(OpenCl, OneSolverForManyPenaltiesGivesTheCpuBits) {
     const P2Run on_device = solver.solve(pen, "x");
     const P2Run on_cpu = solve_p2(v, c, coarse_p2_options(pen), testing::cpu_backend(), "x");
     EXPECT_EQ(on_device.summary.backend, "opencl");
-    EXPECT_EQ(cli::trajectory_csv(on_device), cli::trajectory_csv(on_cpu));  // shortest round-trip text: same bits
+    EXPECT_TRUE(testing::same_step_bits(on_device, on_cpu));
   }
 }
 

@@ -5,11 +5,11 @@
 
 #include <cstring>
 
-#include "cli/report.hpp"
 #include "model/parametric_vehicle.hpp"
 #include "model/p2_model.hpp"
 #include "model/p2_physics.h"
 #include "model/p2_solve.hpp"
+#include "run_bits.hpp"
 #include "test_support.hpp"
 
 namespace hevdp {
@@ -93,24 +93,13 @@ void expect_reuse_matches_fresh(const std::string& backend) {
   const Penalties second{0.5, 0, 3};
   const P2Run reused = solver.solve(second, "x");
   const P2Run fresh = solve_p2(v, c, coarse(second), settings, "x");
-  // The CSV prints every double in its shortest round-trip form: equal text, equal bits.
-  EXPECT_EQ(cli::trajectory_csv(reused), cli::trajectory_csv(fresh)) << backend;
+  EXPECT_TRUE(testing::same_step_bits(reused, fresh)) << backend;
   EXPECT_EQ(std::memcmp(&reused.summary.total_cost_g, &fresh.summary.total_cost_g, sizeof(double)), 0) << backend;
   EXPECT_EQ(reused.summary.penalties.reserve_g, 3);
 }
 
 TEST(P2Solve, OneSolverForManyPenaltiesGivesFreshBitsOnCpu) { expect_reuse_matches_fresh("cpu"); }
 TEST(P2Solve, OneSolverForManyPenaltiesGivesFreshBitsOnTheReference) { expect_reuse_matches_fresh("reference"); }
-
-TEST(P2Solve, SummaryJsonRoundTripsToTheBit) {
-  const P2Run run = solve_p2(parametric_vehicle(), nedc(), coarse({0.5, 1, 0.3}), cpu_backend(), "round trip");
-  const nlohmann::ordered_json j = cli::summary_json(run.summary);
-  const P2Summary back = cli::summary_from_json(j);
-  EXPECT_EQ(cli::summary_json(back).dump(), j.dump());
-  EXPECT_EQ(std::memcmp(&back.fuel_g, &run.summary.fuel_g, sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(&back.torque_reserve_mean, &run.summary.torque_reserve_mean, sizeof(double)), 0);
-  EXPECT_EQ(back.engine_starts, run.summary.engine_starts);
-}
 
 TEST(P2Solve, EachPenaltyReducesItsMetricAndCostsFuel) {
   const Vehicle v = parametric_vehicle();

@@ -5,8 +5,8 @@
 
 #include <set>
 
-#include "cli/report.hpp"
 #include "model/errors.hpp"
+#include "model/p2_results.hpp"
 #include "model/p2_tuning.hpp"
 
 namespace hevdp {
@@ -168,14 +168,7 @@ TEST(FuelIncrease, IsUndefinedAgainstAReferenceThatUsesNoFuel) {
   EXPECT_FALSE(relative_fuel_increase(0, 0).has_value());
   ASSERT_TRUE(relative_fuel_increase(125, 100).has_value());
   EXPECT_EQ(*relative_fuel_increase(125, 100), 0.25);  // 1.25 - 1, exact in binary
-  const std::vector<P2Summary> runs{point(0, 3, 0.5), point(12.5, 1, 0.5)};
-  const std::string csv = cli::sweep_csv(runs);
-  EXPECT_EQ(csv.find("inf"), std::string::npos) << csv;
-  EXPECT_EQ(csv.find("nan"), std::string::npos) << csv;
-  EXPECT_NE(csv.find(",12.5,0,,"), std::string::npos) << csv;  // fuel_g, l/100 km, then the empty increase
-  const std::string table = cli::performance_table_markdown(runs);
-  EXPECT_EQ(table.find("inf"), std::string::npos) << table;
-  EXPECT_NE(table.find("the first row none"), std::string::npos) << table;
+  // How the CSV and tables write it: tests/report_test.cpp.
 }
 
 }  // namespace hevdp

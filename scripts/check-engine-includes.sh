@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The layering check: the generic DP engine builds from its own folders alone.
+# Copies host/, fallback/, kernels/ and include/hevdp/engine.hpp into a
+# scratch tree, compiles every engine source there with only that tree (and
+# the system's headers) on the include path, so that an include of model/,
+# cli/ or anything else fails the build, and links the tiny integrator model
+# of the tests (tests/engine_only/tiny_model_backends.cpp) against those
+# objects alone, with nothing of model/ or cli/, and runs it: reference, cpu
+# and opencl (PoCL in CI) must give the same bits. Called by run-tests.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=${HEVDP_JOBS:-2}
+scratch=$(mktemp -d /tmp/hevdp_engine_check.XXXXXX)
+trap 'rm -rf "$scratch"' EXIT
+src="$scratch/src"
+mkdir -p "$src/include/hevdp" "$src/tests" "$scratch/obj"
+cp -r host fallback kernels "$src/"
+cp include/hevdp/engine.hpp "$src/include/hevdp/"
+cp tests/integrator_model.h tests/integrator_problem.hpp tests/engine_only/tiny_model_backends.cpp "$src/tests/"
+# The embedded kernel sources, as CMake generates them (cmake/hevdp_embed.cmake).
+cmake "-DOUT=$src/embedded_kernels.cpp" \
+  "-DFILES=$src/kernels/dp_common.h|$src/kernels/dp_lanes.h|$src/kernels/dp_vector_lanes.h|$src/kernels/bellman_stage.cl" \
+  -P cmake/embed_sources.cmake
+cmake "-DOUT=$src/embedded_test_models.cpp" "-DFILES=$src/tests/integrator_model.h" -P cmake/embed_sources.cmake
+# The engine's flags (CMakeLists.txt): bit identity needs no contraction and no fast-math.
+flags=(-std=c++17 -O2 -ffp-contract=off -fno-fast-math -fopenmp
+       -DCL_HPP_TARGET_OPENCL_VERSION=120 -DCL_HPP_MINIMUM_OPENCL_VERSION=120 -DCL_HPP_ENABLE_EXCEPTIONS
+       -I"$src" -I"$src/kernels" -I"$src/include")
+sources=("$src"/host/*.cpp "$src/embedded_kernels.cpp")
+for header in "$src"/fallback/*.hpp "$src"/host/*.hpp "$src/include/hevdp/engine.hpp"; do
+  printf '#include "%s"\n' "${header#"$src/"}" > "$scratch/obj/$(basename "$header").cpp"  # each header stands alone
+  sources+=("$scratch/obj/$(basename "$header").cpp")
+done
+printf '%s\n' "${sources[@]}" |
+  xargs -P "$jobs" -I{} sh -c 'g++ "$@" -c "{}" -o "'"$scratch"'/obj/$(basename "{}").o"' _ "${flags[@]}"
+g++ "${flags[@]}" -I"$src/tests" "$src/tests/tiny_model_backends.cpp" "$src/embedded_test_models.cpp" \
+  "$scratch"/obj/*.cpp.o -lfmt -lOpenCL -o "$scratch/tiny_model_backends"
+"$scratch/tiny_model_backends"
+echo "check-engine-includes: host/, fallback/, kernels/ build and run alone"
