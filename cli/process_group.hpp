@@ -36,4 +36,22 @@ std::unique_ptr<ProcessGroup> mpi_world(int& argc, char**& argv);
 // on the number of ranks.
 std::vector<std::string> run_distributed(ProcessGroup& group, int n, const std::function<std::string(int)>& work);
 
+// The same for results of any type: they cross between ranks as text
+// (`encode`, then `decode` on every rank; summaries as JSON, which round-trips
+// them to the bit) only when there are several ranks. In a single process the
+// values are returned as `work` made them, never encoded.
+template <class T, class Work, class Encode, class Decode>
+std::vector<T> run_distributed(ProcessGroup& group, int n, Work work, Encode encode, Decode decode) {
+  std::vector<T> out;
+  out.reserve(static_cast<size_t>(n));
+  if (group.size() == 1) {
+    for (int i = 0; i < n; ++i) out.push_back(work(i));
+    return out;
+  }
+  const std::vector<std::string> text =
+      run_distributed(group, n, std::function<std::string(int)>([&](int i) { return encode(work(i)); }));
+  for (const std::string& t : text) out.push_back(decode(t));
+  return out;
+}
+
 }  // namespace hevdp::cli

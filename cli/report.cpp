@@ -122,6 +122,9 @@ nlohmann::ordered_json tuning_json(const TuneResult& r) {
   return j;
 }
 
+std::string encode_summary(const P2Summary& summary) { return summary_json(summary).dump(); }
+P2Summary decode_summary(const std::string& text) { return summary_from_json(nlohmann::ordered_json::parse(text)); }
+
 std::string trajectory_csv(const P2Run& run) {
   std::string out =
       "time_s,speed_kmh,accel_mps2,gear,alpha,mode,engine_on,engine_speed_rad_s,engine_torque_Nm,"

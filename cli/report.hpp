@@ -14,6 +14,10 @@ namespace hevdp::cli {
 nlohmann::ordered_json summary_json(const P2Summary& summary);
 // The inverse of summary_json, bit for bit (how MPI ranks hand summaries to the root).
 P2Summary summary_from_json(const nlohmann::ordered_json& json);
+// summary_json as text and back: a summary crossing between MPI ranks
+// (run_distributed; in one process summaries are never encoded).
+std::string encode_summary(const P2Summary& summary);
+P2Summary decode_summary(const std::string& text);
 std::string trajectory_csv(const P2Run& run);
 
 nlohmann::ordered_json penalties_json(const Penalties& penalties);  // {gear, start, reserve} in g

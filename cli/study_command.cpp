@@ -27,13 +27,15 @@ nlohmann::ordered_json tune_strategies(std::vector<Strategy>& strategies, P2Solv
   // The ranks tune different strategies, so the cache is this rank's alone.
   SolveCounter counter("study tuning", 0, !o.quiet && group.is_root());
   SummaryCache cache(tuning_solve(solver, o, group, counter), nullptr);
-  const std::vector<std::string> records = run_distributed(group, static_cast<int>(targets.size()), [&](int i) {
-    return tuning_json(tune_penalties({targets[i]}, [&](const Penalties& p) { return cache.get(p); })).dump();
-  });
+  const std::vector<nlohmann::ordered_json> records = run_distributed<nlohmann::ordered_json>(
+      group, static_cast<int>(targets.size()),
+      [&](int i) { return tuning_json(tune_penalties({targets[i]}, [&](const Penalties& p) { return cache.get(p); })); },
+      [](const nlohmann::ordered_json& j) { return j.dump(); },
+      [](const std::string& text) { return nlohmann::ordered_json::parse(text); });
   nlohmann::ordered_json tuning;
   for (size_t i = 0; i < records.size(); ++i) {
     Strategy& s = strategies[i + 1];
-    const nlohmann::ordered_json record = nlohmann::ordered_json::parse(records[i]);
+    const nlohmann::ordered_json& record = records[i];
     s.penalties = penalties_from_json(record.at("penalties"));
     tuning[s.name] = record;
   }
@@ -95,19 +97,27 @@ ResultFiles study_files(const MissionOptions& o, const Setup& setup, const Study
   // The four strategies, spread over the ranks.
   const int n = static_cast<int>(strategies.size());
   SolveCounter counter("study", (n + group.size() - 1) / group.size(), !o.quiet && group.is_root());
-  const std::vector<std::string> solved = run_distributed(group, n, [&](int i) {
-    const P2Run run = run_one(solver, strategies[i].penalties, o, group, strategies[i].name);
-    counter.finished(strategies[i].name);
-    return nlohmann::ordered_json{{"summary", summary_json(run.summary)}, {"trajectory", trajectory_csv(run)}}.dump();
-  });
+  // A strategy's summary and its trajectory.csv text.
+  using Solved = std::pair<P2Summary, std::string>;
+  const std::vector<Solved> solved = run_distributed<Solved>(
+      group, n,
+      [&](int i) {
+        const P2Run run = run_one(solver, strategies[i].penalties, o, group, strategies[i].name);
+        counter.finished(strategies[i].name);
+        return Solved{run.summary, trajectory_csv(run)};
+      },
+      [](const Solved& s) { return nlohmann::ordered_json{{"summary", summary_json(s.first)}, {"trajectory", s.second}}.dump(); },
+      [](const std::string& text) {
+        const nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
+        return Solved{summary_from_json(j.at("summary")), j.at("trajectory").get<std::string>()};
+      });
   if (!group.is_root()) return {};
   end_progress_line();  // the tables on stdout start on a line of their own
   std::vector<P2Summary> summaries;
   std::vector<std::string> trajectories;
-  for (const std::string& s : solved) {
-    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(s);
-    summaries.push_back(summary_from_json(j.at("summary")));
-    trajectories.push_back(j.at("trajectory").get<std::string>());
+  for (const Solved& s : solved) {
+    summaries.push_back(s.first);
+    trajectories.push_back(s.second);
   }
 
   nlohmann::ordered_json study;

@@ -27,12 +27,10 @@ void SummaryCache::prefetch(const std::vector<Penalties>& points) {
     alone = single_process();
     group = alone.get();
   }
-  // Summaries travel as JSON, which round-trips them to the bit.
-  const std::vector<std::string> solved = run_distributed(*group, static_cast<int>(missing.size()), [&](int i) {
-    return summary_json(solve_(missing[i])).dump();
-  });
-  for (size_t i = 0; i < missing.size(); ++i)
-    known_.emplace(key(missing[i]), summary_from_json(nlohmann::ordered_json::parse(solved[i])));
+  const std::vector<P2Summary> solved = run_distributed<P2Summary>(
+      *group, static_cast<int>(missing.size()), [&](int i) { return solve_(missing[i]); }, encode_summary,
+      decode_summary);
+  for (size_t i = 0; i < missing.size(); ++i) known_.emplace(key(missing[i]), solved[i]);
 }
 
 SummaryCache::Solve tuning_solve(P2Solver& solver, const MissionOptions& o, const ProcessGroup& group,

@@ -21,17 +21,18 @@ ResultFiles sweep_files(const MissionOptions& o, const Setup& setup, const std::
   const int on_root = (n + group.size() - 1) / group.size();
   SolveCounter counter(group.size() > 1 ? fmt::format("sweep, rank 0 ({} of {} points)", on_root, n) : "sweep",
                        on_root, !o.quiet && group.is_root());
-  const std::vector<std::string> solved = run_distributed(group, n, [&](int i) {
-    const Penalties& p = grid[i];
-    const std::string label = fmt::format("point {}/{} ({}, {}, {} g)", i + 1, n, p.gear_g, p.start_g, p.reserve_g);
-    const P2Summary s = run_one(solver, p, o, group, label).summary;
-    counter.finished(label);
-    return summary_json(s).dump();
-  });
+  const std::vector<P2Summary> points = run_distributed<P2Summary>(
+      group, n,
+      [&](int i) {
+        const Penalties& p = grid[i];
+        const std::string label = fmt::format("point {}/{} ({}, {}, {} g)", i + 1, n, p.gear_g, p.start_g, p.reserve_g);
+        const P2Summary s = run_one(solver, p, o, group, label).summary;
+        counter.finished(label);
+        return s;
+      },
+      encode_summary, decode_summary);
   if (!group.is_root()) return {};
   end_progress_line();  // the tables on stdout start on a line of their own
-  std::vector<P2Summary> points;
-  for (const std::string& s : solved) points.push_back(summary_from_json(nlohmann::ordered_json::parse(s)));
 
   nlohmann::ordered_json j;
   j["hevdp"] = build_info_json();

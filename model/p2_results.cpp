@@ -1,5 +1,6 @@
 #include "p2_results.hpp"
 
+#include "p2_params.hpp"
 #include "p2_physics.h"
 
 namespace hevdp {
@@ -47,6 +48,12 @@ P2Run describe_p2_run(const Vehicle& vehicle, const Cycle& cycle, const P2Option
   s.first_step_outside_grid = fwd.first_outside_stage;
   s.initial_violation = fwd.initial_violation;
 
+  // Shifts and starts are counted by the memory penalty the DP charges
+  // (p2_memory_penalty), evaluated with a factor of 1 for the event counted
+  // and 0 for the other, so the results count exactly what the DP penalised.
+  std::vector<dp_real> count_shifts(problem.params), count_starts(problem.params);
+  set_p2_penalties(count_shifts, {1, 0, 0});
+  set_p2_penalties(count_starts, {0, 1, 0});
   int reserve_steps = 0;
   double reserve_sum = 0;
   int mode_count[6] = {0, 0, 0, 0, 0, 0};
@@ -87,8 +94,15 @@ P2Run describe_p2_run(const Vehicle& vehicle, const Cycle& cycle, const P2Option
     st.stage_cost_g = fwd.stage_costs[k];
 
     s.fuel_g += op.fuel_rate_g_s * p[P2_DT_S];
-    if ((int)uk[P2_U_GEAR] != (int)x[P2_X_PREV_GEAR]) ++s.gear_shifts;
-    if (op.engine_on && x[P2_X_PREV_ENGINE_ON] == 0) ++s.engine_starts;
+    // The next memory as the DP's transition writes it (p2_line_memory), also
+    // where an infeasible forward pass holds the state.
+    dp_real inter[P2_N_INTERMEDIATE] = {0, 0, 0, 0};
+    inter[P2_INTER_ENGINE_ON] = (dp_real)op.engine_on;
+    dp_real x_next[DP_MAX_DIMS] = {0};
+    x_next[P2_X_SOC] = x[P2_X_SOC];
+    p2_line_memory(p, inter, uk, x_next);
+    s.gear_shifts += static_cast<int>(p2_memory_penalty(count_shifts.data(), x, x_next));
+    s.engine_starts += static_cast<int>(p2_memory_penalty(count_starts.data(), x, x_next));
     if (op.reserve_applies) {
       ++reserve_steps;
       reserve_sum += 1.0 - op.reserve_ratio;
