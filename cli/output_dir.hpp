@@ -1,8 +1,9 @@
-// Writes a result folder completely or not at all: every file is written into
-// a hidden staging folder beside the target first (`.NAME.partial-PID`), and
-// only once all are written does the staging folder become the target (one
-// rename, when the target does not exist yet) or its files are renamed into
-// the existing target. A failed write removes the staging folder.
+// Writes a result folder completely or not at all, through the program's one
+// writer (host/atomic_write.hpp): every file is written into a hidden staging
+// folder beside the target first (`.NAME.partial-PID`), and only once all are
+// written does the staging folder become the target (one rename, when the
+// target does not exist yet) or its files are renamed into the existing
+// target. A failed write removes the staging folder.
 #pragma once
 
 #include <string>
@@ -19,8 +20,6 @@ void check_output_location(const std::string& dir, const std::string& option);
 class OutputDir {
  public:
   explicit OutputDir(std::string dir);
-  OutputDir(OutputDir&&) = default;
-  ~OutputDir();  // removes the staging folder of a commit that did not finish
   // `file_name` may contain '/' for a file in a subfolder.
   void add(const std::string& file_name, const std::string& content);
   void commit();
@@ -28,7 +27,6 @@ class OutputDir {
  private:
   std::string dir_;
   std::vector<std::pair<std::string, std::string>> files_;
-  std::string staging_;  // set while a commit is under way
 };
 
 // A result folder's files in memory, in writing order: what a command writes

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cli/commands.hpp"
+#include "cli/output_dir.hpp"
 #include "model/builtin_vehicles.hpp"
 #include "model/vehicle_io.hpp"
 
@@ -22,11 +23,14 @@ int cmd_vehicle_export(const std::string& vehicle, const std::string& out_dir) {
   return 0;
 }
 
+// vehicle.json and maps/*.csv as one folder, all or nothing, like every
+// result folder (OutputDir).
 void export_vehicle(const Vehicle& vehicle, const std::string& source, const std::string& out_dir) {
   validate_vehicle(vehicle, source);
-  std::filesystem::create_directories(out_dir);
-  save_vehicle_json(vehicle, (std::filesystem::path(out_dir) / "vehicle.json").string());
-  export_vehicle_maps_csv(vehicle, (std::filesystem::path(out_dir) / "maps").string());
+  OutputDir out(out_dir);
+  out.add("vehicle.json", vehicle_json_text(vehicle));
+  for (const auto& [name, text] : vehicle_maps_csv_files(vehicle)) out.add("maps/" + name, text);
+  out.commit();
 }
 
 }  // namespace hevdp::cli

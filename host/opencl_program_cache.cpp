@@ -1,8 +1,6 @@
 #include "host/opencl_program_cache.hpp"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -14,6 +12,8 @@
 #include <optional>
 #include <system_error>
 #include <vector>
+
+#include "host/atomic_write.hpp"
 
 namespace hevdp::dp {
 namespace {
@@ -110,26 +110,18 @@ std::optional<std::string> read_file(const fs::path& path) {
   return text;
 }
 
-// Writes `bytes` to a temporary file beside `path`, flushes it to disk and
-// renames it over `path`: readers see the old entry or the whole new one.
-bool write_atomically(const fs::path& path, const std::string& bytes) {
+// Through the program's one writer (a temporary beside the entry, flushed and
+// renamed over it): readers see the old entry or the whole new one. A cache
+// that cannot be written is no error; the caller counts it.
+bool write_entry(const fs::path& path, const std::string& bytes) {
   std::error_code ec;
   fs::create_directories(path.parent_path(), ec);
-  const fs::path tmp = path.parent_path() / fmt::format(".{}.tmp-{}", path.filename().string(), ::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return false;
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n <= 0) break;
-    done += static_cast<std::size_t>(n);
-  }
-  const bool ok = done == bytes.size() && ::fsync(fd) == 0;
-  if (::close(fd) != 0 || !ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    fs::remove(tmp, ec);
+  try {
+    write_file_atomically(path.string(), bytes);
+    return true;
+  } catch (const std::runtime_error&) {
     return false;
   }
-  return true;
 }
 
 std::optional<cl::Program> program_from_binary(const cl::Context& context, const OpenClDevice& device,
@@ -185,7 +177,7 @@ cl::Program build_opencl_program(const cl::Context& context, const OpenClDevice&
   count(&ProgramCacheStats::builds);
   if (!dir.empty()) {
     const std::vector<std::vector<unsigned char>> binaries = program.getInfo<CL_PROGRAM_BINARIES>();
-    const bool ok = binaries.size() == 1 && !binaries[0].empty() && write_atomically(entry, encode(key, binaries[0]));
+    const bool ok = binaries.size() == 1 && !binaries[0].empty() && write_entry(entry, encode(key, binaries[0]));
     count(ok ? &ProgramCacheStats::writes : &ProgramCacheStats::write_failures);
   }
   return program;

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "host/atomic_write.hpp"
 #include "model/errors.hpp"
 #include "model/input_file.hpp"
 #include "model/p2_gear_slots.hpp"  // kP2MaxGears: the parameter layout has that many gear slots
@@ -513,44 +514,6 @@ std::string nlohmann_detail(const std::string& what) {
   return bracket == std::string::npos ? what : what.substr(bracket + 2);
 }
 
-struct PendingFile {
-  fs::path path;
-  std::string content;
-};
-
-// All or nothing: every file is first written in full as a temporary beside
-// its target, and only then are the temporaries renamed over the targets. A
-// rename within one folder fails only if the folder changes under us (or a
-// target is a directory), the one case that can leave a partial set.
-void write_files_atomically(const std::vector<PendingFile>& files) {
-  std::vector<fs::path> temporaries;
-  const auto discard_temporaries = [&] {
-    std::error_code ignored;
-    for (const fs::path& tmp : temporaries) fs::remove(tmp, ignored);
-  };
-  for (const PendingFile& file : files) {
-    fs::path tmp = file.path;
-    tmp += ".tmp";
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (out) temporaries.push_back(tmp);  // only what we created is ours to remove
-    out << file.content;
-    out.close();
-    if (!out) {
-      const int error = errno;
-      discard_temporaries();
-      fail(tmp.string(), "", fmt::format("cannot write: {}", std::strerror(error)));
-    }
-  }
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    std::error_code error;
-    fs::rename(temporaries[i], files[i].path, error);
-    if (error) {
-      discard_temporaries();
-      fail(files[i].path.string(), "", fmt::format("cannot replace with {}: {}", temporaries[i].string(), error.message()));
-    }
-  }
-}
-
 // fmt's "{}" prints the shortest text that reads back as the same double.
 std::string curve_csv(CurveKeys keys, const Curve& c) {
   std::string out = fmt::format("{},{}\n", keys.x, keys.y);
@@ -616,32 +579,43 @@ Vehicle parse_vehicle_json(const std::string& text, const std::string& path) {
   return vehicle_from_json(json, path);
 }
 
+std::string vehicle_json_text(const Vehicle& vehicle) { return vehicle_to_json(vehicle).dump(2) + "\n"; }
+
 void save_vehicle_json(const Vehicle& vehicle, const std::string& path) {
   // A file that would not load again is not worth writing.
   validate_vehicle(vehicle, describe(vehicle));
-  write_files_atomically({{path, vehicle_to_json(vehicle).dump(2) + "\n"}});
+  try {
+    write_file_atomically(path, vehicle_json_text(vehicle));
+  } catch (const std::runtime_error& e) {
+    fail(path, "", e.what());
+  }
 }
 
-void export_vehicle_maps_csv(const Vehicle& vehicle, const std::string& dir) {
+std::vector<std::pair<std::string, std::string>> vehicle_maps_csv_files(const Vehicle& vehicle) {
   // Also guarantees that every map matches its grids before we index into it.
   validate_vehicle(vehicle, describe(vehicle));
-  std::error_code error;
-  fs::create_directories(dir, error);
-  if (error) fail(dir, "", fmt::format("cannot create directory: {}", error.message()));
-  const fs::path d(dir);
   const Engine& e = vehicle.engine;
   const EMachine& m = vehicle.e_machine;
   const Battery& b = vehicle.battery;
-  write_files_atomically({
-      {d / "engine_torque_max.csv", curve_csv(kTorqueCurve, e.torque_max_Nm)},
-      {d / "engine_fuel_rate.csv", map_csv(kFuelMap, e.fuel_rate_g_s)},
-      {d / "em_torque_max.csv", curve_csv(kTorqueCurve, m.torque_max_Nm)},
-      {d / "em_torque_min.csv", curve_csv(kTorqueCurve, m.torque_min_Nm)},
-      {d / "em_efficiency.csv", map_csv(kEfficiencyMap, m.efficiency)},
-      {d / "battery_ocv.csv", curve_csv(kOcvCurve, b.open_circuit_voltage_V)},
-      {d / "battery_resistance.csv", curve_csv(kResistanceCurve, b.internal_resistance_ohm)},
-      {d / "gears.csv", gears_csv(vehicle.transmission)},
-  });
+  return {
+      {"engine_torque_max.csv", curve_csv(kTorqueCurve, e.torque_max_Nm)},
+      {"engine_fuel_rate.csv", map_csv(kFuelMap, e.fuel_rate_g_s)},
+      {"em_torque_max.csv", curve_csv(kTorqueCurve, m.torque_max_Nm)},
+      {"em_torque_min.csv", curve_csv(kTorqueCurve, m.torque_min_Nm)},
+      {"em_efficiency.csv", map_csv(kEfficiencyMap, m.efficiency)},
+      {"battery_ocv.csv", curve_csv(kOcvCurve, b.open_circuit_voltage_V)},
+      {"battery_resistance.csv", curve_csv(kResistanceCurve, b.internal_resistance_ohm)},
+      {"gears.csv", gears_csv(vehicle.transmission)},
+  };
+}
+
+void export_vehicle_maps_csv(const Vehicle& vehicle, const std::string& dir) {
+  const std::vector<std::pair<std::string, std::string>> files = vehicle_maps_csv_files(vehicle);
+  try {
+    write_folder_atomically(dir, files);
+  } catch (const std::runtime_error& e) {
+    fail(dir, "", e.what());
+  }
 }
 
 }  // namespace hevdp

@@ -25,20 +25,24 @@ Vehicle parse_vehicle_json(const std::string& text, const std::string& source_na
 nlohmann::ordered_json vehicle_to_json(const Vehicle& vehicle);
 Vehicle vehicle_from_json(const nlohmann::ordered_json& json, const std::string& source_name);
 
-// Validates, then writes path + ".tmp" beside it and renames it over path, so
-// a reader never sees a half-written file. Doubles are printed so that they
-// read back bit-identical.
+// The file's text: doubles printed so that they read back bit-identical.
+std::string vehicle_json_text(const Vehicle& vehicle);
+// Validates, then writes the file through the program's one writer
+// (host/atomic_write.hpp: a temporary beside it, renamed over it), so a reader
+// never sees a half-written file.
 void save_vehicle_json(const Vehicle& vehicle, const std::string& path);
 
 // Finite values, grids, array lengths, physical sanity and the coverage the
 // DP needs from each table. Field paths in messages are the JSON ones.
 void validate_vehicle(const Vehicle& vehicle, const std::string& source_name);
 
-// Writes, into dir (created if needed): engine_torque_max.csv,
+// The maps as CSV files, name and text: engine_torque_max.csv,
 // engine_fuel_rate.csv, em_torque_max.csv, em_torque_min.csv,
 // em_efficiency.csv, battery_ocv.csv, battery_resistance.csv and gears.csv.
-// Maps are in long format, one row per grid node. All files are written as
-// temporaries first, so a failure leaves none of them behind.
+// Maps are in long format, one row per grid node. Validates first.
+std::vector<std::pair<std::string, std::string>> vehicle_maps_csv_files(const Vehicle& vehicle);
+// Writes those into dir (created if needed), all or nothing, through the
+// program's one writer (host/atomic_write.hpp).
 void export_vehicle_maps_csv(const Vehicle& vehicle, const std::string& dir);
 
 }  // namespace hevdp

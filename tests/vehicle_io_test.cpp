@@ -1,10 +1,12 @@
 #include "model/vehicle_io.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -568,11 +570,37 @@ TEST_F(VehicleIoTest, CsvExportWritesEveryCurveAndMap) {
 }
 
 TEST_F(VehicleIoTest, CsvExportIsAllOrNothing) {
-  // A directory where one temporary must go makes the sixth of eight writes fail.
-  fs::create_directory(dir_ / "battery_ocv.csv.tmp");
-  expect_contains(input_error_of([&] { export_vehicle_maps_csv(small_vehicle(), dir_.string()); }),
-                  "battery_ocv.csv.tmp: cannot write");
-  EXPECT_EQ(names_in(dir_), std::vector<std::string>{"battery_ocv.csv.tmp"});
+  // Files may grow only to the size of the first of the eight (SIGXFSZ
+  // ignored, so the write fails rather than the process): a later, larger
+  // one fails after the first was written in full.
+  const std::vector<std::pair<std::string, std::string>> files = vehicle_maps_csv_files(small_vehicle());
+  const rlim_t limit = files[0].second.size();
+  size_t larger = 1;
+  while (larger < files.size() && files[larger].second.size() <= limit) ++larger;
+  ASSERT_LT(larger, files.size()) << "no file larger than the first";
+  rlimit saved{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
+  void (*old_handler)(int) = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = saved;
+  small.rlim_cur = limit;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  const std::string message = input_error_of([&] { export_vehicle_maps_csv(small_vehicle(), (dir_ / "maps").string()); });
+  setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, old_handler);
+  expect_contains(message, files[larger].first + "': File too large");
+  EXPECT_TRUE(names_in(dir_).empty()) << "neither the folder nor its staging folder is left";
+  // Into an existing folder, a failure leaves it as it was.
+  fs::create_directory(dir_ / "maps");
+  std::ofstream(dir_ / "maps" / "gears.csv") << "old";
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::signal(SIGXFSZ, SIG_IGN);
+  const std::string again = input_error_of([&] { export_vehicle_maps_csv(small_vehicle(), (dir_ / "maps").string()); });
+  setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, old_handler);
+  expect_contains(again, "File too large");
+  EXPECT_EQ(names_in(dir_ / "maps"), std::vector<std::string>{"gears.csv"});
+  EXPECT_EQ(read_text(dir_ / "maps" / "gears.csv"), "old");
+  EXPECT_EQ(names_in(dir_), std::vector<std::string>{"maps"});
 }
 
 TEST_F(VehicleIoTest, CsvExportRefusesAnInvalidVehicle) {

@@ -1,5 +1,10 @@
 """All-or-nothing output: files are written into a temporary folder beside the
-target and moved in place only when everything has been written."""
+target and moved in place only when everything has been written.
+
+The same rule as the program's one C++ writer (host/atomic_write.hpp), kept in
+Python because matplotlib writes the figures here: a staging folder beside the
+target, renamed into place as a whole when the target does not exist, else its
+files renamed in one by one (each whole, old or new); a failure removes it."""
 
 import os
 import shutil
