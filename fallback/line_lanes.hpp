@@ -6,6 +6,7 @@
 // picks the widest the CPU has (x86-64 without AVX runs the SSE2 build).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "dp_common.h"
@@ -28,6 +29,13 @@ struct Stage {
   int n_controls;
   int n_groups;
   const dp_real* penalty;  // [m * n_groups + k]: memory penalty from memory combination m into group k
+  // The first memory combination whose penalty row equals m's: rows that
+  // are equal (all of them when no penalty is set) give the same argmin.
+  const int* same_penalties_as;
+  // The groups some control of this stage leads to, in increasing order:
+  // the others hold no candidate.
+  const int* used_groups;
+  int n_used_groups;
   const int* offsets;      // flat offset of memory combination m
   const int* base_states;  // flat index of base state b
   int n_base;
@@ -46,7 +54,22 @@ struct Stage {
   // neighbours.
   dp_real* rows_out;
   dp_real* violation_rows_out;
+  // Whether the next stage's violation is one value at every state, and
+  // which (dp_line_value_uniform).
+  bool violation_next_is_uniform;
+  dp_real violation_next_uniform;
+  // Per block of this stage: its states' violation where they all have the
+  // same, NaN otherwise; the stage before reduces them (uniform_violation).
+  dp_real* block_violation;
 };
+
+// One value of a value function at every state, from the blocks' values.
+inline bool uniform_violation(const dp_real* block_violation, int n_blocks, dp_real* value) {
+  for (int b = 0; b < n_blocks; ++b)
+    if (!(block_violation[b] == block_violation[0])) return false;  // NaN is never uniform
+  *value = block_violation[0];
+  return n_blocks > 0;
+}
 
 // Per thread: the best violation key, part before the memory penalty and
 // control per group and lane ([group * lanes + lane]).
@@ -104,27 +127,38 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
     dp_real* violation_at_next = weight + 5 * lanes;
     const int* node = w.lane_int + (a & 1) * 2 * lanes;
     const int* valid = node + lanes;
+    const bool uniform = s.violation_next_is_uniform;
     // Neighbouring soc states mostly land on neighbouring nodes (the battery
-    // current changes little across a block): then the loads are four
-    // contiguous runs, which vectorize; otherwise one load at a time.
+    // current changes little across a block): then the loads are contiguous
+    // runs, which vectorize; otherwise one load at a time.
     int scattered = 0;
     for (int l = 0; l < lanes; ++l) scattered |= node[l] - l - node[0];
     if (scattered == 0) {
       const dp_real* row = c.row + node[0];
-      const dp_real* violation_row = c.violation_row + node[0];
 #pragma omp simd  // the rows are read-only here, the lane buffers other memory
       for (int l = 0; l < lanes; ++l) {
         at_node[l] = row[l];
         at_next[l] = row[l + 1];
-        violation_at_node[l] = violation_row[l];
-        violation_at_next[l] = violation_row[l + 1];
       }
     } else {
       for (int l = 0; l < lanes; ++l) {
         at_node[l] = c.row[node[l]];
         at_next[l] = c.row[node[l] + 1];
-        violation_at_node[l] = c.violation_row[node[l]];
-        violation_at_next[l] = c.violation_row[node[l] + 1];
+      }
+    }
+    if (!uniform) {
+      if (scattered == 0) {
+        const dp_real* violation_row = c.violation_row + node[0];
+#pragma omp simd
+        for (int l = 0; l < lanes; ++l) {
+          violation_at_node[l] = violation_row[l];
+          violation_at_next[l] = violation_row[l + 1];
+        }
+      } else {
+        for (int l = 0; l < lanes; ++l) {
+          violation_at_node[l] = c.violation_row[node[l]];
+          violation_at_next[l] = c.violation_row[node[l] + 1];
+        }
       }
     }
     if (a + 1 < s.n_controls) locate(a + 1);
@@ -132,18 +166,36 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
     dp_real* group_before = w.before + c.group * kLanes;
     int* group_control = w.control + c.group * kLanes;
     // Controls come in index order (dp_offer_to_group).
-#pragma omp simd
-    for (int l = 0; l < lanes; ++l) {
-      dp_real violation;
-      const dp_real before = c.cost + dp_line_value(at_node[l], at_next[l], violation_at_node[l], violation_at_next[l],
-                                                    weight[l], outside[l], valid[l], &violation);
+    auto offer = [&](int l, dp_real before, dp_real violation) {
       least_violation[l] = dp_least(least_violation[l], violation);
       dp_offer_to_group(dp_violation_key(violation), before, c.index, &group_violation_key[l], &group_before[l],
                         &group_control[l]);
+    };
+    if (uniform) {
+      const dp_real v = s.violation_next_uniform;
+#pragma omp simd
+      for (int l = 0; l < lanes; ++l) {
+        dp_real violation;
+        const dp_real before =
+            c.cost + dp_line_value_uniform(at_node[l], at_next[l], weight[l], v, outside[l], valid[l], &violation);
+        offer(l, before, violation);
+      }
+    } else {
+#pragma omp simd
+      for (int l = 0; l < lanes; ++l) {
+        dp_real violation;
+        const dp_real before = c.cost + dp_line_value(at_node[l], at_next[l], violation_at_node[l],
+                                                      violation_at_next[l], weight[l], outside[l], valid[l], &violation);
+        offer(l, before, violation);
+      }
     }
   }
   const int n_valid = s.n_base - first < kLanes ? s.n_base - first : kLanes;
+  bool same_violation = true;
+  for (int l = 1; l < n_valid; ++l) same_violation = same_violation && least_violation[l] == least_violation[0];
+  s.block_violation[first / kLanes] = same_violation ? least_violation[0] : NAN;
   for (int m = 0; m < n_groups; ++m) {
+    if (s.same_penalties_as[m] != m) continue;
     dp_real best_violation_key[kLanes];
     dp_real best_total[kLanes];
     dp_real best_before[kLanes];
@@ -154,7 +206,8 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
       best_before[l] = INFINITY;
       best_control[l] = 0;
     }
-    for (int k = 0; k < n_groups; ++k) {
+    for (int j = 0; j < s.n_used_groups; ++j) {
+      const int k = s.used_groups[j];
       const dp_real penalty = s.penalty[m * n_groups + k];
       const dp_real* group_violation_key = w.violation_key + k * kLanes;
       const dp_real* group_before = w.before + k * kLanes;
@@ -164,13 +217,16 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
         dp_offer(group_violation_key[l], group_before[l], group_control[l], penalty, &best_violation_key[l],
                  &best_total[l], &best_before[l], &best_control[l]);
     }
-    for (int l = 0; l < n_valid; ++l) {
-      const int state = s.base_states[first + l] + s.offsets[m];
-      s.cost_to_go[state] = best_total[l];
-      s.violation[state] = least_violation[l];
-      s.policy[state] = static_cast<uint32_t>(best_control[l]);
-      s.rows_out[m * s.row_length + first + l] = best_total[l];
-      s.violation_rows_out[m * s.row_length + first + l] = least_violation[l];
+    for (int same = m; same < n_groups; ++same) {
+      if (s.same_penalties_as[same] != m) continue;
+      for (int l = 0; l < n_valid; ++l) {
+        const int state = s.base_states[first + l] + s.offsets[same];
+        s.cost_to_go[state] = best_total[l];
+        s.violation[state] = least_violation[l];
+        s.policy[state] = static_cast<uint32_t>(best_control[l]);
+        s.rows_out[same * s.row_length + first + l] = best_total[l];
+        s.violation_rows_out[same * s.row_length + first + l] = least_violation[l];
+      }
     }
   }
 }

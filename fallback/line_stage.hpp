@@ -28,7 +28,7 @@ class LineStage {
   LineStage(const Problem& problem, const MemoryLayout& layout, const std::vector<dp_real>& sinter,
             const std::vector<dp_real>& penalty, int line_dim, line::Isa isa)
       : problem_(problem), grid_(problem.states.to_shared()), layout_(layout), line_dim_(line_dim), isa_(isa),
-        penalty_(penalty) {
+        penalty_(penalty), same_penalties_as_(first_equal_penalty_rows(penalty, layout.n_groups)) {
     constexpr int nsi = Functions::kStateIntermediate;
     n_base_ = static_cast<int>(layout.base_states.size());
     n_blocks_ = (n_base_ + kLanes - 1) / kLanes;
@@ -43,6 +43,7 @@ class LineStage {
     }
     for (auto& rows : rows_) rows.resize(static_cast<std::size_t>(layout.n_groups) * row_length_);
     for (auto& rows : violation_rows_) rows.resize(static_cast<std::size_t>(layout.n_groups) * row_length_);
+    for (auto& values : block_violation_) values.resize(n_blocks_);
   }
 
   // One stage from controls prepared for it.
@@ -51,7 +52,10 @@ class LineStage {
     to_rows(rows.violation_next, violation_rows_[1]);
     selected_.clear();
     select(controls, 0, controls.size(), 1, selected_);
-    const line::Stage s = view(selected_, rows.cost_to_go, rows.violation, rows.policy, 0);
+    find_used_groups(selected_, used_groups_[0]);
+    Uniform next;
+    next.is = uniform_over_states(rows.violation_next, &next.value);
+    const line::Stage s = view(selected_, rows.cost_to_go, rows.violation, rows.policy, 0, next);
 #pragma omp parallel
     {
       Workspace w(layout_.n_groups);
@@ -79,6 +83,11 @@ class LineStage {
         2, std::vector<std::vector<line::Control>>(static_cast<std::size_t>(n_chunks)));
     std::vector<std::vector<line::Control>> selected(2);
     std::vector<std::vector<uint32_t>> policy_rows(2, std::vector<uint32_t>(static_cast<std::size_t>(sol.n_states)));
+    // Per stage, whether its violation is one value (dp_line_value_uniform):
+    // written by the thread that finishes the stage, read by those of the
+    // stage before once it is done.
+    std::vector<Uniform> uniform(static_cast<std::size_t>(n_stages) + 1);
+    uniform[n_stages].is = uniform_over_states(sol.violation_at(n_stages), &uniform[n_stages].value);
     const dp_real* params = problem_.params.data();
     to_rows(sol.cost_to_go_at(n_stages), rows_[n_stages & 1]);
     to_rows(sol.violation_at(n_stages), violation_rows_[n_stages & 1]);
@@ -98,16 +107,18 @@ class LineStage {
           if (sc.prepare_finished.fetch_add(1, std::memory_order_acq_rel) == n_chunks - 1) {
             selected[p].clear();  // in control order, as the reference's loop
             for (const auto& chunk : chunk_selected[p]) selected[p].insert(selected[p].end(), chunk.begin(), chunk.end());
+            find_used_groups(selected[p], used_groups_[p]);
             sc.ready.store(1, std::memory_order_release);
           }
         }
         wait_for_flag(sc.ready);
         if (k + 1 < n_stages) wait_for_flag(counters[k + 1].done);
         const line::Stage s = view(selected[p], sol.cost_to_go.data() + k * sol.n_states,
-                                   sol.violation.data() + k * sol.n_states, policy_rows[p].data(), p);
+                                   sol.violation.data() + k * sol.n_states, policy_rows[p].data(), p, uniform[k + 1]);
         for (int b; (b = sc.blocks_claimed.fetch_add(1, std::memory_order_relaxed)) < n_blocks_;) {
           Functions::line_blocks(isa_, s, b, b + 1, w.scratch());
           if (sc.blocks_finished.fetch_add(1, std::memory_order_acq_rel) == n_blocks_ - 1) {
+            uniform[k].is = line::uniform_violation(block_violation_[p].data(), n_blocks_, &uniform[k].value);
             sol.policy.set_stage(k, policy_rows[p].data());
             relay.publish(n_stages - k);
             sc.done.store(1, std::memory_order_release);
@@ -121,6 +132,29 @@ class LineStage {
  private:
   static constexpr int kLanes = line::kLanes;
   static constexpr int kPrepareChunk = 32;
+
+  // line::Stage::used_groups of a stage's selected controls.
+  void find_used_groups(const std::vector<line::Control>& controls, std::vector<int>& used) const {
+    std::vector<char> is_used(static_cast<std::size_t>(layout_.n_groups), 0);
+    for (const line::Control& c : controls) is_used[c.group] = 1;
+    used.clear();
+    for (int k = 0; k < layout_.n_groups; ++k)
+      if (is_used[k]) used.push_back(k);
+  }
+
+  struct Uniform {
+    bool is = false;
+    dp_real value = 0;
+  };
+
+  // Whether a violation (one value per state) is one value everywhere.
+  bool uniform_over_states(const dp_real* violation, dp_real* value) const {
+    const long long n = problem_.states.n_states();
+    for (long long i = 1; i < n; ++i)
+      if (!(violation[i] == violation[0])) return false;
+    *value = violation[0];
+    return n > 0 && violation[0] == violation[0];
+  }
 
   struct Workspace {
     explicit Workspace(int n_groups)
@@ -166,12 +200,15 @@ class LineStage {
   }
 
   // rows_out: which of the alternating rows the stage writes.
+  // next: whether the next stage's violation is uniform.
   line::Stage view(const std::vector<line::Control>& controls, dp_real* cost_to_go, dp_real* violation,
-                   uint32_t* policy, int rows_out) {
+                   uint32_t* policy, int rows_out, Uniform next) {
     return {problem_.params.data(), controls.data(), static_cast<int>(controls.size()), layout_.n_groups,
-            penalty_.data(), layout_.offsets.data(), layout_.base_states.data(), n_base_, x_.data(), sinter_.data(),
+            penalty_.data(), same_penalties_as_.data(), used_groups_[rows_out].data(),
+            static_cast<int>(used_groups_[rows_out].size()), layout_.offsets.data(), layout_.base_states.data(), n_base_, x_.data(), sinter_.data(),
             row_length_, grid_.lo[line_dim_], grid_.step[line_dim_], grid_.inv_step[line_dim_], grid_.size[line_dim_],
-            cost_to_go, violation, policy, rows_[rows_out].data(), violation_rows_[rows_out].data()};
+            cost_to_go, violation, policy, rows_[rows_out].data(), violation_rows_[rows_out].data(), next.is,
+            next.value, block_violation_[rows_out].data()};
   }
 
   const Problem& problem_;
@@ -186,7 +223,10 @@ class LineStage {
   std::vector<dp_real> sinter_;  // the same for each state intermediate, one after the other
   std::vector<dp_real> rows_[2];  // the cost-to-go along the line of even and odd stages
   std::vector<dp_real> violation_rows_[2];  // the same for the violation
+  std::vector<dp_real> block_violation_[2];  // line::Stage::block_violation of even and odd stages
+  std::vector<int> used_groups_[2];          // line::Stage::used_groups of even and odd stages
   const std::vector<dp_real>& penalty_;
+  std::vector<int> same_penalties_as_;  // line::Stage::same_penalties_as (first_equal_penalty_rows)
   std::vector<line::Control> selected_;
 };
 

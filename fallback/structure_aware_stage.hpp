@@ -49,6 +49,7 @@ class StructureAwareBellmanStage : public BellmanStage {
     penalty_ = layout_.penalty_table(grid_, [&](const dp_real* xm, const dp_real* xk) {
       return Functions::memory_penalty(problem_.params.data(), xm, xk);
     });
+    same_penalties_as_ = first_equal_penalty_rows(penalty_, layout_.n_groups);
     if constexpr (HasLineForm<Functions>::value) {
       const int line_dim = LineStage<Functions>::line_dimension(problem_);
       if (line_dim >= 0)
@@ -98,15 +99,22 @@ class StructureAwareBellmanStage : public BellmanStage {
           dp_offer_to_group(dp_violation_key(violation), before, c, &g.violation_key, &g.before_memory, &g.control);
         }
         for (int m = 0; m < n_groups; ++m) {
+          const int s = layout_.base_states[b] + layout_.offsets[m];
+          rows.violation[s] = least_violation;
+          if (same_penalties_as_[m] != m) {  // the same argmin as an earlier combination's
+            const int same = layout_.base_states[b] + layout_.offsets[same_penalties_as_[m]];
+            rows.cost_to_go[s] = rows.cost_to_go[same];
+            rows.policy[s] = rows.policy[same];
+            continue;
+          }
           dp_candidate best = dp_no_candidate();
           for (int k = 0; k < n_groups; ++k) {
             const Group& g = groups[k];
+            if (!(g.before_memory < INFINITY)) continue;  // no candidate: an infinite total never wins (dp_better)
             dp_offer(g.violation_key, g.before_memory, g.control, penalty_[static_cast<std::size_t>(m) * n_groups + k],
                      &best.violation_key, &best.total, &best.before_memory, &best.control);
           }
-          const int s = layout_.base_states[b] + layout_.offsets[m];
           rows.cost_to_go[s] = best.total;
-          rows.violation[s] = least_violation;
           rows.policy[s] = static_cast<uint32_t>(best.control);
         }
       }
@@ -126,6 +134,7 @@ class StructureAwareBellmanStage : public BellmanStage {
   MemoryLayout layout_;
   std::vector<dp_real> sinter_;  // per base state
   std::vector<dp_real> penalty_;  // MemoryLayout::penalty_table
+  std::vector<int> same_penalties_as_;  // first_equal_penalty_rows of penalty_
   line::Isa isa_;
   std::unique_ptr<LineStage<Functions>> line_;  // when the model and the grid have the line form
 };

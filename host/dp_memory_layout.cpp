@@ -1,5 +1,7 @@
 #include "host/dp_memory_layout.hpp"
 
+#include <cstring>
+
 namespace hevdp::dp {
 
 MemoryLayout::MemoryLayout(const StateGrid& grid) {
@@ -34,6 +36,21 @@ std::vector<int> MemoryLayout::packed() const {
   out.insert(out.end(), group_strides.begin(), group_strides.end());
   out.insert(out.end(), offsets.begin(), offsets.end());
   return out;
+}
+
+std::vector<int> first_equal_penalty_rows(const std::vector<dp_real>& table, int n_groups) {
+  std::vector<int> first(static_cast<std::size_t>(n_groups));
+  const std::size_t row_bytes = sizeof(dp_real) * static_cast<std::size_t>(n_groups);
+  for (int m = 0; m < n_groups; ++m) {
+    first[m] = m;
+    for (int earlier = 0; earlier < m; ++earlier)
+      if (std::memcmp(&table[static_cast<std::size_t>(m) * n_groups],
+                      &table[static_cast<std::size_t>(earlier) * n_groups], row_bytes) == 0) {
+        first[m] = earlier;
+        break;
+      }
+  }
+  return first;
 }
 
 int line_dimension(const StateGrid& grid) {

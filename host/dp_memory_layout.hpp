@@ -50,6 +50,13 @@ struct MemoryLayout {
   std::vector<int> packed() const;
 };
 
+// For each memory combination m, the first m' <= m whose row of a penalty
+// table (MemoryLayout::penalty_table) has the same bits as m's: combinations
+// with equal rows choose among the groups alike, so a stage reduces once per
+// distinct row and copies the result to the others. Without penalties every
+// row is zero: one reduction instead of n_groups.
+std::vector<int> first_equal_penalty_rows(const std::vector<dp_real>& table, int n_groups);
+
 // The dimension of the line form (kernels/dp_common.h): the only non-memory
 // dimension when it is continuous with two nodes or more, else -1.
 int line_dimension(const StateGrid& grid);

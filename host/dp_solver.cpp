@@ -31,7 +31,9 @@ Solution solve_backward(const Problem& problem, const Model& model, BellmanStage
   sol.violation.resize(values);
   sol.policy = PolicyStore(sol.n_stages, sol.n_states, problem.controls.n_controls());
   std::copy(problem.terminal_cost.begin(), problem.terminal_cost.end(), sol.cost_to_go.begin() + terminal_row);
-  if (!problem.terminal_violation.empty())
+  if (problem.terminal_violation.empty())
+    std::fill(sol.violation.begin() + terminal_row, sol.violation.end(), dp_real{0});
+  else
     std::copy(problem.terminal_violation.begin(), problem.terminal_violation.end(), sol.violation.begin() + terminal_row);
   stage.run_backward(sol, progress);
   return sol;

@@ -11,6 +11,7 @@
 #include "host/dp_model.hpp"
 #include "host/dp_policy_store.hpp"
 #include "host/dp_problem.hpp"
+#include "host/dp_value_array.hpp"
 
 namespace hevdp::dp {
 
@@ -49,8 +50,8 @@ StageKind stage_kind(const BellmanStage& stage);
 struct Solution {
   int n_stages = 0;
   long long n_states = 0;
-  std::vector<dp_real> cost_to_go;  // (n_stages + 1) x n_states; the last row is the terminal cost
-  std::vector<dp_real> violation;   // the same for the level-set value; the last row is the terminal violation
+  ValueArray cost_to_go;  // (n_stages + 1) x n_states; the last row is the terminal cost
+  ValueArray violation;   // the same for the level-set value; the last row is the terminal violation
   PolicyStore policy;
   const dp_real* cost_to_go_at(int stage) const { return cost_to_go.data() + stage * n_states; }
   const dp_real* violation_at(int stage) const { return violation.data() + stage * n_states; }

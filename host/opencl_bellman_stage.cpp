@@ -113,7 +113,9 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
     if (options.structure_aware) {
       base_states_ = upload(context_, layout.base_states);
       memory_layout_ = upload(context_, layout.packed());
-      memory_penalty_ = upload(context_, memory_penalty_table(problem, model, layout));
+      const std::vector<dp_real> table = memory_penalty_table(problem, model, layout);
+      memory_penalty_ = upload(context_, table);
+      same_penalty_rows_ = upload(context_, first_equal_penalty_rows(table, layout.n_groups));
       const auto n_base = static_cast<long long>(layout.base_states.size());
       work_items_ = (n_base + lanes_ - 1) / lanes_;
       if (line_form_) {
@@ -121,13 +123,13 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
         bind(prepare_controls_, 1, params_, exo_, n_exo, controls_, n_u, n_controls, inter_, grid_, memory_layout_,
              line_controls_);
         bind(bellman_, 3, params_, grid_, n_controls, inter_, states_, sinter_, base_states_,
-             static_cast<cl_int>(n_base), memory_layout_, memory_penalty_, cost_to_go_ring_, violation_ring_,
-             policy_ring_, static_cast<cl_int>(line_dim), line_controls_);
+             static_cast<cl_int>(n_base), memory_layout_, memory_penalty_, same_penalty_rows_, cost_to_go_ring_,
+             violation_ring_, policy_ring_, static_cast<cl_int>(line_dim), line_controls_);
       } else {
         bind(prepare_controls_, 1, params_, exo_, n_exo, controls_, n_u, n_controls, inter_, stage_exo_);
         bind(bellman_, 3, params_, grid_, stage_exo_, n_exo, controls_, n_u, n_controls, inter_, states_, sinter_,
-             base_states_, static_cast<cl_int>(n_base), memory_layout_, memory_penalty_, cost_to_go_ring_,
-             violation_ring_, policy_ring_);
+             base_states_, static_cast<cl_int>(n_base), memory_layout_, memory_penalty_, same_penalty_rows_,
+             cost_to_go_ring_, violation_ring_, policy_ring_);
       }
     } else {
       bind(prepare_controls_, 1, params_, exo_, n_exo, controls_, n_u, n_controls, inter_, stage_exo_);
@@ -163,6 +165,8 @@ void OpenClBellmanStage::params_changed() {
     if (options_.structure_aware) {
       const std::vector<dp_real> table = memory_penalty_table(problem_, model_, layout_);
       queue_.enqueueWriteBuffer(memory_penalty_, CL_TRUE, 0, sizeof(dp_real) * table.size(), table.data());
+      const std::vector<int> same = first_equal_penalty_rows(table, layout_.n_groups);
+      queue_.enqueueWriteBuffer(same_penalty_rows_, CL_TRUE, 0, sizeof(int) * same.size(), same.data());
     }
     queue_.finish();
   } catch (const cl::Error& e) {

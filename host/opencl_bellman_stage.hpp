@@ -72,7 +72,7 @@ class OpenClBellmanStage : public BellmanStage {
   long long work_items_ = 0;  // states, or base states when structure-aware
   cl::Buffer params_, grid_, exo_, stage_exo_, controls_, inter_, states_, sinter_;
   cl::Buffer cost_to_go_ring_, violation_ring_, policy_ring_;
-  cl::Buffer base_states_, memory_layout_, memory_penalty_, line_controls_;
+  cl::Buffer base_states_, memory_layout_, memory_penalty_, same_penalty_rows_, line_controls_;
 };
 
 }  // namespace hevdp::dp

@@ -113,7 +113,9 @@ __kernel void dp_bellman_stage(int next_offset, int out_offset, int policy_offse
  * memory values); then each memory combination offers every group's best
  * with the memory penalty into it, which reads only memory dimensions and so
  * comes as a table, memory_penalty[m * DP_N_GROUPS + k] from memory
- * combination m into group k. memory_layout = [n_memory_dims, dims.., group
+ * combination m into group k; a combination whose row equals an earlier
+ * one's, same_penalty_rows[m] < m (first_equal_penalty_rows in
+ * host/dp_memory_layout.hpp), copies that one's argmin. memory_layout = [n_memory_dims, dims.., group
  * strides.., group offsets..] (DP_N_GROUPS offsets, one per memory
  * combination), host/dp_memory_layout.hpp. */
 __kernel void dp_bellman_stage_structured(int next_offset, int out_offset, int policy_offset,
@@ -124,6 +126,7 @@ __kernel void dp_bellman_stage_structured(int next_offset, int out_offset, int p
                                           __global const dp_real* sinter, __global const int* base_states,
                                           int n_base, __global const int* memory_layout,
                                           __global const dp_real* memory_penalty,
+                                          __global const int* same_penalty_rows,
                                           __global dp_real* cost_to_go_ring, __global dp_real* violation_ring,
                                           __global uint* policy_ring) {
   int b = get_global_id(0);
@@ -165,13 +168,21 @@ __kernel void dp_bellman_stage_structured(int next_offset, int out_offset, int p
                       &group_control[k]);
   }
   for (int m = 0; m < DP_N_GROUPS; ++m) {
+    int s = base + mem_offsets[m];
+    violation_ring[out_offset + s] = least_violation;
+    if (same_penalty_rows[m] != m) {
+      int same = base + mem_offsets[same_penalty_rows[m]];
+      cost_to_go_ring[out_offset + s] = cost_to_go_ring[out_offset + same];
+      policy_ring[policy_offset + s] = policy_ring[policy_offset + same];
+      continue;
+    }
     dp_candidate best = dp_no_candidate();
-    for (int k = 0; k < DP_N_GROUPS; ++k)
+    for (int k = 0; k < DP_N_GROUPS; ++k) {
+      if (!(group_before[k] < INFINITY)) continue; /* no candidate: an infinite total never wins (dp_better) */
       dp_offer(group_violation_key[k], group_before[k], group_control[k], memory_penalty[m * DP_N_GROUPS + k],
                &best.violation_key, &best.total, &best.before_memory, &best.control);
-    int s = base + mem_offsets[m];
+    }
     cost_to_go_ring[out_offset + s] = best.total;
-    violation_ring[out_offset + s] = least_violation;
     policy_ring[policy_offset + s] = (uint)best.control;
   }
 }
@@ -222,6 +233,7 @@ __kernel void dp_bellman_stage_line(int next_offset, int out_offset, int policy_
                                     __global const dp_real* inter, __global const dp_real* states,
                                     __global const dp_real* sinter, __global const int* base_states, int n_base,
                                     __global const int* memory_layout, __global const dp_real* memory_penalty,
+                                    __global const int* same_penalty_rows,
                                     __global dp_real* cost_to_go_ring, __global dp_real* violation_ring,
                                     __global uint* policy_ring, int line_dim, __global const dp_real* line) {
   int first = get_global_id(0) * DP_LANES;
@@ -255,11 +267,15 @@ __kernel void dp_bellman_stage_line(int next_offset, int out_offset, int policy_
     group_before[k] = (dp_lane_real)INFINITY;
     group_control[k] = (dp_lane_int)0;
   }
+  /* Groups that no control of this stage leads to hold no candidate. */
+  int group_used[DP_N_GROUPS];
+  for (int k = 0; k < DP_N_GROUPS; ++k) group_used[k] = 0;
   dp_lane_real least_violation = (dp_lane_real)INFINITY;
   for (int c = 0; c < n_controls; ++c) {
     dp_real cost = line[2 * c];
     if (!(cost < INFINITY)) continue;
     int k = (int)line[2 * c + 1];
+    group_used[k] = 1;
     dp_real in[DP_MAX_INTERMEDIATE];
     for (int i = 0; i < DP_MODEL_N_INTERMEDIATE; ++i) in[i] = inter[c * DP_MODEL_N_INTERMEDIATE + i];
     dp_lane_real x_next = DP_MODEL_LINE_NEXT(params, in, si, 1, x);
@@ -282,13 +298,24 @@ __kernel void dp_bellman_stage_line(int next_offset, int out_offset, int policy_
   dp_real least_values[DP_LANES];
   DP_LANE_STORE(least_violation, least_values);
   for (int m = 0; m < DP_N_GROUPS; ++m) {
+    if (same_penalty_rows[m] != m) { /* the argmin of an earlier combination (dp_bellman_stage_structured) */
+      int same = mem_offsets[same_penalty_rows[m]];
+      for (int l = 0; l < DP_LANES && first + l < n_base; ++l) {
+        int s = base[l] + mem_offsets[m];
+        cost_to_go_ring[out_offset + s] = cost_to_go_ring[out_offset + base[l] + same];
+        violation_ring[out_offset + s] = least_values[l];
+        policy_ring[policy_offset + s] = policy_ring[policy_offset + base[l] + same];
+      }
+      continue;
+    }
     dp_lane_real best_violation_key = (dp_lane_real)INFINITY;
     dp_lane_real best_total = (dp_lane_real)INFINITY;
     dp_lane_real best_before = (dp_lane_real)INFINITY;
     dp_lane_int best_control = (dp_lane_int)0;
     for (int k = 0; k < DP_N_GROUPS; ++k)
-      dp_offer(group_violation_key[k], group_before[k], group_control[k], memory_penalty[m * DP_N_GROUPS + k],
-               &best_violation_key, &best_total, &best_before, &best_control);
+      if (group_used[k])
+        dp_offer(group_violation_key[k], group_before[k], group_control[k], memory_penalty[m * DP_N_GROUPS + k],
+                 &best_violation_key, &best_total, &best_before, &best_control);
     dp_real totals[DP_LANES];
     dp_real controls_taken[DP_LANES];
     DP_LANE_STORE(best_total, totals);

@@ -22,10 +22,12 @@
  */
 
 /* Linear blend that never turns an infinite cost-to-go with zero weight into
- * NaN: weight 0 or 1 returns the end itself. */
+ * NaN: weight 0 or 1 returns the end itself. Equal ends return their value
+ * too, as the blend of exact arithmetic would: a level-set value that is one
+ * constant across the grid stays that constant (dp_line_value_uniform). */
 DP_LANE_FN dp_lane_real dp_lerp(dp_lane_real a, dp_lane_real b, dp_lane_real w) {
   dp_lane_real blend = a * ((dp_real)1 - w) + b * w;
-  dp_lane_int at_a = w == (dp_real)0;
+  dp_lane_int at_a = (w == (dp_real)0) | (a == b);
   dp_lane_int at_b = w == (dp_real)1;
   return at_a ? a : (at_b ? b : blend);
 }
@@ -93,6 +95,20 @@ DP_LANE_FN dp_lane_real dp_line_value(dp_lane_real at_node, dp_lane_real at_next
                                       dp_lane_int valid, dp_lane_real* violation) {
   dp_lane_real value = valid ? dp_lerp(at_node, at_next_node, weight) : (dp_lane_real)INFINITY;
   dp_lane_real h = dp_past_edge(dp_lerp(violation_at_node, violation_at_next_node, weight), outside);
+  *violation = value < INFINITY ? h : (dp_lane_real)INFINITY;
+  return value;
+}
+
+/* dp_line_value with the same bits where the violation at the next stage is
+ * one value, `uniform`, at every state: its blend at the nodes is that value
+ * (dp_lerp), so the violation needs no loads. Far from the final constraint
+ * every state can still meet it, and the least violation is the same at all
+ * of them: most stages of a mission. */
+DP_LANE_FN dp_lane_real dp_line_value_uniform(dp_lane_real at_node, dp_lane_real at_next_node, dp_lane_real weight,
+                                              dp_real uniform, dp_lane_real outside, dp_lane_int valid,
+                                              dp_lane_real* violation) {
+  dp_lane_real value = valid ? dp_lerp(at_node, at_next_node, weight) : (dp_lane_real)INFINITY;
+  dp_lane_real h = dp_past_edge((dp_lane_real)uniform, outside);
   *violation = value < INFINITY ? h : (dp_lane_real)INFINITY;
   return value;
 }

@@ -67,7 +67,7 @@ int main() {
       for (long long c : run.controls) std::printf(" %g", problem.controls.dims()[0].values[c]);
       std::printf("\n");
       if (first_cost_to_go.empty()) {
-        first_cost_to_go = solution.cost_to_go;
+        first_cost_to_go.assign(solution.cost_to_go.begin(), solution.cost_to_go.end());
         first_total = run.total_cost;
       } else if (std::memcmp(first_cost_to_go.data(), solution.cost_to_go.data(),
                              first_cost_to_go.size() * sizeof(dp_real)) != 0 ||
