@@ -17,6 +17,8 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(OpenCL REQUIRED)
+# --export-dp writes HDF5 through its C++ API (Debian: libhdf5-dev, the serial build).
+find_package(HDF5 REQUIRED COMPONENTS CXX)
 
 include(GNUInstallDirs)
 include(cmake/hevdp_embed.cmake)
@@ -139,6 +141,9 @@ list(FILTER CLI_SOURCES EXCLUDE REGEX ".*/(main|process_group_mpi)\\.cpp$")
 add_library(hevdp_cli STATIC ${CLI_SOURCES} ${CMAKE_BINARY_DIR}/build_info.cpp)
 set_target_properties(hevdp_dp hevdp_model hevdp_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(hevdp_cli PUBLIC hevdp_model CLI11::CLI11)
+target_include_directories(hevdp_cli PRIVATE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(hevdp_cli PRIVATE ${HDF5_DEFINITIONS})
+target_link_libraries(hevdp_cli PUBLIC ${HDF5_LIBRARIES})
 target_compile_definitions(hevdp_cli PRIVATE
   HEVDP_PYTHON="${plot_python}" HEVDP_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/plot/hevdp_plot.py")
 if(HEVDP_WITH_MPI)

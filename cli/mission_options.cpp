@@ -74,6 +74,9 @@ void add_mission_options(CLI::App* cmd, MissionOptions& o) {
       ->check(finite_within(1, 1099511627776.0, "from 1 to 2^40 MiB"));
   cmd->add_flag("--stored-policy", o.stored_policy,
                 "Forward pass with the stored policy of the nearest grid state instead of re-evaluating controls");
+  cmd->add_option("--export-dp", o.export_dp,
+                  "Also write the grids, stage inputs, cost-to-go, violation and policy of every stage as HDF5 "
+                  "(docs/export.md); study: FILE_<strategy>, sweep: FILE_point<i>; not for tune");
   cmd->add_option("--backend", o.backend.kind, "auto (OpenCL if usable, else CPU), opencl, cpu or reference")
       ->check(CLI::IsMember({"auto", "opencl", "cpu", "reference"}))
       ->capture_default_str();
@@ -158,7 +161,7 @@ SolveSettings solve_settings(const MissionOptions& o, const ProcessGroup& group)
 }
 
 P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions& o, const ProcessGroup& group,
-              const std::string& name) {
+              const std::string& name, const SolutionSink& sink) {
   ProgressBar bar(name, talks(o, group));
   if (o.progress) o.progress(name, 0, solver.n_stages());
   dp::Progress progress;  // none when nobody listens: the solve then runs no progress relay at all
@@ -167,7 +170,7 @@ P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions
       if (bar.enabled()) bar.update(done, total);
       if (o.progress) o.progress(name, done, total);
     };
-  P2Run run = solver.solve(penalties, name, progress);
+  P2Run run = solver.solve(penalties, name, progress, sink);
   const P2Summary& sum = run.summary;
   const P2Options& opt = solver.options();
   const std::string window = fmt::format("[{}, {}]", opt.final_soc_min(), opt.final_soc_max());

@@ -30,6 +30,8 @@ struct MissionOptions {
   bool clip_infeasible = false;
   std::optional<double> memory_limit_mib;  // unset: what is available
   bool stored_policy = false;
+  // The cost-to-go, violation and policy of every stage as HDF5 (cli/dp_export_files.hpp); unset: none.
+  std::optional<std::string> export_dp;
   dp::BackendChoice backend;
   bool quiet = false;
   std::string out;
@@ -68,8 +70,9 @@ SolveSettings solve_settings(const MissionOptions& options, const ProcessGroup& 
 
 // One solve with a progress bar (root only); throws when no strategy is
 // feasible, warns when the final soc misses its window.
+// `sink` sees the solution before it is released (the --export-dp file).
 P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions& options, const ProcessGroup& group,
-              const std::string& name);
+              const std::string& name, const SolutionSink& sink = {});
 
 // A result folder's first file, the vehicle.json it was solved for, so that it
 // can be re-run and plotted (engine map) on its own.

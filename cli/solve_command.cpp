@@ -6,6 +6,7 @@
 
 #include "cli/build_info.hpp"
 #include "cli/commands.hpp"
+#include "cli/dp_export_files.hpp"
 #include "cli/plot_runner.hpp"
 #include "cli/report.hpp"
 #include "host/opencl_device.hpp"
@@ -16,13 +17,15 @@ ResultFiles solve_files(const MissionOptions& o, const Setup& setup, const Penal
                         const std::string& name, ProcessGroup& group) {
   if (!group.is_root()) return {};  // one strategy: nothing to spread
   P2Solver solver(setup.vehicle, setup.cycle, setup.options, solve_settings(o, group));
-  const P2Run run = run_one(solver, penalties, o, group, name);
+  DpExportFiles exports(o, setup, solver, 1);
+  const P2Run run = run_one(solver, penalties, o, group, name, exports.sink(""));
   ResultFiles files = result_files(setup);
   nlohmann::ordered_json summary{{"hevdp", build_info_json()}};
   summary.update(summary_json(run.summary));
   summary["mission"] = mission_json(setup.cycle);
   files.add("summary.json", summary.dump(2) + "\n");
   files.add("trajectory.csv", trajectory_csv(run));
+  exports.commit();
   return files;
 }
 

@@ -5,6 +5,7 @@
 
 #include "cli/build_info.hpp"
 #include "cli/commands.hpp"
+#include "cli/dp_export_files.hpp"
 #include "cli/plot_runner.hpp"
 #include "cli/progress.hpp"
 #include "cli/report.hpp"
@@ -85,6 +86,8 @@ ResultFiles study_files(const MissionOptions& o, const Setup& setup, const Study
   check_targets(request.targets);
   const Cycle& cycle = setup.cycle;
   P2Solver solver(setup.vehicle, cycle, setup.options, solve_settings(o, group));
+  // One file per strategy; the tuning's solves are not exported.
+  DpExportFiles exports(o, setup, solver, 4);
   std::string factors_from = "tuned in this run (see tuning)";
   std::vector<Strategy> strategies = paper_strategies(
       request.tune ? StudyFactors{} : study_factors(request, setup.vehicle, factors_from, !o.quiet && group.is_root()),
@@ -96,10 +99,12 @@ ResultFiles study_files(const MissionOptions& o, const Setup& setup, const Study
   const int n = static_cast<int>(strategies.size());
   SolveCounter counter("study", (n + group.size() - 1) / group.size(), !o.quiet && group.is_root());
   const std::vector<std::string> solved = run_distributed(group, n, [&](int i) {
-    const P2Run run = run_one(solver, strategies[i].penalties, o, group, strategies[i].name);
+    const P2Run run =
+        run_one(solver, strategies[i].penalties, o, group, strategies[i].name, exports.sink(strategies[i].name));
     counter.finished(strategies[i].name);
     return nlohmann::ordered_json{{"summary", summary_json(run.summary)}, {"trajectory", trajectory_csv(run)}}.dump();
   });
+  exports.commit();  // each rank its own strategies' files, once every strategy is solved
   if (!group.is_root()) return {};
   end_progress_line();  // the tables on stdout start on a line of their own
   std::vector<P2Summary> summaries;

@@ -6,6 +6,8 @@
 
 #include "cli/build_info.hpp"
 #include "cli/commands.hpp"
+#include "cli/dp_export_files.hpp"
+#include "model/errors.hpp"
 #include "cli/progress.hpp"
 #include "cli/report.hpp"
 #include "cli/summary_cache.hpp"
@@ -18,16 +20,18 @@ ResultFiles sweep_files(const MissionOptions& o, const Setup& setup, const std::
   const std::vector<Penalties> grid = sweep_points(gear, start, reserve);
   const int n = static_cast<int>(grid.size());
   P2Solver solver(setup.vehicle, setup.cycle, setup.options, solve_settings(o, group));
+  DpExportFiles exports(o, setup, solver, n);
   const int on_root = (n + group.size() - 1) / group.size();
   SolveCounter counter(group.size() > 1 ? fmt::format("sweep, rank 0 ({} of {} points)", on_root, n) : "sweep",
                        on_root, !o.quiet && group.is_root());
   const std::vector<std::string> solved = run_distributed(group, n, [&](int i) {
     const Penalties& p = grid[i];
     const std::string label = fmt::format("point {}/{} ({}, {}, {} g)", i + 1, n, p.gear_g, p.start_g, p.reserve_g);
-    const P2Summary s = run_one(solver, p, o, group, label).summary;
+    const P2Summary s = run_one(solver, p, o, group, label, exports.sink(fmt::format("point{}", i + 1))).summary;
     counter.finished(label);
     return summary_json(s).dump();
   });
+  exports.commit();  // each rank its own points' files, once every point is solved
   if (!group.is_root()) return {};
   end_progress_line();  // the tables on stdout start on a line of their own
   std::vector<P2Summary> points;
@@ -59,6 +63,10 @@ int cmd_sweep(const MissionOptions& o, const std::vector<double>& gear, const st
 
 ResultFiles tune_files(const MissionOptions& o, const Setup& setup, const std::vector<std::string>& target_texts,
                        ProcessGroup& group) {
+  if (o.export_dp)
+    throw InputError(fmt::format("--export-dp {}: not for tune, whose solves are the search's trial points; export "
+                                 "the point it finds with `hevdp solve` and the penalties of tune.json",
+                                 *o.export_dp));
   std::vector<Target> targets;
   for (const auto& t : target_texts) targets.push_back(parse_target(t));
   P2Solver solver(setup.vehicle, setup.cycle, setup.options, solve_settings(o, group));

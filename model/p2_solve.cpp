@@ -75,7 +75,8 @@ P2Solver::P2Solver(const Vehicle& vehicle, const Cycle& cycle, const P2Options& 
   setup_seconds_ = seconds_since(start);
 }
 
-P2Run P2Solver::solve(const Penalties& penalties, const std::string& name, const dp::Progress& progress) {
+P2Run P2Solver::solve(const Penalties& penalties, const std::string& name, const dp::Progress& progress,
+                      const SolutionSink& sink) {
   const auto start = std::chrono::steady_clock::now();
   set_p2_penalties(problem_.params, penalties);
   options_.penalties = penalties;
@@ -92,6 +93,7 @@ P2Run P2Solver::solve(const Penalties& penalties, const std::string& name, const
   run.summary.clipped_steps = clipped_stages_;
   run.summary.wheel_energy_missed_kJ = wheel_energy_missed_J_ / 1000.0;
   run.summary.solve_seconds = seconds_since(start);
+  if (sink) sink(problem_, solution, run);
   return run;
 }
 

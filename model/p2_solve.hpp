@@ -19,6 +19,11 @@ struct SolveSettings {
   std::function<void(const std::string& message, bool warning)> notice;  // which backend runs, fallbacks
 };
 
+// Sees a solve's problem and whole solution (cost-to-go, violation and policy
+// of every stage) before the solution is released, so that an export reads
+// the solver's own arrays instead of a copy of them.
+using SolutionSink = std::function<void(const dp::Problem& problem, const dp::Solution& solution, const P2Run& run)>;
+
 // One vehicle, mission and grid solved for any number of penalty settings
 // (a sweep, a tuning run, a study). What does not depend on the penalties is
 // built once: the cycle's stage inputs, the parameter tables, the backend's
@@ -33,8 +38,10 @@ class P2Solver {
   P2Solver(const P2Solver&) = delete;  // the stage refers to problem_
   P2Solver& operator=(const P2Solver&) = delete;
 
-  // `progress`, when set, replaces the settings' progress for this solve.
-  P2Run solve(const Penalties& penalties, const std::string& name, const dp::Progress& progress = {});
+  // `progress`, when set, replaces the settings' progress for this solve;
+  // `sink`, when set, is called with the solution once the run is described.
+  P2Run solve(const Penalties& penalties, const std::string& name, const dp::Progress& progress = {},
+              const SolutionSink& sink = {});
   double setup_seconds() const { return setup_seconds_; }
   // Made from the sizes and checked against the limit before the problem was built.
   const dp::MemoryEstimate& memory_estimate() const { return estimate_; }

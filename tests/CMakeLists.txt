@@ -35,3 +35,11 @@ add_test(NAME bad_input_corpus
                  --hevdp $<TARGET_FILE:hevdp> --cases ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/cases.txt
                  --data ${HEVDP_SHARED_DATA}/cycles --vehicle ${CMAKE_SOURCE_DIR}/model/vehicles/p2-table1-em4hev.json)
 set_tests_properties(bad_input_corpus PROPERTIES TIMEOUT 600 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+# --export-dp read back with h5py (Debian's python3-h5py; missing, the test fails):
+# tests/dp_export/check_h5py.py, with dp_export_dump writing the solver's own arrays of one stage.
+add_executable(dp_export_dump ${CMAKE_CURRENT_SOURCE_DIR}/dp_export/dump_stage.cpp)
+target_link_libraries(dp_export_dump PRIVATE hevdp_cli)
+add_test(NAME dp_export_h5py COMMAND ${plot_python} ${CMAKE_CURRENT_SOURCE_DIR}/dp_export/check_h5py.py -v)
+set_tests_properties(dp_export_h5py PROPERTIES TIMEOUT 300 ENVIRONMENT
+  "PYTHONDONTWRITEBYTECODE=1;HEVDP_BINARY=$<TARGET_FILE:hevdp>;DP_EXPORT_DUMP=$<TARGET_FILE:dp_export_dump>;HEVDP_SOURCE_DIR=${CMAKE_SOURCE_DIR}")

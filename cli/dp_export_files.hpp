@@ -1,0 +1,43 @@
+// The --export-dp files of one solving command (docs/export.md): one per
+// solve whose result the command keeps (solve: FILE; study: FILE_<strategy>
+// per strategy; sweep: FILE_point<i> per point), each named and described
+// for the p2 problem. Checked before solving (folder, free space, file-size
+// limit, memory), written to a temporary name beside FILE as each solve
+// ends, and renamed to their names together once the command has succeeded:
+// every file complete, or none.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cli/mission_options.hpp"
+
+namespace hevdp::cli {
+
+class DpExportFiles {
+ public:
+  // Disabled (sink() gives none) when options.export_dp is unset; else
+  // throws InputError naming --export-dp and the file when `files` files of
+  // this solver's size cannot be written.
+  DpExportFiles(const MissionOptions& options, const Setup& setup, const P2Solver& solver, int files);
+  DpExportFiles(const DpExportFiles&) = delete;
+  DpExportFiles& operator=(const DpExportFiles&) = delete;
+  ~DpExportFiles();  // removes the temporary files of a command that did not finish
+
+  // What a solve's P2Solver::solve writes its export with; `suffix` names
+  // the solve among the command's ("" for a lone solve).
+  SolutionSink sink(const std::string& suffix);
+  // Renames every file written to its name.
+  void commit();
+
+  // FILE with _suffix before its extension: out/x.h5 + "a" -> out/x_a.h5.
+  static std::string file_name(const std::string& path, const std::string& suffix);
+
+ private:
+  const MissionOptions& options_;
+  const Setup& setup_;
+  std::string path_;
+  std::vector<std::pair<std::string, std::string>> written_;  // temporary name, final name
+};
+
+}  // namespace hevdp::cli
