@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include "cli/build_info.hpp"
 #include "cli/dp_export_size.hpp"
 #include "cli/dp_export_writer.hpp"
+#include "cli/progress.hpp"
 #include "cli/report.hpp"
 #include "model/errors.hpp"
 #include "model/p2_physics.h"
@@ -105,14 +107,15 @@ std::string DpExportFiles::file_name(const std::string& path, const std::string&
   return (p.parent_path() / (p.stem().string() + "_" + suffix + p.extension().string())).string();
 }
 
-DpExportFiles::DpExportFiles(const MissionOptions& o, const Setup& setup, const P2Solver& solver, int files)
-    : options_(o), setup_(setup), path_(o.export_dp.value_or("")) {
+DpExportFiles::DpExportFiles(const MissionOptions& o, const Setup& setup, int files, const ProcessGroup& group)
+    : options_(o), setup_(setup), path_(o.export_dp.value_or("")), talk_(!o.quiet && group.is_root()) {
   if (!o.export_dp) return;
   check_location(path_);
   const DpExportSize size = estimate_dp_export(p2_problem_shape(setup.vehicle, setup.cycle, setup.options));
   const std::size_t limit = o.memory_limit_mib ? static_cast<std::size_t>(*o.memory_limit_mib * 1048576.0)
                                                : dp::available_memory_bytes();
-  check_dp_export_room(path_, kOption, size, files, solver.memory_estimate().total(), limit);
+  const dp::MemoryEstimate solve = p2_memory_estimate(setup.vehicle, setup.cycle, setup.options, o.backend);
+  check_dp_export_room(path_, kOption, size, files, solve.total(), limit);
 }
 
 DpExportFiles::~DpExportFiles() {
@@ -128,7 +131,14 @@ SolutionSink DpExportFiles::sink(const std::string& suffix) {
     const std::string temporary =
         (t.parent_path() / fmt::format(".{}.partial-{}", t.filename().string(), ::getpid())).string();
     written_.emplace_back(temporary, target);  // removed by the destructor unless committed
+    const auto start = std::chrono::steady_clock::now();
     write_dp_export(temporary, problem, solution, p2_labels(), p2_attributes(options_, setup_, run));
+    if (!talk_) return;
+    std::error_code ec;
+    const double mib = static_cast<double>(fs::file_size(temporary, ec)) / 1048576.0;
+    end_progress_line();
+    fmt::print(stderr, "hevdp: {}: {:.1f} MiB written in {:.2f} s (named so once the command succeeds)\n", target, mib,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   };
 }
 

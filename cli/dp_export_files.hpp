@@ -18,8 +18,10 @@ class DpExportFiles {
  public:
   // Disabled (sink() gives none) when options.export_dp is unset; else
   // throws InputError naming --export-dp and the file when `files` files of
-  // this solver's size cannot be written.
-  DpExportFiles(const MissionOptions& options, const Setup& setup, const P2Solver& solver, int files);
+  // this setup's size cannot be written. Made before the P2Solver, so that
+  // nothing is built for a run that would be refused.
+  // The root says each file's size and writing time on stderr (unless -q).
+  DpExportFiles(const MissionOptions& options, const Setup& setup, int files, const ProcessGroup& group);
   DpExportFiles(const DpExportFiles&) = delete;
   DpExportFiles& operator=(const DpExportFiles&) = delete;
   ~DpExportFiles();  // removes the temporary files of a command that did not finish
@@ -37,6 +39,7 @@ class DpExportFiles {
   const MissionOptions& options_;
   const Setup& setup_;
   std::string path_;
+  bool talk_ = false;
   std::vector<std::pair<std::string, std::string>> written_;  // temporary name, final name
 };
 

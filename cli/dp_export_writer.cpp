@@ -2,7 +2,11 @@
 
 #include <H5Cpp.h>
 #include <fmt/format.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 
 #include "cli/dp_export_layout.hpp"
@@ -134,28 +138,71 @@ void write_contents(H5::H5File& file, const dp::Problem& problem, const dp::Solu
   }
 }
 
+// Writes the file; throws std::runtime_error when it fails. Only for the
+// child process of write_dp_export, which ends with _exit: after a failure
+// the file object is left alone, as closing it again would print or crash.
+void write_file(const std::string& path, const dp::Problem& problem, const dp::Solution& solution,
+                const DpExportLabels& labels, const DpExportAttributes& attributes) {
+  H5::Exception::dontPrint();  // the message goes into the exception, not a stack dump on stderr
+  try {
+    auto* file = new H5::H5File(path, H5F_ACC_TRUNC);
+    write_contents(*file, problem, solution, labels, attributes);
+    file->close();  // flushes: a full disk may show only here
+    delete file;
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(fmt::format("{} ({})", e.getDetailMsg(), e.getFuncName()));
+  }
+}
+
 }  // namespace
 
 void write_dp_export(const std::string& path, const dp::Problem& problem, const dp::Solution& solution,
                      const DpExportLabels& labels, const DpExportAttributes& attributes) {
-  H5::Exception::dontPrint();  // the message goes into the exception, not a stack dump on stderr
-  // The file is closed once, through the C API: after a failed write (a full
-  // disk) HDF5 1.10's close fails, and closing again, as H5File's destructor
-  // would, crashes. The H5File below holds a second reference, which its
-  // destructor merely drops.
-  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (id < 0) throw std::runtime_error(fmt::format("cannot create '{}'", path));
-  std::string failure;
-  try {
-    H5::H5File file(id);
-    write_contents(file, problem, solution, labels, attributes);
-  } catch (const H5::Exception& e) {
-    failure = fmt::format("{} ({})", e.getDetailMsg(), e.getFuncName());
+  // HDF5 1.10 does not survive a failed write (a full disk): its close then
+  // fails and leaves the file in its table of open objects, and the next
+  // close, or the library's own at exit, crashes. So a child process writes
+  // the file and reports back; it reads the solution's pages shared with
+  // this process (copy-on-write, never written), so they are not copied.
+  int pipe_fds[2];
+  if (::pipe(pipe_fds) != 0) throw std::runtime_error(fmt::format("cannot write '{}': pipe: {}", path, std::strerror(errno)));
+  const pid_t child = ::fork();
+  if (child < 0) {
+    const int error = errno;
+    ::close(pipe_fds[0]);
+    ::close(pipe_fds[1]);
+    throw std::runtime_error(fmt::format("cannot write '{}': fork: {}", path, std::strerror(error)));
   }
-  const bool closed = H5Fclose(id) >= 0;  // flushes: a full disk may show only here
-  if (!failure.empty() || !closed)
-    throw std::runtime_error(
-        fmt::format("cannot write '{}': {}", path, failure.empty() ? "closing the file failed" : failure));
+  if (child == 0) {
+    ::close(pipe_fds[0]);
+    std::string failure;
+    try {
+      write_file(path, problem, solution, labels, attributes);
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    if (!failure.empty()) {
+      const ssize_t written = ::write(pipe_fds[1], failure.data(), failure.size());
+      (void)written;
+    }
+    ::_exit(failure.empty() ? 0 : 1);  // no exit handlers: they belong to the parent (MPI, HDF5's, tests')
+  }
+  ::close(pipe_fds[1]);
+  std::string message;
+  char buffer[512];
+  for (ssize_t n; (n = ::read(pipe_fds[0], buffer, sizeof buffer)) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) break;
+    message.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(pipe_fds[0]);
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  if (message.empty())
+    message = WIFSIGNALED(status) ? fmt::format("the writing process ended on signal {}", WTERMSIG(status))
+                                  : "the writing process failed";
+  throw std::runtime_error(fmt::format("cannot write '{}': {}", path, message));
 }
 
 }  // namespace hevdp::cli

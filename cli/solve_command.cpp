@@ -16,8 +16,8 @@ namespace hevdp::cli {
 ResultFiles solve_files(const MissionOptions& o, const Setup& setup, const Penalties& penalties,
                         const std::string& name, ProcessGroup& group) {
   if (!group.is_root()) return {};  // one strategy: nothing to spread
+  DpExportFiles exports(o, setup, 1, group);
   P2Solver solver(setup.vehicle, setup.cycle, setup.options, solve_settings(o, group));
-  DpExportFiles exports(o, setup, solver, 1);
   const P2Run run = run_one(solver, penalties, o, group, name, exports.sink(""));
   ResultFiles files = result_files(setup);
   nlohmann::ordered_json summary{{"hevdp", build_info_json()}};

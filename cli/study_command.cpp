@@ -85,9 +85,9 @@ ResultFiles study_files(const MissionOptions& o, const Setup& setup, const Study
                         ProcessGroup& group) {
   check_targets(request.targets);
   const Cycle& cycle = setup.cycle;
-  P2Solver solver(setup.vehicle, cycle, setup.options, solve_settings(o, group));
   // One file per strategy; the tuning's solves are not exported.
-  DpExportFiles exports(o, setup, solver, 4);
+  DpExportFiles exports(o, setup, 4, group);
+  P2Solver solver(setup.vehicle, cycle, setup.options, solve_settings(o, group));
   std::string factors_from = "tuned in this run (see tuning)";
   std::vector<Strategy> strategies = paper_strategies(
       request.tune ? StudyFactors{} : study_factors(request, setup.vehicle, factors_from, !o.quiet && group.is_root()),

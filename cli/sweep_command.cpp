@@ -19,8 +19,8 @@ ResultFiles sweep_files(const MissionOptions& o, const Setup& setup, const std::
                         const std::vector<double>& start, const std::vector<double>& reserve, ProcessGroup& group) {
   const std::vector<Penalties> grid = sweep_points(gear, start, reserve);
   const int n = static_cast<int>(grid.size());
+  DpExportFiles exports(o, setup, n, group);
   P2Solver solver(setup.vehicle, setup.cycle, setup.options, solve_settings(o, group));
-  DpExportFiles exports(o, setup, solver, n);
   const int on_root = (n + group.size() - 1) / group.size();
   SolveCounter counter(group.size() > 1 ? fmt::format("sweep, rank 0 ({} of {} points)", on_root, n) : "sweep",
                        on_root, !o.quiet && group.is_root());

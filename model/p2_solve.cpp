@@ -41,6 +41,12 @@ dp::ProblemShape p2_problem_shape(const Vehicle& vehicle, const Cycle& cycle, co
   return s;
 }
 
+dp::MemoryEstimate p2_memory_estimate(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options,
+                                      const dp::BackendChoice& backend) {
+  return dp::estimate_memory(p2_problem_shape(vehicle, cycle, options), P2Model(), stage_kind_of(backend),
+                             backend.opencl.batch_stages);
+}
+
 P2Solver::P2Solver(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options, SolveSettings settings)
     : vehicle_(vehicle), cycle_(cycle), options_(options), settings_(std::move(settings)) {
   const auto start = std::chrono::steady_clock::now();
@@ -48,7 +54,7 @@ P2Solver::P2Solver(const Vehicle& vehicle, const Cycle& cycle, const P2Options& 
   const dp::StageKind kind = stage_kind_of(settings_.backend);
   const int batch = settings_.backend.opencl.batch_stages;
   dp::check_index_range(shape, model_, kind, batch);
-  estimate_ = dp::estimate_memory(shape, model_, kind, batch);
+  estimate_ = p2_memory_estimate(vehicle_, cycle_, options_, settings_.backend);
   memory_limit_ = settings_.memory_limit_bytes ? settings_.memory_limit_bytes : dp::available_memory_bytes();
   dp::check_memory(estimate_, memory_limit_);
   if (settings_.notice) {

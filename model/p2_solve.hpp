@@ -67,6 +67,11 @@ class P2Solver {
 // that they agree), for the estimate made before anything is allocated.
 dp::ProblemShape p2_problem_shape(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options);
 
+// What P2Solver checks against the memory limit before building anything:
+// the estimate for this vehicle, mission, grid and backend choice.
+dp::MemoryEstimate p2_memory_estimate(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options,
+                                      const dp::BackendChoice& backend);
+
 // One solve at options.penalties; its solve_seconds include the setup.
 P2Run solve_p2(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options, const SolveSettings& settings,
                const std::string& name);

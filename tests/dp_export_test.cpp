@@ -27,9 +27,11 @@ namespace {
 
 using namespace hevdp;
 
-// Artemis Urban on a coarse grid: every solve well under a second.
-constexpr const char* kMission =
-    " --mission artemis_urban --soc-grid 0.4:0.005:0.8 --alpha-grid 0:0.1:2 --backend cpu -q ";
+// Artemis Urban on a coarse grid: every solve well under a second. Without
+// -q the solver says its memory estimate once built: refusals come before.
+#define HEVDP_TEST_MISSION " --mission artemis_urban --soc-grid 0.4:0.005:0.8 --alpha-grid 0:0.1:2 --backend cpu "
+constexpr const char* kLoud = HEVDP_TEST_MISSION;
+constexpr const char* kMission = HEVDP_TEST_MISSION " -q ";
 constexpr const char* kPenalties = " --gear-penalty 0.5 --start-penalty 1 ";
 
 // A command line parsed as the program parses it.
@@ -138,7 +140,7 @@ TEST_F(DpExport, LocationsThatCannotTakeTheFileAreRefusedBeforeSolving) {
   };
   for (const auto& [path, why] : cases) {
     const hevdp::testing::ProgramRun r =
-        hevdp("solve" + std::string(kMission) + "--export-dp " + path + " --out " + (dir / "out").string());
+        hevdp("solve" + std::string(kLoud) + "--export-dp " + path + " --out " + (dir / "out").string());
     EXPECT_EQ(r.exit_code, 2) << path;
     EXPECT_NE(r.stderr_text.find("--export-dp " + path + ": "), std::string::npos) << r.stderr_text;
     EXPECT_NE(r.stderr_text.find(why), std::string::npos) << r.stderr_text;
@@ -151,11 +153,12 @@ TEST_F(DpExport, FileSizeAndMemoryLimitsAreRefusedBeforeSolving) {
   const std::string h5 = (dir / "dp.h5").string();
   // dash's ulimit -f counts 512-byte blocks: 200 KiB, below the export's bound (about 13 MiB here).
   const hevdp::testing::ProgramRun small_file =
-      hevdp("solve" + std::string(kMission) + "--export-dp " + h5 + " --out " + (dir / "out").string(), "ulimit -f 400;");
+      hevdp("solve" + std::string(kLoud) + "--export-dp " + h5 + " --out " + (dir / "out").string(), "ulimit -f 400;");
   EXPECT_EQ(small_file.exit_code, 2);
   EXPECT_NE(small_file.stderr_text.find("--export-dp " + h5 + ": the export takes at most"), std::string::npos)
       << small_file.stderr_text;
   EXPECT_NE(small_file.stderr_text.find("file-size limit"), std::string::npos) << small_file.stderr_text;
+  EXPECT_EQ(small_file.stderr_text.find("memory estimate"), std::string::npos) << small_file.stderr_text;
 
   // A memory limit the solve fits but the solve and the writing together do not.
   Parsed p("solve" + std::string(kMission) + "--out unused");
@@ -167,10 +170,11 @@ TEST_F(DpExport, FileSizeAndMemoryLimitsAreRefusedBeforeSolving) {
       (solver.memory_estimate().total() +
        cli::estimate_dp_export(p2_problem_shape(setup.vehicle, setup.cycle, setup.options)).memory_bytes / 2) /
       1048576.0;
-  const hevdp::testing::ProgramRun tight = hevdp("solve" + std::string(kMission) + fmt::format("--memory-limit-mib {} ", limit_mib) +
+  const hevdp::testing::ProgramRun tight = hevdp("solve" + std::string(kLoud) + fmt::format("--memory-limit-mib {} ", limit_mib) +
                                           "--export-dp " + h5 + " --out " + (dir / "out").string());
   EXPECT_EQ(tight.exit_code, 2);
   EXPECT_NE(tight.stderr_text.find("--export-dp " + h5 + ": writing it needs"), std::string::npos) << tight.stderr_text;
+  EXPECT_EQ(tight.stderr_text.find("memory estimate"), std::string::npos) << tight.stderr_text;
   EXPECT_TRUE(entries().empty());
 }
 
@@ -183,7 +187,7 @@ TEST_F(DpExport, AWriteThatFailsMidwayLeavesNoFile) {
   P2Solver solver(setup.vehicle, setup.cycle, setup.options, hevdp::testing::cpu_backend());
   std::string message;
   {
-    cli::DpExportFiles exports(o, setup, solver, 1);  // checked with no file-size limit yet
+    cli::DpExportFiles exports(o, setup, 1, *group);  // checked with no file-size limit yet
     // The disk fills up after the check: a file-size limit of 256 KiB from here on.
     rlimit before{};
     ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &before), 0);
