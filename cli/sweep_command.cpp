@@ -7,10 +7,10 @@
 #include "cli/build_info.hpp"
 #include "cli/commands.hpp"
 #include "cli/dp_export_files.hpp"
-#include "model/errors.hpp"
 #include "cli/progress.hpp"
 #include "cli/report.hpp"
 #include "cli/summary_cache.hpp"
+#include "model/errors.hpp"
 #include "model/p2_tuning.hpp"
 
 namespace hevdp::cli {
