@@ -5,6 +5,7 @@
 
 #include "cli/build_info.hpp"
 #include "cli/commands.hpp"
+#include "cli/dp_export_files.hpp"
 #include "cli/plot_runner.hpp"
 #include "cli/progress.hpp"
 #include "cli/report.hpp"
@@ -86,6 +87,8 @@ ResultFiles study_files(const MissionOptions& o, const Setup& setup, const Study
                         ProcessGroup& group) {
   check_targets(request.targets);
   const Cycle& cycle = setup.cycle;
+  // One file per strategy; the tuning's solves are not exported.
+  DpExportFiles exports(o, setup, 4, group);
   P2Solver solver(setup.vehicle, cycle, setup.options, solve_settings(o, group));
   std::string factors_from = "tuned in this run (see tuning)";
   std::vector<Strategy> strategies = paper_strategies(
@@ -102,7 +105,8 @@ ResultFiles study_files(const MissionOptions& o, const Setup& setup, const Study
   const std::vector<Solved> solved = run_distributed<Solved>(
       group, n,
       [&](int i) {
-        const P2Run run = run_one(solver, strategies[i].penalties, o, group, strategies[i].name);
+        const P2Run run =
+            run_one(solver, strategies[i].penalties, o, group, strategies[i].name, exports.sink(strategies[i].name));
         counter.finished(strategies[i].name);
         return Solved{run.summary, trajectory_csv(run)};
       },
@@ -111,6 +115,7 @@ ResultFiles study_files(const MissionOptions& o, const Setup& setup, const Study
         const nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
         return Solved{summary_from_json(j.at("summary")), j.at("trajectory").get<std::string>()};
       });
+  exports.commit();  // each rank its own strategies' files, once every strategy is solved
   if (!group.is_root()) return {};
   end_progress_line();  // the tables on stdout start on a line of their own
   std::vector<P2Summary> summaries;

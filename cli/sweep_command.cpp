@@ -6,9 +6,11 @@
 
 #include "cli/build_info.hpp"
 #include "cli/commands.hpp"
+#include "cli/dp_export_files.hpp"
 #include "cli/progress.hpp"
 #include "cli/report.hpp"
 #include "cli/summary_cache.hpp"
+#include "model/errors.hpp"
 #include "model/p2_tuning.hpp"
 
 namespace hevdp::cli {
@@ -17,6 +19,7 @@ ResultFiles sweep_files(const MissionOptions& o, const Setup& setup, const std::
                         const std::vector<double>& start, const std::vector<double>& reserve, ProcessGroup& group) {
   const std::vector<Penalties> grid = sweep_points(gear, start, reserve);
   const int n = static_cast<int>(grid.size());
+  DpExportFiles exports(o, setup, n, group);
   P2Solver solver(setup.vehicle, setup.cycle, setup.options, solve_settings(o, group));
   const int on_root = (n + group.size() - 1) / group.size();
   SolveCounter counter(group.size() > 1 ? fmt::format("sweep, rank 0 ({} of {} points)", on_root, n) : "sweep",
@@ -26,11 +29,12 @@ ResultFiles sweep_files(const MissionOptions& o, const Setup& setup, const std::
       [&](int i) {
         const Penalties& p = grid[i];
         const std::string label = fmt::format("point {}/{} ({}, {}, {} g)", i + 1, n, p.gear_g, p.start_g, p.reserve_g);
-        const P2Summary s = run_one(solver, p, o, group, label).summary;
+        const P2Summary s = run_one(solver, p, o, group, label, exports.sink(fmt::format("point{}", i + 1))).summary;
         counter.finished(label);
         return s;
       },
       encode_summary, decode_summary);
+  exports.commit();  // each rank its own points' files, once every point is solved
   if (!group.is_root()) return {};
   end_progress_line();  // the tables on stdout start on a line of their own
 
@@ -60,6 +64,10 @@ int cmd_sweep(const MissionOptions& o, const std::vector<double>& gear, const st
 
 ResultFiles tune_files(const MissionOptions& o, const Setup& setup, const std::vector<std::string>& target_texts,
                        ProcessGroup& group) {
+  if (o.export_dp)
+    throw InputError(fmt::format("--export-dp {}: not for tune, whose solves are the search's trial points; export "
+                                 "the point it finds with `hevdp solve` and the penalties of tune.json",
+                                 *o.export_dp));
   std::vector<Target> targets;
   for (const auto& t : target_texts) targets.push_back(parse_target(t));
   P2Solver solver(setup.vehicle, setup.cycle, setup.options, solve_settings(o, group));

@@ -41,6 +41,12 @@ dp::ProblemShape p2_problem_shape(const Vehicle& vehicle, const Cycle& cycle, co
   return s;
 }
 
+dp::MemoryEstimate p2_memory_estimate(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options,
+                                      const dp::BackendChoice& backend) {
+  return dp::estimate_memory(p2_problem_shape(vehicle, cycle, options), P2Model(), stage_kind_of(backend),
+                             backend.opencl.batch_stages);
+}
+
 P2Solver::P2Solver(Vehicle vehicle, Cycle cycle, P2Options options, SolveSettings settings)
     : vehicle_(std::move(vehicle)), cycle_(std::move(cycle)), options_(std::move(options)),
       settings_(std::move(settings)) {
@@ -49,7 +55,7 @@ P2Solver::P2Solver(Vehicle vehicle, Cycle cycle, P2Options options, SolveSetting
   const dp::StageKind kind = stage_kind_of(settings_.backend);
   const int batch = settings_.backend.opencl.batch_stages;
   dp::check_index_range(shape, model_, kind, batch);
-  estimate_ = dp::estimate_memory(shape, model_, kind, batch);
+  estimate_ = p2_memory_estimate(vehicle_, cycle_, options_, settings_.backend);
   memory_limit_ = settings_.memory_limit_bytes ? settings_.memory_limit_bytes : dp::available_memory_bytes();
   dp::check_memory(estimate_, memory_limit_);
   if (settings_.notice) {
@@ -76,7 +82,8 @@ P2Solver::P2Solver(Vehicle vehicle, Cycle cycle, P2Options options, SolveSetting
   setup_seconds_ = seconds_since(start);
 }
 
-P2Run P2Solver::solve(const Penalties& penalties, const std::string& name, const dp::Progress& progress) {
+P2Run P2Solver::solve(const Penalties& penalties, const std::string& name, const dp::Progress& progress,
+                      const SolutionSink& sink) {
   const auto start = std::chrono::steady_clock::now();
   set_p2_penalties(problem_.params, penalties);
   options_.penalties = penalties;
@@ -93,6 +100,7 @@ P2Run P2Solver::solve(const Penalties& penalties, const std::string& name, const
   run.summary.clipped_steps = clipped_stages_;
   run.summary.wheel_energy_missed_kJ = wheel_energy_missed_J_ / 1000.0;
   run.summary.solve_seconds = seconds_since(start);
+  if (sink) sink(problem_, solution, run);
   return run;
 }
 
