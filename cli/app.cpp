@@ -34,6 +34,8 @@ int run(int argc, char** argv, ProcessGroup& group) {
     if (*cl.study) return cmd_study(cl.study_options, cl.study_request, group);
     if (*cl.sweep) return cmd_sweep(cl.sweep_options, cl.sweep_gear, cl.sweep_start, cl.sweep_reserve, group);
     if (*cl.tune) return cmd_tune(cl.tune_options, cl.targets, group);
+    if (*cl.controller_fit) return root ? cmd_controller_fit(cl.controller_from, cl.controller_out, cl.controller_quiet) : 0;
+    if (*cl.controller_run) return cmd_controller_run(cl.controller_options, cl.controller_request, group);
     if (*cl.plot) return root ? cmd_plot(cl.plot_from, cl.plot_out) : 0;
     if (*cl.vehicle_list) return root ? cmd_vehicle_list() : 0;
     if (*cl.vehicle_export) return root ? cmd_vehicle_export(cl.vehicle_choice, cl.vehicle_out) : 0;

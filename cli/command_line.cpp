@@ -81,6 +81,32 @@ CommandLine::CommandLine() {
       ->check(CLI::ExistingDirectory);
   plot->add_option("--out", plot_out, "Output folder")->required();
 
+  auto* controller = app.add_subcommand("controller", "Causal controllers derived from DP solutions: rules and ECMS");
+  controller->require_subcommand(1);
+  controller_fit = controller->add_subcommand(
+      "fit", "Fit gear schedule, engine on/off and split rules and the ECMS factors from DP result folders; writes "
+             "rules.json");
+  controller_fit->add_option("--from", controller_from, "Solve or study folder; repeatable (pooled per strategy)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  controller_fit->add_option("--out", controller_out, "Output folder")->required();
+  controller_fit->add_flag("-q,--quiet", controller_quiet, "No table on stdout");
+  controller_run = controller->add_subcommand(
+      "run", "Simulate a controller from rules.json on a mission; writes summary.json and trajectory.csv");
+  add_mission_options(controller_run, controller_options);
+  controller_run->add_option("--rules", controller_request.rules_file, "rules.json from `hevdp controller fit`")
+      ->required();
+  controller_run->add_option("--kind", controller_request.kind, "rules, ecms (constant factor) or a-ecms (soc feedback)")
+      ->check(CLI::IsMember({"rules", "ecms", "a-ecms"}))
+      ->capture_default_str();
+  controller_run->add_option("--strategy", controller_request.strategy,
+                             "Which fitted strategy (e.g. fuel_optimal; default: the first in the file); its "
+                             "penalties are the run's");
+  controller_run->add_option("--s0", controller_request.s0, "ECMS factor, g per unit soc (default: the fitted one)")
+      ->check(finite_within(0, 1e12, "from 0 to 1e12"));
+  controller_run->add_option("--kp", controller_request.kp, "A-ECMS gain, g per unit soc^2 (default: the fitted one)")
+      ->check(finite_within(0, 1e15, "from 0 to 1e15"));
+
   auto* vehicle = app.add_subcommand("vehicle", "Built-in vehicles and vehicle files");
   vehicle->require_subcommand(1);
   vehicle_list = vehicle->add_subcommand("list", "The built-in vehicles, one line each");

@@ -40,6 +40,14 @@ struct CommandLine {
   std::string plot_out;
   CLI::App* plot = nullptr;
 
+  std::vector<std::string> controller_from;
+  std::string controller_out;
+  bool controller_quiet = false;
+  CLI::App* controller_fit = nullptr;
+  MissionOptions controller_options;
+  ControllerRequest controller_request;
+  CLI::App* controller_run = nullptr;
+
   CLI::App* vehicle_list = nullptr;
   std::string vehicle_choice, vehicle_out;  // a built-in's name or a file; empty: the default built-in
   CLI::App* vehicle_export = nullptr;

@@ -40,6 +40,17 @@ int cmd_tune(const MissionOptions& options, const std::vector<std::string>& targ
 ResultFiles tune_files(const MissionOptions& options, const Setup& setup, const std::vector<std::string>& targets,
                        ProcessGroup& group);
 
+// hevdp controller fit | run (cli/controller_command.cpp).
+int cmd_controller_fit(const std::vector<std::string>& from_dirs, const std::string& out_dir, bool quiet);
+struct ControllerRequest {
+  std::string rules_file;
+  std::string kind = "rules";  // rules, ecms, a-ecms
+  std::string strategy;        // empty: the first in the file
+  std::optional<double> s0, kp;  // overrides of the fitted ECMS factors
+};
+int cmd_controller_run(const MissionOptions& options, const ControllerRequest& request, ProcessGroup& group);
+ResultFiles controller_files(const MissionOptions& options, const Setup& setup, const ControllerRequest& request);
+
 int cmd_plot(const std::vector<std::string>& from_dirs, const std::string& out_dir);
 
 int cmd_vehicle_list();

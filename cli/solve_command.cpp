@@ -9,6 +9,7 @@
 #include "cli/plot_runner.hpp"
 #include "cli/report.hpp"
 #include "host/opencl_device.hpp"
+#include "model/p2_costate.hpp"
 
 namespace hevdp::cli {
 
@@ -23,6 +24,7 @@ ResultFiles solve_files(const MissionOptions& o, const Setup& setup, const Penal
   summary["mission"] = mission_json(setup.cycle);
   files.add("summary.json", summary.dump(2) + "\n");
   files.add("trajectory.csv", trajectory_csv(run));
+  files.add("costate.csv", costate_csv(run.costate));  // for `hevdp controller fit` (ECMS factor)
   return files;
 }
 

@@ -12,6 +12,7 @@
 #include "model/builtin_cycles.hpp"
 #include "model/builtin_vehicles.hpp"
 #include "model/errors.hpp"
+#include "model/p2_costate.hpp"
 #include "model/p2_tuning.hpp"
 
 namespace hevdp::cli {
@@ -98,16 +99,20 @@ ResultFiles study_files(const MissionOptions& o, const Setup& setup, const Study
   const std::vector<std::string> solved = run_distributed(group, n, [&](int i) {
     const P2Run run = run_one(solver, strategies[i].penalties, o, group, strategies[i].name);
     counter.finished(strategies[i].name);
-    return nlohmann::ordered_json{{"summary", summary_json(run.summary)}, {"trajectory", trajectory_csv(run)}}.dump();
+    return nlohmann::ordered_json{{"summary", summary_json(run.summary)},
+                                  {"trajectory", trajectory_csv(run)},
+                                  {"costate", costate_csv(run.costate)}}
+        .dump();
   });
   if (!group.is_root()) return {};
   end_progress_line();  // the tables on stdout start on a line of their own
   std::vector<P2Summary> summaries;
-  std::vector<std::string> trajectories;
+  std::vector<std::string> trajectories, costates;
   for (const std::string& s : solved) {
     const nlohmann::ordered_json j = nlohmann::ordered_json::parse(s);
     summaries.push_back(summary_from_json(j.at("summary")));
     trajectories.push_back(j.at("trajectory").get<std::string>());
+    costates.push_back(j.at("costate").get<std::string>());
   }
 
   nlohmann::ordered_json study;
@@ -134,6 +139,8 @@ ResultFiles study_files(const MissionOptions& o, const Setup& setup, const Study
   files.add("table_mode_shares.md", mode_share_table_markdown(summaries));
   files.add("table_mode_shares.csv", mode_share_table_csv(summaries));
   for (size_t i = 0; i < summaries.size(); ++i) files.add("trajectory_" + summaries[i].name + ".csv", trajectories[i]);
+  // The DP costate per strategy, for `hevdp controller fit` (ECMS factors).
+  for (size_t i = 0; i < summaries.size(); ++i) files.add("costate_" + summaries[i].name + ".csv", costates[i]);
   return files;
 }
 

@@ -76,9 +76,25 @@ struct P2Summary {
   std::string backend, device, precision = "double";
 };
 
+// The DP's costate along a trajectory, one sample per step (model/p2_costate.hpp).
+struct P2CostateSample {
+  double time_s = 0;
+  double soc = 0;  // at the start of the step, as in trajectory.csv
+  // dJ_{k+1}/dsoc, g per unit soc, at the state step k reaches (its soc and
+  // the gear and engine state it chose): the price of soc that step k's
+  // decision was weighed against. NaN where a stencil point has no feasible
+  // strategy (level-set value > 0) or the stencil does not fit on the grid.
+  double costate_g = 0;
+  // d2J_{k+1}/dsoc2 from the same stencil, g per unit soc squared: how the
+  // price changes with soc (the gain of the soc feedback of A-ECMS).
+  double curvature_g = 0;
+};
+
+
 struct P2Run {
   P2Summary summary;
   std::vector<P2Step> steps;
+  std::vector<P2CostateSample> costate;  // filled by P2Solver::solve; empty for runs without a cost-to-go
 };
 
 // Re-evaluates each step of a forward simulation through the shared physics.

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <thread>
 
+#include "p2_costate.hpp"
 #include "p2_problem.hpp"
 
 #include "errors.hpp"
@@ -86,6 +87,7 @@ P2Run P2Solver::solve(const Penalties& penalties, const std::string& name, const
   const dp::ForwardResult forward = settings_.stored_policy ? dp::forward_stored_policy(problem_, model_, solution, x0)
                                                             : dp::forward_value_based(problem_, model_, solution, x0);
   P2Run run = describe_p2_run(vehicle_, cycle_, options_, problem_, forward);
+  run.costate = p2_costate_along(problem_, solution, forward, cycle_.dt_s);
   run.summary.name = name;
   run.summary.backend = stage_->backend_name();
   run.summary.device = stage_->device_name();

@@ -1,0 +1,304 @@
+// hevdp controller fit | run: causal controllers derived from DP solutions
+// (model/controller_rules.hpp, model/ecms_controller.hpp), simulated forward
+// on any mission with the trajectory.csv and summary.json of a solve.
+#include <fmt/format.h>
+// The CSV library copies file names into a fixed buffer with strncpy, which
+// GCC flags; the truncation is the library's intent (as in model/cycle.cpp).
+#pragma GCC diagnostic push
+#ifndef __clang__
+#pragma GCC diagnostic ignored "-Wstringop-truncation"
+#endif
+#include <libfccp/csv.h>
+#pragma GCC diagnostic pop
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <map>
+
+#include "cli/build_info.hpp"
+#include "cli/commands.hpp"
+#include "cli/report.hpp"
+#include "model/controller_rules.hpp"
+#include "model/ecms_calibration.hpp"
+#include "model/errors.hpp"
+#include "model/input_file.hpp"
+#include "model/numeric_csv.hpp"
+#include "model/vehicle_io.hpp"
+
+namespace hevdp::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+template <unsigned N>
+using Csv = io::CSVReader<N, io::trim_chars<' ', '\t'>, io::no_quote_escape<','>, io::throw_on_overflow,
+                          io::empty_line_comment>;
+
+Json read_json_file(const fs::path& path) {
+  const std::string text = read_input_file(path.string(), 256 << 20, "JSON");
+  try {
+    return Json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(fmt::format("{}: not valid JSON: {}", path.string(), e.what()));
+  }
+}
+
+// The steps of a DP trajectory as the fit reads them; wheel power from the
+// stage's speed and acceleration through the shared header.
+std::vector<RuleSample> read_trajectory(const fs::path& path, const std::vector<dp_real>& params) {
+  if (!fs::exists(path)) throw InputError(path.string() + ": missing");
+  std::vector<RuleSample> out;
+  const std::string file = path.string();
+  try {
+    Csv<6> csv(file);
+    csv.read_header(io::ignore_extra_column, "speed_kmh", "accel_mps2", "gear", "alpha", "engine_on", "soc");
+    char *v = nullptr, *a = nullptr, *g = nullptr, *al = nullptr, *e = nullptr, *s = nullptr;
+    while (csv.read_row(v, a, g, al, e, s)) {
+      const unsigned line = csv.get_file_line();
+      RuleSample r;
+      r.speed_kmh = parse_csv_number(v, "speed_kmh", file, line);
+      const double accel = r.accel_mps2 = parse_csv_number(a, "accel_mps2", file, line);
+      r.gear = static_cast<int>(parse_csv_number(g, "gear", file, line));
+      r.alpha = parse_csv_number(al, "alpha", file, line);
+      r.engine_on = parse_csv_number(e, "engine_on", file, line) != 0;
+      r.soc = parse_csv_number(s, "soc", file, line);
+      const double speed = r.speed_kmh / 3.6;
+      r.power_kW = p2_tractive_force_N(params.data(), speed, accel) * speed / 1000.0;
+      out.push_back(r);
+    }
+  } catch (const io::error::base& e) {
+    throw InputError(fmt::format("{}: {}", file, e.what()));
+  }
+  return out;
+}
+
+std::vector<CostateSample> read_costate(const fs::path& path) {
+  if (!fs::exists(path))
+    throw InputError(path.string() + ": missing (written by `hevdp solve` and `hevdp study` since the controllers; "
+                                     "solve again)");
+  std::vector<CostateSample> out;
+  const std::string file = path.string();
+  const auto value = [&](const char* field, const char* column, unsigned line) {
+    return *field ? parse_csv_number(field, column, file, line) : std::numeric_limits<double>::quiet_NaN();
+  };
+  try {
+    Csv<2> csv(file);
+    csv.read_header(io::ignore_extra_column, "costate_g_per_soc", "curvature_g_per_soc2");
+    char *c = nullptr, *k = nullptr;
+    while (csv.read_row(c, k))
+      out.push_back({value(c, "costate_g_per_soc", csv.get_file_line()),
+                     value(k, "curvature_g_per_soc2", csv.get_file_line())});
+  } catch (const io::error::base& e) {
+    throw InputError(fmt::format("{}: {}", file, e.what()));
+  }
+  return out;
+}
+
+// The mission a DP trajectory drove, from its stages' mean speeds and
+// accelerations (v_k = mean - a/2 at the start of each step, the last end
+// mean + a/2): the training mission of the A-ECMS calibration, whatever
+// files or names it was given by.
+Cycle mission_from_steps(const std::vector<RuleSample>& steps, const std::string& name) {
+  std::vector<double> t, v;
+  for (size_t k = 0; k < steps.size(); ++k) {
+    t.push_back(static_cast<double>(k));
+    v.push_back(std::max(0.0, steps[k].speed_kmh - 3.6 * steps[k].accel_mps2 / 2));
+  }
+  t.push_back(static_cast<double>(steps.size()));
+  v.push_back(std::max(0.0, steps.back().speed_kmh + 3.6 * steps.back().accel_mps2 / 2));
+  return cycle_from_samples(name, t, v);
+}
+
+struct StrategyData {
+  Penalties penalties;
+  std::vector<Cycle> missions;
+  std::vector<std::string> sources;
+  std::vector<RuleSample> samples;
+  std::vector<CostateSample> costate;
+};
+
+Penalties read_penalties(const Json& j, const std::string& where) {
+  try {
+    return penalties_from_json(j.at("penalties"));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(fmt::format("{}: field 'penalties': {}", where, e.what()));
+  }
+}
+
+}  // namespace
+
+int cmd_controller_fit(const std::vector<std::string>& from_dirs, const std::string& out_dir, bool quiet) {
+  check_output_location(out_dir, "--out");
+  std::map<std::string, StrategyData> data;  // by strategy name
+  std::vector<std::string> order;
+  Json fitted_on = Json::array();
+  std::optional<Vehicle> vehicle;
+  std::string hash;
+  for (const std::string& dir : from_dirs) {
+    const fs::path d(dir);
+    const Vehicle v = load_vehicle_json((d / "vehicle.json").string());
+    const std::string h = vehicle_fingerprint(v);
+    if (!vehicle) {
+      vehicle = v;
+      hash = h;
+    } else if (h != hash) {
+      throw InputError(fmt::format("--from {}: solved for vehicle {} ({}), the other folders for {} ({}); rules are "
+                                   "fitted for one vehicle",
+                                   dir, v.name, h, vehicle->name, hash));
+    }
+    const std::vector<dp_real> params = pack_p2_params(v, {}, 1.0);
+    // A study folder (study.json, one trajectory per strategy) or a solve's.
+    std::vector<std::tuple<std::string, Penalties, fs::path, fs::path>> runs;
+    Json mission;
+    if (fs::exists(d / "study.json")) {
+      const Json study = read_json_file(d / "study.json");
+      mission = study.value("mission", Json());
+      for (const Json& s : study.at("strategies")) {
+        const std::string name = s.at("name").get<std::string>();
+        runs.emplace_back(name, read_penalties(s, (d / "study.json").string()), d / ("trajectory_" + name + ".csv"),
+                          d / ("costate_" + name + ".csv"));
+      }
+    } else if (fs::exists(d / "summary.json")) {
+      const Json summary = read_json_file(d / "summary.json");
+      mission = summary.value("mission", Json());
+      runs.emplace_back(summary.at("name").get<std::string>(), read_penalties(summary, (d / "summary.json").string()),
+                        d / "trajectory.csv", d / "costate.csv");
+    } else {
+      throw InputError(fmt::format("--from {}: neither study.json nor summary.json (a `hevdp study` or `hevdp solve` "
+                                   "result folder)",
+                                   dir));
+    }
+    Json names = Json::array();
+    for (const auto& [name, penalties, trajectory, costate_file] : runs) {
+      auto [it, fresh] = data.try_emplace(name);
+      StrategyData& sd = it->second;
+      if (fresh) {
+        order.push_back(name);
+        sd.penalties = penalties;
+      } else if (sd.penalties.gear_g != penalties.gear_g || sd.penalties.start_g != penalties.start_g ||
+                 sd.penalties.reserve_g != penalties.reserve_g) {
+        throw InputError(fmt::format("--from {}: strategy {} has other penalties than in the folders before; one "
+                                     "rule set is fitted on one set of penalties",
+                                     dir, name));
+      }
+      const std::vector<RuleSample> steps = read_trajectory(trajectory, params);
+      const std::vector<CostateSample> costate = read_costate(costate_file);
+      if (steps.empty()) throw InputError(trajectory.string() + ": no steps");
+      sd.missions.push_back(mission_from_steps(steps, name + "@" + dir));
+      sd.samples.insert(sd.samples.end(), steps.begin(), steps.end());
+      sd.costate.insert(sd.costate.end(), costate.begin(), costate.end());
+      sd.sources.push_back(trajectory.string());
+      names.push_back(name);
+    }
+    fitted_on.push_back({{"folder", dir}, {"mission", mission}, {"strategies", names}});
+  }
+
+  RuleSet rules;
+  rules.vehicle_name = vehicle->name;
+  rules.vehicle_hash = hash;
+  rules.fitted_on = fitted_on;
+  const FitSettings settings;
+  const Battery& b = vehicle->battery;
+  // Joules of fuel per joule of battery energy at the nominal voltage (informative).
+  const double fuel_J_per_g = vehicle->engine.fuel_lower_heating_value_MJ_per_kg * 1000.0;
+  const double battery_J_per_soc = 3600.0 * b.capacity_Ah * b.nominal_voltage_V;
+  for (const std::string& name : order) {
+    const StrategyData& sd = data.at(name);
+    StrategyRules s = fit_strategy_rules(sd.samples, sd.costate, vehicle->n_gears(), settings);
+    s.name = name;
+    s.penalties = sd.penalties;
+    s.sources = sd.sources;
+    s.ecms_s0_dimensionless = s.ecms.s0_g_per_soc * fuel_J_per_g / battery_J_per_soc;
+    // The default mission options: the DP solutions' grid and soc window.
+    P2Options options;
+    options.soc_init = sd.samples.front().soc;
+    options.clip_impossible_stages = true;  // the DP drove these missions, so none clips
+    s.ecms.soc_target = options.soc_init;
+    s.ecms.soc_lo = options.soc_grid.lo;
+    s.ecms.soc_hi = options.soc_grid.values().back();
+    const EcmsCalibrationResult c = calibrate_a_ecms(s, *vehicle, sd.missions, options);
+    s.calibration = {{"kp_g_per_soc2", c.kp_g_per_soc2},
+                     {"kinetic_fraction", c.kinetic_fraction},
+                     {"within_band", c.within_band},
+                     {"worst_soc_error", c.worst_soc_error},
+                     {"fuel_corrected_g", c.fuel_corrected_g},
+                     {"candidates", c.candidates},
+                     {"missions", sd.missions.size()},
+                     {"rule", "the least fuel (corrected by s0) among kp x kinetic fraction that keep the soc in "
+                              "the window and |final soc - initial| <= 0.01 on every training mission"}};
+    rules.strategies.push_back(s);
+  }
+  ResultFiles files;
+  Json j{{"hevdp", build_info_json()}};
+  j.update(rules_to_json(rules));
+  files.add("rules.json", j.dump(2) + "\n");
+  files.add("vehicle.json", vehicle_to_json(*vehicle).dump(2) + "\n");
+  files.write(out_dir);
+  if (!quiet) {
+    fmt::print("| strategy | DP steps | ECMS s0 g/soc | s0 (fuel/battery power) | A-ECMS kp g/soc^2 |\n|---|---|---|---|---|\n");
+    for (const StrategyRules& s : rules.strategies)
+      fmt::print("| {} | {} | {:.1f} | {:.3f} | {:.1f} |\n", s.name, s.steps, s.ecms.s0_g_per_soc,
+                 s.ecms_s0_dimensionless, s.ecms.kp_g_per_soc2);
+  }
+  return 0;
+}
+
+ResultFiles controller_files(const MissionOptions&, const Setup& setup_in, const ControllerRequest& request) {
+  Setup setup = setup_in;
+  const RuleSet rules = load_rules_json(request.rules_file, setup.vehicle);
+  const StrategyRules& strategy =
+      request.strategy.empty() ? rules.strategies.front() : rules.strategy(request.strategy);
+  setup.options.penalties = strategy.penalties;
+  P2Controller controller;
+  EcmsSettings ecms = strategy.ecms;
+  ecms.soc_lo = setup.options.soc_grid.lo;
+  ecms.soc_hi = setup.options.soc_grid.values().back();
+  ecms.soc_target = setup.options.soc_init;
+  if (request.kind == "rules") {
+    controller = rule_controller(strategy, ecms.soc_lo);
+  } else {
+    if (request.kind == "ecms") ecms.kp_g_per_soc2 = ecms.kinetic_soc_per_mps2 = 0;
+    if (request.s0) ecms.s0_g_per_soc = *request.s0;
+    if (request.kp) ecms.kp_g_per_soc2 = *request.kp;
+    if (!(ecms.s0_g_per_soc > 0))
+      throw InputError(fmt::format("{}: strategy {}: no positive ECMS factor (ecms.s0_g_per_soc = {}); give --s0",
+                                   request.rules_file, strategy.name, ecms.s0_g_per_soc));
+    controller = ecms_controller(ecms);
+  }
+  const std::string name = request.kind + ":" + strategy.name;
+  const P2Run run = simulate_p2_controller(setup.vehicle, setup.cycle, setup.options, controller,
+                                           {name, "controller", request.kind});
+  if (!run.summary.feasible)
+    throw std::runtime_error(fmt::format("{}: no feasible control at step {} (soc {:.6f})", name,
+                                         run.summary.first_infeasible_step,
+                                         run.steps.at(run.summary.first_infeasible_step).soc));
+  ResultFiles files = result_files(setup);
+  Json summary{{"hevdp", build_info_json()}};
+  summary.update(summary_json(run.summary));
+  summary["mission"] = mission_json(setup.cycle);
+  Json c{{"kind", request.kind}, {"rules", request.rules_file}, {"strategy", strategy.name}};
+  if (request.kind != "rules")
+    c.update({{"s0_g_per_soc", ecms.s0_g_per_soc},
+              {"kp_g_per_soc2", ecms.kp_g_per_soc2},
+              {"kinetic_soc_per_mps2", ecms.kinetic_soc_per_mps2},
+              {"soc_target", ecms.soc_target},
+              {"guard_soc", ecms.guard_soc}});
+  summary["controller"] = c;
+  files.add("summary.json", summary.dump(2) + "\n");
+  files.add("trajectory.csv", trajectory_csv(run));
+  return files;
+}
+
+int cmd_controller_run(const MissionOptions& o, const ControllerRequest& request, ProcessGroup& group) {
+  if (!group.is_root()) return 0;
+  const ResultFiles files = controller_files(o, load_setup(o, group), request);
+  files.write(o.out);
+  if (!o.quiet)
+    std::cout << performance_table_markdown({summary_from_json(Json::parse(files.at("summary.json")))});
+  return 0;
+}
+
+}  // namespace hevdp::cli

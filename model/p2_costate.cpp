@@ -1,0 +1,64 @@
+#include "p2_costate.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "p2_physics.h"
+
+namespace hevdp {
+
+std::vector<P2CostateSample> p2_costate_along(const dp::Problem& problem, const dp::Solution& solution,
+                                              const dp::ForwardResult& forward, double dt_s) {
+  const dp_state_grid grid = problem.states.to_shared();
+  const double step = grid.step[P2_X_SOC];
+  const double lo = grid.lo[P2_X_SOC];
+  const double hi = lo + (grid.size[P2_X_SOC] - 1) * step;
+  const double h = kCostateStencilSteps * step;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<P2CostateSample> out;
+  for (int k = 0; k < static_cast<int>(forward.controls.size()); ++k) {
+    P2CostateSample s;
+    s.time_s = k * dt_s;
+    s.soc = forward.state_at(k)[P2_X_SOC];
+    s.costate_g = s.curvature_g = nan;
+    // The state step k reaches: its soc and the memory values of its control
+    // (the gear and engine state chosen, p2_line_memory).
+    dp_real x[3];
+    for (int d = 0; d < 3; ++d) x[d] = forward.state_at(k + 1)[d];
+    const double centre = x[P2_X_SOC];
+    // Keep the stencil on the grid: near an edge it slides inward (a
+    // one-sided difference there rather than the edge's clamped values).
+    double c = centre;
+    if (c - h < lo) c = lo + h;
+    if (c + h > hi) c = hi - h;
+    if (c - h >= lo && c + h <= hi) {
+      const dp_real* J = solution.cost_to_go_at(k + 1);
+      const dp_real* V = solution.violation_at(k + 1);
+      double values[3];
+      bool feasible = true;
+      for (int j = 0; j < 3; ++j) {
+        x[P2_X_SOC] = c + (j - 1) * h;
+        values[j] = dp_interpolate(&grid, J, x);
+        if (!(dp_interpolate(&grid, V, x) <= 0) || !std::isfinite(values[j])) feasible = false;
+      }
+      if (feasible) {
+        s.costate_g = (values[2] - values[0]) / (2 * h);
+        s.curvature_g = (values[2] - 2 * values[1] + values[0]) / (h * h);
+      }
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::string costate_csv(const std::vector<P2CostateSample>& samples) {
+  std::string out = "time_s,soc,costate_g_per_soc,curvature_g_per_soc2\n";
+  const auto field = [](double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); };
+  for (const P2CostateSample& s : samples)
+    out += fmt::format("{},{},{},{}\n", s.time_s, s.soc, field(s.costate_g), field(s.curvature_g));
+  return out;
+}
+
+}  // namespace hevdp

@@ -1,0 +1,28 @@
+// The costate of the p2 problem along a DP trajectory: the derivative of the
+// cost-to-go with respect to soc, which Pontryagin's minimum principle makes
+// the optimal equivalence factor of ECMS (Serrao, Onori, Rizzoni 2011;
+// docs/controllers.md). Written beside trajectory.csv as costate.csv.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "host/dp_solver.hpp"
+#include "p2_problem.hpp"
+#include "p2_results.hpp"
+
+namespace hevdp {
+
+
+// Half-width of the difference stencil, in soc grid steps: a cost-to-go
+// interpolated on the grid has kinks at every node, so a one-step difference
+// is the slope of one cell; five steps either side average them out.
+constexpr int kCostateStencilSteps = 5;
+
+std::vector<P2CostateSample> p2_costate_along(const dp::Problem& problem, const dp::Solution& solution,
+                                              const dp::ForwardResult& forward, double dt_s);
+
+// costate.csv: time_s,soc,costate_g_per_soc,curvature_g_per_soc2 (empty fields where undefined).
+std::string costate_csv(const std::vector<P2CostateSample>& samples);
+
+}  // namespace hevdp
