@@ -1,10 +1,12 @@
-"""The five figures, each saved as .png and .svg.
+"""The six figures, each saved as .png and .svg.
 
   fig_cycle       mission speed profile with its phases
   fig_engine_map  engine operating points on the BSFC map, one panel per strategy
   fig_soc         battery state of charge of all strategies
   fig_gears       engaged gear vs vehicle speed and engine power (engine on), per strategy
   fig_tradeoff    fuel increase vs driveability metric from penalty sweeps
+  fig_rules       controller rules (hevdp controller fit): gear schedule and engine-on
+                  threshold over the DP steps they were fitted on
 """
 
 import math
@@ -20,7 +22,7 @@ style.apply_rc()
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
-FIGURES = ("fig_cycle", "fig_engine_map", "fig_soc", "fig_gears", "fig_tradeoff")
+FIGURES = ("fig_cycle", "fig_engine_map", "fig_soc", "fig_gears", "fig_tradeoff", "fig_rules")
 
 PAPER_TARGETS = {"gear_shifts_per_min": 1.0, "engine_starts_per_min": 0.67, "torque_reserve_mean": 65.0}
 METRIC_LABELS = {
@@ -382,6 +384,95 @@ def fig_tradeoff(res, out_dir):
     return _save(fig, out_dir, "fig_tradeoff")
 
 
+# ---------------------------------------------------------------- fig_rules
+
+
+def _wheel_power_kW(vehicle, speed_kmh, accel):
+    """Tractive force x speed, as the controller fit computes it (model/p2_physics.h)."""
+    b = vehicle["body"]
+    v = speed_kmh / 3.6
+    force = np.where(v > 0, b["road_load_f0_N"] + b["road_load_f1_N_per_mps"] * v + b["road_load_f2_N_per_mps2"] * v * v,
+                     0.0) + b["mass_kg"] * accel
+    return force * v / 1000.0
+
+
+def _dp_points(res, name):
+    """The DP steps a rule set was fitted on, when its folder was given too: speed, wheel power, gear, engine, soc."""
+    if res.vehicle is None:
+        return None
+    for st in res.strategies:
+        if st.name == name:
+            cols = R.read_csv_columns(st.trajectory_path, ("speed_kmh", "accel_mps2", "gear", "engine_on", "soc"))
+            d = {k: np.asarray(v, dtype=float) for k, v in cols.items()}
+            d["power_kW"] = _wheel_power_kW(res.vehicle, d["speed_kmh"], d["accel_mps2"])
+            return d
+    return None
+
+
+def fig_rules(res, out_dir):
+    """Per fitted strategy: the gear schedule over speed x wheel power with the DP's
+    steps on it, and the engine-on threshold against speed per soc bin over the DP's
+    traction steps (engine on / off)."""
+    if res.rules is None:
+        return []
+    strategies = res.rules["strategies"]
+    n = len(strategies)
+    fig, axes = plt.subplots(n, 2, figsize=(12.8, 4.4 * n), squeeze=False)
+    gears_seen = set()
+    for row, rs in zip(axes, strategies):
+        gs = rs["gear_schedule"]
+        xe, ye = np.array(gs["x"]["edges"]), np.array(gs["y"]["edges"])
+        z = np.array(gs["value"], dtype=float)
+        gears = sorted(set(z.ravel().astype(int).tolist()))
+        gears_seen.update(gears)
+        from matplotlib.colors import BoundaryNorm, ListedColormap
+        cmap = ListedColormap([style.gear_color(g) for g in range(1, max(gears) + 1)])
+        norm = BoundaryNorm(np.arange(0.5, max(gears) + 1.5), cmap.N)
+        ax = row[0]
+        ax.pcolormesh(xe, ye, z.T, cmap=cmap, norm=norm, alpha=0.35, shading="flat", rasterized=True)
+        d = _dp_points(res, rs["name"])
+        if d is not None:
+            for g in sorted(set(d["gear"].astype(int).tolist())):
+                sel = d["gear"] == g
+                ax.scatter(d["speed_kmh"][sel], d["power_kW"][sel], s=6, color=style.gear_color(g), lw=0, alpha=0.7,
+                           rasterized=True)
+        ax.set_xlim(0, max(10.0, float(np.max(d["speed_kmh"])) + 10 if d is not None else xe[-1]))
+        if d is not None:
+            ax.set_ylim(float(np.min(d["power_kW"])) - 5, float(np.max(d["power_kW"])) + 5)
+        ax.set_title(f"{rs['name']}: gear schedule (shaded) and DP gears (points)")
+        ax.set_xlabel("Vehicle speed (km/h)")
+        ax.set_ylabel("Wheel power (kW)")
+        ax = row[1]
+        eo = rs["engine_on"]
+        sx, socs = np.array(eo["x"]["edges"]), np.array(eo["y"]["edges"])
+        thr = np.array(eo["value"], dtype=float)
+        centres = (sx[:-1] + sx[1:]) / 2
+        if d is not None:
+            pull = (d["power_kW"] > 0) & (d["speed_kmh"] > 0)
+            on = pull & (d["engine_on"] > 0)
+            off = pull & (d["engine_on"] == 0)
+            ax.scatter(d["speed_kmh"][off], d["power_kW"][off], s=5, color="0.6", lw=0, alpha=0.6, rasterized=True,
+                       label="DP engine off")
+            ax.scatter(d["speed_kmh"][on], d["power_kW"][on], s=5, color="tab:red", lw=0, alpha=0.6, rasterized=True,
+                       label="DP engine on")
+        cmap_soc = plt.get_cmap("viridis")
+        for j in range(len(socs) - 1):
+            ax.step(sx, np.append(thr[:, j], thr[-1, j]), where="post", color=cmap_soc(j / max(1, len(socs) - 2)), lw=1.4,
+                    label=f"threshold, soc {socs[j]:.2f}-{socs[j + 1]:.2f}")
+        ax.set_xlim(0, max(10.0, float(np.max(d["speed_kmh"])) + 10) if d is not None else centres[-1])
+        ax.set_ylim(bottom=0)
+        ax.set_title(f"{rs['name']}: engine on above the threshold (hysteresis +/- {eo.get('hysteresis_kW', 0) / 2:g} kW)")
+        ax.set_xlabel("Vehicle speed (km/h)")
+        ax.set_ylabel("Wheel power (kW)")
+        ax.legend(fontsize=7, loc="upper left", ncol=2)
+    handles = [Line2D([], [], ls="", marker="s", ms=8, color=style.gear_color(g), label=f"gear {g}")
+               for g in sorted(gears_seen)]
+    fig.suptitle("Rules fitted from the DP (hevdp controller fit)")
+    fig.tight_layout()
+    fig.legend(handles=handles, loc="upper center", ncol=max(1, len(handles)), frameon=False, bbox_to_anchor=(0.5, 0.0))
+    return _save(fig, out_dir, "fig_rules")
+
+
 # ---------------------------------------------------------------- all
 
 
@@ -389,7 +480,7 @@ def make_all(res, out_dir):
     """Writes every figure the data allows; returns (paths, notes about skipped ones)."""
     paths, notes = [], []
     for name, fn in (("fig_cycle", fig_cycle), ("fig_engine_map", fig_engine_map), ("fig_soc", fig_soc),
-                     ("fig_gears", fig_gears), ("fig_tradeoff", fig_tradeoff)):
+                     ("fig_gears", fig_gears), ("fig_tradeoff", fig_tradeoff), ("fig_rules", fig_rules)):
         p = fn(res, out_dir)
         if p:
             paths.extend(p)
@@ -399,6 +490,8 @@ def make_all(res, out_dir):
 
 
 def skip_reason(res, name):
+    if name == "fig_rules":
+        return "no rules folder (hevdp controller fit) given"
     if name == "fig_tradeoff":
         if not res.sweeps:
             return "no sweep folder given"

@@ -97,6 +97,9 @@ class Results:
     # do the paper's numbers stand beside ours.
     paper_same_mission: bool = False
     notes: List[str] = field(default_factory=list)
+    # A controller rules folder (`hevdp controller fit`): its rules.json.
+    rules: Optional[dict] = None
+    rules_path: str = ""
 
     def paper_entry(self, name):
         for p in self.paper:
@@ -404,6 +407,25 @@ def _read_sweep(res, folder, path):
     res.sweeps.append(Sweep(name, folder, path, points, pareto, _varying_penalties(points), csv_fi))
 
 
+def _read_rules(res, folder, path):
+    rules, strategies = _load_with_entries(path, "strategies")
+    if rules.get("format") != "hevdp-controller-rules":
+        raise InputError(f"{path}: field 'format' must be \"hevdp-controller-rules\"")
+    for i, s in enumerate(strategies):
+        get_field(s, "name", f"strategies[{i}].", path, "string")
+        for table in ("gear_schedule", "engine_on"):
+            t = get_field(s, table, f"strategies[{i}].", path, "object")
+            for axis in ("x", "y"):
+                a = get_field(t, axis, f"strategies[{i}].{table}.", path, "object")
+                _increasing(_number_list(a, "edges", f"strategies[{i}].{table}.{axis}.", path, 2),
+                            f"strategies[{i}].{table}.{axis}.edges", path)
+            get_field(t, "value", f"strategies[{i}].{table}.", path, "array")
+    if res.rules is None:
+        res.rules, res.rules_path = rules, path
+    else:
+        res.notes.append(f"note: several rules folders given; fig_rules draws {res.rules_path}")
+
+
 def read_folders(folders):
     """Reads and combines result folders; raises InputError on bad input."""
     res = Results()
@@ -414,14 +436,16 @@ def read_folders(folders):
             raise InputError(f"{folder}: not a folder")
         res.folders.append(folder)
         found = False
-        for fname, reader in (("study.json", _read_study), ("summary.json", _read_solve), ("sweep.json", _read_sweep)):
+        for fname, reader in (("study.json", _read_study), ("summary.json", _read_solve), ("sweep.json", _read_sweep),
+                              ("rules.json", _read_rules)):
             path = os.path.join(folder, fname)
             if os.path.isfile(path):
                 reader(res, folder, path)
                 found = True
                 break
         if not found:
-            raise InputError(f"{folder}: no recognizable hevdp result (expected study.json, summary.json or sweep.json)")
+            raise InputError(f"{folder}: no recognizable hevdp result (expected study.json, summary.json, sweep.json "
+                             "or rules.json)")
         _read_vehicle(res, folder)
     return res
 
