@@ -227,8 +227,9 @@ int cmd_controller_fit(const std::vector<std::string>& from_dirs, const std::str
                      {"fuel_corrected_g", c.fuel_corrected_g},
                      {"candidates", c.candidates},
                      {"missions", sd.missions.size()},
-                     {"rule", "the least fuel (corrected by s0) among kp x kinetic fraction that keep the soc in "
-                              "the window and |final soc - initial| <= 0.01 on every training mission"}};
+                     {"rule", "of kp x kinetic fraction that keep the soc in the window and |final soc - initial| "
+                              "<= 0.01 on every training mission, the largest kp within 0.5 % of the least fuel "
+                              "(corrected by s0)"}};
     rules.strategies.push_back(s);
   }
   ResultFiles files;

@@ -12,8 +12,7 @@ EcmsCalibrationResult calibrate_a_ecms(StrategyRules& rules, const Vehicle& vehi
   const Battery& b = vehicle.battery;
   const double battery_J_per_soc = 3600.0 * b.capacity_Ah * b.nominal_voltage_V;
   const double kinetic_per_fraction = 0.5 * vehicle.body.mass_kg / battery_J_per_soc;
-  EcmsCalibrationResult best;
-  bool have = false;
+  std::vector<EcmsCalibrationResult> all;
   for (double kp : cal.kp_g_per_soc2)
     for (double fraction : cal.kinetic_fraction) {
       EcmsSettings e = rules.ecms;
@@ -29,17 +28,29 @@ EcmsCalibrationResult calibrate_a_ecms(StrategyRules& rules, const Vehicle& vehi
         fuel += s.fuel_g - rules.ecms.s0_g_per_soc * dsoc;
         inside = inside && s.feasible && !(s.soc_outside_grid > 0);
       }
-      const bool ok = inside && worst <= cal.soc_band;
-      EcmsCalibrationResult c{kp, fraction, e.kinetic_soc_per_mps2, ok, worst, fuel, 0};
-      bool better = !have;
-      if (have) {
-        if (c.within_band != best.within_band) better = c.within_band;
-        else if (c.within_band) better = c.fuel_corrected_g < best.fuel_corrected_g;
-        else better = c.worst_soc_error < best.worst_soc_error;
-      }
-      if (better) best = c;
-      have = true;
+      all.push_back({kp, fraction, e.kinetic_soc_per_mps2, inside && worst <= cal.soc_band, worst, fuel, 0});
     }
+  // The least fuel in the band, then the strongest feedback within
+  // fuel_margin of it: the training mission cannot tell the gains that
+  // cost (nearly) nothing apart, and on a mission it did not see the
+  // stronger one sustains the charge where a weaker one lets it drift.
+  double least = INFINITY;
+  for (const EcmsCalibrationResult& c : all)
+    if (c.within_band) least = std::min(least, c.fuel_corrected_g);
+  EcmsCalibrationResult best = all.front();
+  bool have = false;
+  for (const EcmsCalibrationResult& c : all) {
+    bool better;
+    if (std::isfinite(least)) {
+      if (!c.within_band || c.fuel_corrected_g > least * (1 + cal.fuel_margin)) continue;
+      better = !have || c.kp_g_per_soc2 > best.kp_g_per_soc2 ||
+               (c.kp_g_per_soc2 == best.kp_g_per_soc2 && c.fuel_corrected_g < best.fuel_corrected_g);
+    } else {
+      better = !have || c.worst_soc_error < best.worst_soc_error;
+    }
+    if (better) best = c;
+    have = true;
+  }
   best.candidates = static_cast<int>(cal.kp_g_per_soc2.size() * cal.kinetic_fraction.size());
   rules.ecms.kp_g_per_soc2 = best.kp_g_per_soc2;
   rules.ecms.kinetic_soc_per_mps2 = best.kinetic_soc_per_mps2;

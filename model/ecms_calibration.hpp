@@ -14,10 +14,11 @@
 namespace hevdp {
 
 struct EcmsCalibration {
-  std::vector<double> kp_g_per_soc2 = {250, 500, 1000, 2000, 4000, 8000};
+  std::vector<double> kp_g_per_soc2 = {250, 500, 1000, 2000, 4000, 8000, 16000};
   // Fractions of m v^2 / 2 the target allows for (kinetic_soc_per_mps2).
   std::vector<double> kinetic_fraction = {0, 0.25, 0.5, 0.75, 1};
   double soc_band = 0.01;  // |final soc - initial| on every training mission
+  double fuel_margin = 0.005;  // of the least fuel in the band, for the strongest gain
 };
 
 struct EcmsCalibrationResult {
@@ -29,10 +30,10 @@ struct EcmsCalibrationResult {
 };
 
 // Of the candidates that keep the soc inside the window and within the band
-// on every mission, the one with the least fuel (corrected by s0 for the
-// remaining soc difference); ties to the first candidate (kp, then fraction,
-// in increasing order). Without one, the one with the smallest worst soc
-// error. Sets rules.ecms's kp and kinetic_soc_per_mps2.
+// on every mission, the one with the largest kp whose fuel (corrected by s0
+// for the remaining soc difference) is within fuel_margin of the least; among
+// equal kp the least fuel, ties to the first (kinetic fraction increasing).
+// Without one, the one with the smallest worst soc error. Sets rules.ecms's kp and kinetic_soc_per_mps2.
 EcmsCalibrationResult calibrate_a_ecms(StrategyRules& rules, const Vehicle& vehicle, const std::vector<Cycle>& missions,
                                        const P2Options& options, const EcmsCalibration& calibration = {});
 
