@@ -85,12 +85,13 @@ std::vector<CostateSample> read_costate(const fs::path& path) {
     return *field ? parse_csv_number(field, column, file, line) : std::numeric_limits<double>::quiet_NaN();
   };
   try {
-    Csv<2> csv(file);
-    csv.read_header(io::ignore_extra_column, "costate_g_per_soc", "curvature_g_per_soc2");
-    char *c = nullptr, *k = nullptr;
-    while (csv.read_row(c, k))
+    Csv<3> csv(file);
+    csv.read_header(io::ignore_extra_column, "costate_g_per_soc", "curvature_g_per_soc2", "engine_on_value_g");
+    char *c = nullptr, *k = nullptr, *e = nullptr;
+    while (csv.read_row(c, k, e))
       out.push_back({value(c, "costate_g_per_soc", csv.get_file_line()),
-                     value(k, "curvature_g_per_soc2", csv.get_file_line())});
+                     value(k, "curvature_g_per_soc2", csv.get_file_line()),
+                     value(e, "engine_on_value_g", csv.get_file_line())});
   } catch (const io::error::base& e) {
     throw InputError(fmt::format("{}: {}", file, e.what()));
   }
@@ -285,6 +286,7 @@ ResultFiles controller_files(const MissionOptions&, const Setup& setup_in, const
     c.update({{"s0_g_per_soc", ecms.s0_g_per_soc},
               {"kp_g_per_soc2", ecms.kp_g_per_soc2},
               {"kinetic_soc_per_mps2", ecms.kinetic_soc_per_mps2},
+              {"engine_on_value_g", {{"engine_off", ecms.engine_on_value_g[0]}, {"engine_on", ecms.engine_on_value_g[1]}}},
               {"soc_target", ecms.soc_target},
               {"guard_soc", ecms.guard_soc}});
   summary["controller"] = c;

@@ -161,10 +161,14 @@ StrategyRules fit_strategy_rules(const std::vector<RuleSample>& samples, const s
   // where the soc constraint or the final window binds (the last minutes),
   // and a handful of those samples would move a mean far from the factor
   // that prices soc over most of the mission.
-  std::vector<double> lambda, curvature;
-  for (const CostateSample& c : costate) {
+  std::vector<double> lambda, curvature, engine_value[2];
+  const bool aligned = costate.size() == samples.size();  // one costate sample per step, pooled alike
+  for (size_t i = 0; i < costate.size(); ++i) {
+    const CostateSample& c = costate[i];
     lambda.push_back(-c.costate_g);
     curvature.push_back(c.curvature_g);
+    // By the engine state the step reached (the DP's memory value there).
+    if (aligned) engine_value[samples[i].engine_on ? 1 : 0].push_back(c.engine_on_value_g);
     if (std::isfinite(c.costate_g)) ++r.costate_samples;
   }
   const double s0 = median_of_finite(lambda);
@@ -174,6 +178,12 @@ StrategyRules fit_strategy_rules(const std::vector<RuleSample>& samples, const s
   // controller that cannot see the mission needs (docs/controllers.md).
   r.dp_curvature_g = std::isfinite(kp) ? kp : 0.0;
   r.ecms.kp_g_per_soc2 = 0;  // calibrate_a_ecms
+  // Its median, as for s0; never positive (a running engine is never worth
+  // less than a stopped one that must start again).
+  for (int on = 0; on < 2; ++on) {
+    const double mu = median_of_finite(engine_value[on]);
+    r.ecms.engine_on_value_g[on] = std::isfinite(mu) && mu < 0 ? mu : 0.0;
+  }
   r.ecms.soc_target = fs.soc_target;
   r.ecms.guard_soc = fs.guard_soc;
   return r;
@@ -237,6 +247,9 @@ Json rules_to_json(const RuleSet& rules) {
                  {"costate_samples", s.costate_samples},
                  {"kp_g_per_soc2", s.ecms.kp_g_per_soc2},
                  {"kinetic_soc_per_mps2", s.ecms.kinetic_soc_per_mps2},
+                 {"engine_on_value_g", {{"engine_off", s.ecms.engine_on_value_g[0]}, {"engine_on", s.ecms.engine_on_value_g[1]}}},
+                 {"engine_on_value_statistic", "median of J(engine on) - J(engine off) along the DP trajectory, "
+                                               "over the steps that reach the engine state named"},
                  {"soc_target", s.ecms.soc_target},
                  {"guard_soc", s.ecms.guard_soc},
                  {"dp_curvature_median_g_per_soc2", s.dp_curvature_g},
@@ -373,6 +386,11 @@ RuleSet rules_from_json(const Json& j, const std::string& source, const Vehicle&
     if (s.ecms.soc_target < 0 || s.ecms.soc_target > 1) r.fail(p + ".ecms.soc_target", "must lie in [0, 1]");
     s.ecms.kinetic_soc_per_mps2 = r.number(e, p + ".ecms", "kinetic_soc_per_mps2");
     s.ecms.guard_soc = r.number(e, p + ".ecms", "guard_soc");
+    const Json& ev = r.member(e, p + ".ecms", "engine_on_value_g");
+    for (const auto& [key, on] : {std::pair{"engine_off", 0}, {"engine_on", 1}}) {
+      s.ecms.engine_on_value_g[on] = r.number(ev, p + ".ecms.engine_on_value_g", key);
+      if (s.ecms.engine_on_value_g[on] > 0) r.fail(p + ".ecms.engine_on_value_g." + key, "must be <= 0");
+    }
     if (s.ecms.kinetic_soc_per_mps2 < 0) r.fail(p + ".ecms.kinetic_soc_per_mps2", "must be >= 0");
     if (s.ecms.guard_soc < 0 || s.ecms.guard_soc > 0.5) r.fail(p + ".ecms.guard_soc", "must lie in [0, 0.5]");
     s.dp_curvature_g = r.number(e, p + ".ecms", "dp_curvature_median_g_per_soc2");

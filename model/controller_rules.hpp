@@ -79,7 +79,7 @@ struct RuleSample {
 };
 
 struct CostateSample {
-  double costate_g = 0, curvature_g = 0;  // NaN where undefined (costate.csv)
+  double costate_g = 0, curvature_g = 0, engine_on_value_g = 0;  // NaN where undefined (costate.csv)
 };
 
 struct FitSettings {

@@ -21,7 +21,10 @@ double ecms_factor(const EcmsSettings& e, double soc, double speed_mps) {
 
 int ecms_choose(const EcmsSettings& e, const P2ControllerInput& in, const P2StageChoices& c) {
   const double s = ecms_factor(e, in.soc, in.speed_mps);
-  return p2_best_control(c, [&](int u) { return c.line_cost[u] + c.memory_g[u] + s * (in.soc - c.soc_next[u]); });
+  const double engine_value = e.engine_on_value_g[in.previous_engine_on ? 1 : 0];
+  return p2_best_control(c, [&](int u) {
+    return c.line_cost[u] + c.memory_g[u] + s * (in.soc - c.soc_next[u]) + engine_value * c.engine_on[u];
+  });
 }
 
 P2Controller ecms_controller(const EcmsSettings& settings) {

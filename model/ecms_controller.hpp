@@ -32,6 +32,14 @@ struct EcmsSettings {
   // closed. 0: no guard.
   double guard_soc = 0;
   double soc_lo = 0, soc_hi = 1;
+  // The DP's value of a running engine (P2CostateSample::engine_on_value_g,
+  // <= 0), added to H for every control that leaves the engine on: the
+  // costate of the engine-state memory dimension, by the engine state before
+  // the step ([0]: off, [1]: on). With a start penalty the DP's is bimodal:
+  // while it runs the engine, a running engine is worth the whole start
+  // (stopping costs the next start), while it does not, nothing; 0 without a
+  // start penalty.
+  double engine_on_value_g[2] = {0, 0};
 };
 
 // The equivalence factor at a soc and speed (never below 0: a negative price
@@ -40,7 +48,7 @@ double ecms_factor(const EcmsSettings& settings, double soc, double speed_mps);
 
 // The instantaneous minimum of the Hamiltonian
 //   H(u) = fuel(u) + reserve penalty(u) + gear and start penalties(u | previous gear, engine)
-//          + s (soc - soc_next(u)),
+//          + s (soc - soc_next(u)) + engine_on_value_g[engine on before] [engine on after u],
 // over the DP's controls, each term computed by the shared header as the DP
 // computes it (p2_stage_choices); controls that leave the battery's soc window
 // lose to those that do not; ties to the lowest flat control index.

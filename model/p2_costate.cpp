@@ -22,12 +22,21 @@ std::vector<P2CostateSample> p2_costate_along(const dp::Problem& problem, const 
     P2CostateSample s;
     s.time_s = k * dt_s;
     s.soc = forward.state_at(k)[P2_X_SOC];
-    s.costate_g = s.curvature_g = nan;
+    s.costate_g = s.curvature_g = s.engine_on_value_g = nan;
     // The state step k reaches: its soc and the memory values of its control
     // (the gear and engine state chosen, p2_line_memory).
     dp_real x[3];
     for (int d = 0; d < 3; ++d) x[d] = forward.state_at(k + 1)[d];
     const double centre = x[P2_X_SOC];
+    {
+      const dp_real* J = solution.cost_to_go_at(k + 1);
+      const dp_real* V = solution.violation_at(k + 1);
+      dp_real on[3] = {x[0], x[1], 1}, off[3] = {x[0], x[1], 0};
+      const double j_on = dp_interpolate(&grid, J, on), j_off = dp_interpolate(&grid, J, off);
+      if (dp_interpolate(&grid, V, on) <= 0 && dp_interpolate(&grid, V, off) <= 0 && std::isfinite(j_on) &&
+          std::isfinite(j_off))
+        s.engine_on_value_g = j_on - j_off;
+    }
     // Keep the stencil on the grid: near an edge it slides inward (a
     // one-sided difference there rather than the edge's clamped values).
     double c = centre;
@@ -54,10 +63,11 @@ std::vector<P2CostateSample> p2_costate_along(const dp::Problem& problem, const 
 }
 
 std::string costate_csv(const std::vector<P2CostateSample>& samples) {
-  std::string out = "time_s,soc,costate_g_per_soc,curvature_g_per_soc2\n";
+  std::string out = "time_s,soc,costate_g_per_soc,curvature_g_per_soc2,engine_on_value_g\n";
   const auto field = [](double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); };
   for (const P2CostateSample& s : samples)
-    out += fmt::format("{},{},{},{}\n", s.time_s, s.soc, field(s.costate_g), field(s.curvature_g));
+    out += fmt::format("{},{},{},{},{}\n", s.time_s, s.soc, field(s.costate_g), field(s.curvature_g),
+                       field(s.engine_on_value_g));
   return out;
 }
 

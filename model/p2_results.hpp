@@ -88,6 +88,11 @@ struct P2CostateSample {
   // d2J_{k+1}/dsoc2 from the same stencil, g per unit soc squared: how the
   // price changes with soc (the gain of the soc feedback of A-ECMS).
   double curvature_g = 0;
+  // J_{k+1}(engine on) - J_{k+1}(engine off) at the same soc and gear: the
+  // costate of the engine-state memory dimension, what the rest of the
+  // mission gains from having the engine running already (down to -phi_start:
+  // a start saved). NaN where either value has no feasible strategy.
+  double engine_on_value_g = 0;
 };
 
 

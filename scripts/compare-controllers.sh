@@ -27,6 +27,7 @@ for m in "${missions[@]}"; do
     done
   done
 done
-"$hevdp" plot --from "$out/rules" --from "$out/dp_artemis" --out "$out/figures"
+"$hevdp" plot --from "$out/rules" --from "$out/dp_artemis" --out "$out/figures" > /dev/null
+cp "$out/figures/fig_rules.png" docs/figures/
 /usr/bin/python3 scripts/controller_comparison.py --out "$out" --docs docs/controllers.md \
   --missions "${missions[@]}" --strategies "${strategies[@]}" --kinds "${kinds[@]}"

@@ -34,8 +34,8 @@ struct Oracle {
 };
 
 Oracle oracle_hamiltonian(const Vehicle& v, const Penalties& pen, double speed, double accel, double alpha, int gear,
-                          double soc, int prev_gear, int prev_on, double s, const std::vector<dp_real>& params,
-                          double lo, double hi) {
+                          double soc, int prev_gear, int prev_on, double s, double engine_value,
+                          const std::vector<dp_real>& params, double lo, double hi) {
   p2_operating_point op;
   p2_operating_point_at(params.data(), speed, accel, alpha, gear, &op);
   Oracle o;
@@ -51,6 +51,7 @@ Oracle oracle_hamiltonian(const Vehicle& v, const Penalties& pen, double speed, 
   if (gear != prev_gear) H += pen.gear_g;
   if (op.engine_on && !prev_on) H += pen.start_g;
   H += s * (soc - soc_next);
+  if (op.engine_on) H += engine_value;
   o.H = H;
   o.outside = std::max(lo - soc_next, soc_next - hi);
   o.admissible = o.outside <= 0;
@@ -67,6 +68,7 @@ TEST(EcmsController, ChoosesTheBruteForceMinimumOfTheHamiltonian) {
   const dp::Problem problem = build_p2_problem(v, cycle, options);
   int checked = 0;
   for (const Penalties pen : {Penalties{0, 0, 0}, Penalties{0.3, 2.0, 1.5}})
+    for (double mu : {0.0, -1.5})
     for (double s : {0.0, 150.0, 600.0, 5000.0})
       for (double soc : {0.45, 0.6, 0.79995})
         for (int prev_gear = 0; prev_gear < 2; ++prev_gear)
@@ -80,7 +82,7 @@ TEST(EcmsController, ChoosesTheBruteForceMinimumOfTheHamiltonian) {
               P2ControllerInput in;
               in.speed_mps = pk.exo_at(k)[P2_EXO_SPEED_MPS];
               in.soc = soc;
-              const EcmsSettings e{s, 0, 0.6, 0, 0, 0.4, 0.8};
+              const EcmsSettings e{s, 0, 0.6, 0, 0, 0.4, 0.8, {mu, 2 * mu}};
               const int chosen = ecms_choose(e, in, choices);
               // Brute force over alpha x gear, admissible first, lowest index on ties.
               int best = -1;
@@ -89,7 +91,7 @@ TEST(EcmsController, ChoosesTheBruteForceMinimumOfTheHamiltonian) {
               for (double alpha : options.alpha_grid.values())
                 for (int gear = 0; gear < 2; ++gear, ++u) {
                   const Oracle o = oracle_hamiltonian(v, pen, in.speed_mps, pk.exo_at(k)[P2_EXO_ACCEL_MPS2], alpha,
-                                                      gear, soc, prev_gear, prev_on, s, pk.params, 0.4, 0.8);
+                                                      gear, soc, prev_gear, prev_on, s, prev_on ? 2 * mu : mu, pk.params, 0.4, 0.8);
                   if (!std::isfinite(o.H)) continue;
                   const bool better = best < 0 || (o.admissible != best_o.admissible ? o.admissible
                                                    : !o.admissible && o.outside != best_o.outside
@@ -104,7 +106,7 @@ TEST(EcmsController, ChoosesTheBruteForceMinimumOfTheHamiltonian) {
                                       << " prev on " << prev_on << " penalties " << pen.gear_g;
               ++checked;
             }
-  EXPECT_EQ(checked, 2 * 4 * 3 * 2 * 2 * 6);
+  EXPECT_EQ(checked, 2 * 2 * 4 * 3 * 2 * 2 * 6);
 }
 
 TEST(EcmsController, FactorFeedbackAndGuard) {
@@ -201,7 +203,8 @@ TEST_F(ControllerProgram, EveryStrategyStaysInTheBatteryWindowAndEndsInItsBandOn
   // The bands (docs/controllers.md): A-ECMS sustains the charge by its
   // feedback, to within 0.03 as measured, except under the start penalty,
   // whose 8.1 g per start the instantaneous choice pays in full and the
-  // feedback cannot outweigh on UDDS and NEDC (a known miss, 0.19 and 0.06);
+  // feedback cannot outweigh on the unseen missions (a known miss: 0.19 on
+  // UDDS, 0.05 on NEDC, 0.06 on Motorway 150);
   // constant-factor ECMS and the rules have no feedback, so only the battery
   // window binds them (their fuel is corrected for the soc difference).
   const auto band_of = [](const std::string& kind, const std::string& strategy) {
@@ -243,7 +246,7 @@ TEST_F(ControllerProgram, StudyWritesTheCostateOfEveryStrategy) {
   for (const std::string strategy :
        {"fuel_optimal", "gear_shift_penalty", "engine_start_penalty", "torque_reserve_penalty"}) {
     const std::string text = testing::file_text(dir / "dp" / ("costate_" + strategy + ".csv"));
-    EXPECT_EQ(text.substr(0, text.find('\n')), "time_s,soc,costate_g_per_soc,curvature_g_per_soc2");
+    EXPECT_EQ(text.substr(0, text.find('\n')), "time_s,soc,costate_g_per_soc,curvature_g_per_soc2,engine_on_value_g");
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3143 + 1) << strategy;
   }
   const nlohmann::json r = nlohmann::json::parse(testing::file_text(rules()));
