@@ -398,8 +398,8 @@ def _wheel_power_kW(vehicle, speed_kmh, accel):
 
 def _dp_points(res, name):
     """The DP steps a rule set was fitted on, when its folder was given too: speed, wheel power, gear, engine, soc."""
-    if res.vehicle is None:
-        return None
+    if res.vehicle is None or not isinstance(res.vehicle.get("body"), dict):
+        return None  # the wheel power needs the road load
     for st in res.strategies:
         if st.name == name:
             cols = R.read_csv_columns(st.trajectory_path, ("speed_kmh", "accel_mps2", "gear", "engine_on", "soc"))

@@ -175,3 +175,25 @@ def make_sweep(folder, key="gear", factors=(0.0, 0.1, 0.4)):
         "pareto": {metric: list(range(len(pts)))}})
     write_json(os.path.join(folder, "vehicle.json"), vehicle())
     return folder
+
+
+def make_rules(folder, names=("fuel_optimal",)):
+    """A controller rules folder as `hevdp controller fit` writes it (small tables)."""
+    os.makedirs(folder, exist_ok=True)
+
+    def table(xe, ye, value):
+        return {"x": {"name": "x", "edges": xe}, "y": {"name": "y", "edges": ye},
+                "value": [[value(i, j) for j in range(len(ye) - 1)] for i in range(len(xe) - 1)],
+                "samples": [[1] * (len(ye) - 1) for _ in range(len(xe) - 1)]}
+    strategies = []
+    for n in names:
+        gs = table([0, 30, 60, 120], [-20, 0, 20, 40], lambda i, j: 1 + i + (j > 1))
+        gs["hysteresis_kmh"] = 3
+        eo = table([0, 40, 80, 120], [0.4, 0.6, 0.8], lambda i, j: 5.0 + 2 * i - 3 * j)
+        eo["hysteresis_kW"] = 2
+        strategies.append({"name": n, "penalties": {"gear": 0, "start": 0, "reserve": 0}, "gear_schedule": gs,
+                           "engine_on": eo, "split": table([0, 20, 40], [0.4, 0.8], lambda i, j: 1.0)})
+    write_json(os.path.join(folder, "rules.json"),
+               {"format": "hevdp-controller-rules", "format_version": 1,
+                "vehicle": {"name": "synthetic-p2", "hash": "fnv1a64:0"}, "strategies": strategies})
+    return folder

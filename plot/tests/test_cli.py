@@ -73,6 +73,28 @@ class CliTest(unittest.TestCase):
             self.assertIn(os.path.join(out, n + ".png"), stdout)
         self.assertEqual(self.no_temp_left(self.tmp), [])
 
+    def test_rules_folder_gives_fig_rules_over_the_dp_points(self):
+        rules = synth.make_rules(self.p("rules"), ("fuel_optimal", "gear_shift_penalty"))
+        study = synth.make_study(self.p("study"))
+        out = self.p("figs")
+        rc, stdout, err = run("figures", "--from", rules, "--from", study, "--out", out)
+        self.assertEqual(rc, 0, err)
+        self.assert_valid_figures(out, ("fig_rules",) + FIGS[:4])
+        rc, stdout, err = run("figures", "--from", rules, "--out", self.p("alone"))
+        self.assertEqual(rc, 0, err)
+        self.assert_valid_figures(self.p("alone"), ("fig_rules",))
+
+    def test_bad_rules_file_names_the_field(self):
+        rules = synth.make_rules(self.p("rules"))
+        path = os.path.join(rules, "rules.json")
+        with open(path) as f:
+            j = json.load(f)
+        j["strategies"][0]["gear_schedule"]["x"]["edges"] = [0, 30, 20]
+        with open(path, "w") as f:
+            json.dump(j, f)
+        self.assert_bad_input(("figures", "--from", rules, "--out", self.p("o")),
+                              "strategies[0].gear_schedule.x.edges", "strictly increasing")
+
     def test_solve_folder_has_no_tradeoff_and_sweep_only_tradeoff(self):
         solve = synth.make_solve(self.p("solve"))
         rc, stdout, err = run("figures", "--from", solve, "--out", self.p("a"))
