@@ -417,7 +417,7 @@ def fig_rules(res, out_dir):
         return []
     strategies = res.rules["strategies"]
     n = len(strategies)
-    fig, axes = plt.subplots(n, 2, figsize=(12.8, 4.4 * n), squeeze=False)
+    fig, axes = plt.subplots(n, 2, figsize=(11.0, 3.8 * n), squeeze=False)
     gears_seen = set()
     for row, rs in zip(axes, strategies):
         gs = rs["gear_schedule"]
@@ -468,7 +468,7 @@ def fig_rules(res, out_dir):
     handles = [Line2D([], [], ls="", marker="s", ms=8, color=style.gear_color(g), label=f"gear {g}")
                for g in sorted(gears_seen)]
     fig.suptitle("Rules fitted from the DP (hevdp controller fit)")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.985))
     fig.legend(handles=handles, loc="upper center", ncol=max(1, len(handles)), frameon=False, bbox_to_anchor=(0.5, 0.0))
     return _save(fig, out_dir, "fig_rules")
 
