@@ -439,7 +439,7 @@ def fig_rules(res, out_dir):
         ax.set_xlim(0, max(10.0, float(np.max(d["speed_kmh"])) + 10 if d is not None else xe[-1]))
         if d is not None:
             ax.set_ylim(float(np.min(d["power_kW"])) - 5, float(np.max(d["power_kW"])) + 5)
-        ax.set_title(f"{rs['name']}: gear schedule (shaded) and DP gears (points)")
+        ax.set_title(f"{rs['name']}: gear schedule (shaded), DP gears", fontsize=10)
         ax.set_xlabel("Vehicle speed (km/h)")
         ax.set_ylabel("Wheel power (kW)")
         ax = row[1]
@@ -461,7 +461,7 @@ def fig_rules(res, out_dir):
                     label=f"threshold, soc {socs[j]:.2f}-{socs[j + 1]:.2f}")
         ax.set_xlim(0, max(10.0, float(np.max(d["speed_kmh"])) + 10) if d is not None else centres[-1])
         ax.set_ylim(bottom=0)
-        ax.set_title(f"{rs['name']}: engine on above the threshold (hysteresis +/- {eo.get('hysteresis_kW', 0) / 2:g} kW)")
+        ax.set_title(f"{rs['name']}: engine on above (+/- {eo.get('hysteresis_kW', 0) / 2:g} kW)", fontsize=10)
         ax.set_xlabel("Vehicle speed (km/h)")
         ax.set_ylabel("Wheel power (kW)")
         ax.legend(fontsize=7, loc="upper left", ncol=2)
