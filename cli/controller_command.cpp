@@ -297,6 +297,10 @@ ResultFiles controller_files(const MissionOptions&, const Setup& setup_in, const
 
 int cmd_controller_run(const MissionOptions& o, const ControllerRequest& request, ProcessGroup& group) {
   if (!group.is_root()) return 0;
+  // The rules file before the mission: a bad one is refused before anything runs.
+  check_output_location(o.out, "--out");
+  const RuleSet rules = load_rules_json(request.rules_file, load_vehicle(o));
+  if (!request.strategy.empty()) rules.strategy(request.strategy);
   const ResultFiles files = controller_files(o, load_setup(o, group), request);
   files.write(o.out);
   if (!o.quiet)
