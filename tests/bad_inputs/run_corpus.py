@@ -155,7 +155,7 @@ def main():
         if r.returncode != 1 or left:
             failures.append(f"killed write: exit {r.returncode} (expected 1), left {left}: {r.stderr[-400:]}")
         r = run(a.hevdp, argv)
-        if r.returncode != 0 or sorted(os.listdir(out)) != ["summary.json", "trajectory.csv", "vehicle.json"]:
+        if r.returncode != 0 or sorted(os.listdir(out)) != ["costate.csv", "summary.json", "trajectory.csv", "vehicle.json"]:
             failures.append(f"rerun after the killed write: exit {r.returncode}: {r.stderr[-400:]}")
 
     print(f"refused with exit 2: {counts['refuse']}; accepted variants equal to the clean file: {counts['same']}; "
