@@ -13,6 +13,7 @@
 #include "model/builtin_cycles.hpp"
 #include "model/builtin_vehicles.hpp"
 #include "model/errors.hpp"
+#include "model/p2_costate.hpp"
 #include "model/p2_tuning.hpp"
 
 namespace hevdp::cli {
@@ -100,29 +101,38 @@ ResultFiles study_files(const MissionOptions& o, const Setup& setup, const Study
   // The four strategies, spread over the ranks.
   const int n = static_cast<int>(strategies.size());
   SolveCounter counter("study", (n + group.size() - 1) / group.size(), !o.quiet && group.is_root());
-  // A strategy's summary and its trajectory.csv text.
-  using Solved = std::pair<P2Summary, std::string>;
+  // A strategy's summary, its trajectory.csv and its costate.csv text.
+  struct Solved {
+    P2Summary summary;
+    std::string trajectory, costate;
+  };
   const std::vector<Solved> solved = run_distributed<Solved>(
       group, n,
       [&](int i) {
         const P2Run run =
             run_one(solver, strategies[i].penalties, o, group, strategies[i].name, exports.sink(strategies[i].name));
         counter.finished(strategies[i].name);
-        return Solved{run.summary, trajectory_csv(run)};
+        return Solved{run.summary, trajectory_csv(run), costate_csv(run.costate)};
       },
-      [](const Solved& s) { return nlohmann::ordered_json{{"summary", summary_json(s.first)}, {"trajectory", s.second}}.dump(); },
+      [](const Solved& s) {
+        return nlohmann::ordered_json{
+            {"summary", summary_json(s.summary)}, {"trajectory", s.trajectory}, {"costate", s.costate}}
+            .dump();
+      },
       [](const std::string& text) {
         const nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
-        return Solved{summary_from_json(j.at("summary")), j.at("trajectory").get<std::string>()};
+        return Solved{summary_from_json(j.at("summary")), j.at("trajectory").get<std::string>(),
+                      j.at("costate").get<std::string>()};
       });
   exports.commit();  // each rank its own strategies' files, once every strategy is solved
   if (!group.is_root()) return {};
   end_progress_line();  // the tables on stdout start on a line of their own
   std::vector<P2Summary> summaries;
-  std::vector<std::string> trajectories;
+  std::vector<std::string> trajectories, costates;
   for (const Solved& s : solved) {
-    summaries.push_back(s.first);
-    trajectories.push_back(s.second);
+    summaries.push_back(s.summary);
+    trajectories.push_back(s.trajectory);
+    costates.push_back(s.costate);
   }
 
   nlohmann::ordered_json study;
@@ -149,6 +159,8 @@ ResultFiles study_files(const MissionOptions& o, const Setup& setup, const Study
   files.add("table_mode_shares.md", mode_share_table_markdown(summaries));
   files.add("table_mode_shares.csv", mode_share_table_csv(summaries));
   for (size_t i = 0; i < summaries.size(); ++i) files.add("trajectory_" + summaries[i].name + ".csv", trajectories[i]);
+  // The DP costate per strategy, for `hevdp controller fit` (ECMS factors).
+  for (size_t i = 0; i < summaries.size(); ++i) files.add("costate_" + summaries[i].name + ".csv", costates[i]);
   return files;
 }
 
