@@ -1,5 +1,7 @@
 #include "host/opencl_bellman_stage.hpp"
 
+#include "host/opencl_program_cache.hpp"
+
 #include "host/opencl_program_source.hpp"
 
 #include <fmt/format.h>
@@ -72,9 +74,9 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
     const int line_dim = options.structure_aware && model.has_line_form() ? line_dimension(problem.states) : -1;
     line_form_ = line_dim >= 0;
     lanes_ = line_form_ ? options_.lanes : 1;
-    program_ = cl::Program(context_, opencl_program_source(model, layout.n_groups, lanes_));
     try {
-      program_.build({device.device}, "");  // no -cl-mad-enable or fast-math: bits must match the reference
+      // No -cl-mad-enable or fast-math: bits must match the reference.
+      program_ = build_opencl_program(context_, device, opencl_program_source(model, layout.n_groups, lanes_), "");
     } catch (const cl::BuildError& e) {
       std::string log;
       for (const auto& [dev, text] : e.getBuildLog()) log += text;
