@@ -148,6 +148,7 @@ ForwardResult forward_value_based(const Problem& problem, const Model& model, co
       dp_real violation;
       const dp_real before = dp_evaluate_pair(cost, &grid, solution.cost_to_go_at(k + 1), solution.violation_at(k + 1),
                                               x_next.data(), &violation);
+      if (!(before < INFINITY)) continue;  // an infinite total never wins (dp_better); most controls at most stages
       dp_offer_candidate(&best, violation, before, c, model.memory_penalty(problem.params.data(), x, x_next.data()));
     }
     return best.total < INFINITY ? static_cast<long long>(best.control) : -1LL;
