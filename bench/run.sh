@@ -20,6 +20,10 @@ c="$data/cycles"
 paper=(--cycle "$c/artemis_urban.csv" --cycle "$c/artemis_rural_road.csv" --cycle "$c/artemis_motorway_130.csv")
 head -n 302 "$c/artemis_urban.csv" > "$work/tiny.csv"  # header + 301 samples = 300 stages
 declare -A cycles=([tiny]="--cycle $work/tiny.csv" [paper]="${paper[*]}" [fine]="${paper[*]}")
+# The workloads' vehicle, as when the targets were set: the parametric one,
+# named for this build (a baseline binary older than the EM4HEV vehicle has it
+# as its default and does not know the name).
+vehicle=(--vehicle p2-table1-parametric)
 declare -A grids=([tiny]="--soc-grid 0.4:0.002:0.8 --alpha-grid 0:0.1:2"
                   [paper]="--soc-grid 0.4:0.001:0.8 --alpha-grid 0:0.05:2"
                   [fine]="--soc-grid 0.4:0.0001:0.8 --alpha-grid 0:0.01:2")
@@ -28,7 +32,9 @@ declare -A grids=([tiny]="--soc-grid 0.4:0.002:0.8 --alpha-grid 0:0.1:2"
 solve() {  # workload backend [binary]
   local out="$work/$1_$2"
   rm -rf "$out"  # no file of an earlier run (of the other binary) may stay
-  /usr/bin/time -f "%M" -o "$out.rss" ${3:-$bin} solve ${cycles[$1]} ${grids[$1]} --backend "$2" -q --out "$out" 2> "$out.err" ||
+  local this=("${vehicle[@]}")
+  [ -n "${3:-}" ] && this=()
+  /usr/bin/time -f "%M" -o "$out.rss" ${3:-$bin} solve ${cycles[$1]} ${grids[$1]} "${this[@]}" --backend "$2" -q --out "$out" 2> "$out.err" ||
     { echo "solve $1 $2 failed: $(cat "$out.err")" >&2; return 1; }
   python3 - "$out/summary.json" "$out/vehicle.json" "$out.rss" <<'PY'
 import json, os, sys
@@ -78,7 +84,7 @@ PY
   echo "|---|---|"
   for b in reference cpu opencl; do
     start=$(date +%s.%N)
-    $bin study "${paper[@]}" ${grids[paper]} --backend "$b" -q --out "$work/study_$b" 2> /dev/null
+    $bin study "${paper[@]}" ${grids[paper]} "${vehicle[@]}" --backend "$b" -q --out "$work/study_$b" 2> /dev/null
     echo "| $b | $(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN{printf "%.2f", b-a}') |"
   done
   cmp -s "$work/study_cpu/table_performance.csv" "$work/study_reference/table_performance.csv" &&
@@ -98,9 +104,11 @@ PY
       done
       times=()
       for exe in "$baseline" "$bin"; do
+        this=("${vehicle[@]}")
+        [ "$exe" = "$baseline" ] && this=()
         start=$(date +%s.%N)
         # Explicit factors: both binaries solve the same four strategies, whatever their defaults.
-        $exe study "${paper[@]}" ${grids[paper]} --backend cpu -q --study-gear-penalty 0.2375 \
+        $exe study "${paper[@]}" ${grids[paper]} "${this[@]}" --backend cpu -q --study-gear-penalty 0.2375 \
           --study-start-penalty 5.1 --study-reserve-penalty 6.6 --out "$work/study_base_${run}_${#times[@]}" 2> /dev/null
         times+=("$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN{printf "%.2f", b-a}')")
       done

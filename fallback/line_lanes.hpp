@@ -133,34 +133,23 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
     // runs, which vectorize; otherwise one load at a time.
     int scattered = 0;
     for (int l = 0; l < lanes; ++l) scattered |= node[l] - l - node[0];
-    if (scattered == 0) {
-      const dp_real* row = c.row + node[0];
-#pragma omp simd  // the rows are read-only here, the lane buffers other memory
-      for (int l = 0; l < lanes; ++l) {
-        at_node[l] = row[l];
-        at_next[l] = row[l + 1];
-      }
-    } else {
-      for (int l = 0; l < lanes; ++l) {
-        at_node[l] = c.row[node[l]];
-        at_next[l] = c.row[node[l] + 1];
-      }
-    }
-    if (!uniform) {
+    auto load = [&](const dp_real* row, dp_real* at, dp_real* at_next_node) {
       if (scattered == 0) {
-        const dp_real* violation_row = c.violation_row + node[0];
-#pragma omp simd
+        row += node[0];
+#pragma omp simd  // the rows are read-only here, the lane buffers other memory
         for (int l = 0; l < lanes; ++l) {
-          violation_at_node[l] = violation_row[l];
-          violation_at_next[l] = violation_row[l + 1];
+          at[l] = row[l];
+          at_next_node[l] = row[l + 1];
         }
       } else {
         for (int l = 0; l < lanes; ++l) {
-          violation_at_node[l] = c.violation_row[node[l]];
-          violation_at_next[l] = c.violation_row[node[l] + 1];
+          at[l] = row[node[l]];
+          at_next_node[l] = row[node[l] + 1];
         }
       }
-    }
+    };
+    load(c.row, at_node, at_next);
+    if (!uniform) load(c.violation_row, violation_at_node, violation_at_next);
     if (a + 1 < s.n_controls) locate(a + 1);
     dp_real* group_violation_key = w.violation_key + c.group * kLanes;
     dp_real* group_before = w.before + c.group * kLanes;

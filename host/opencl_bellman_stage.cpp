@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace hevdp::dp {
@@ -122,11 +123,13 @@ OpenClBellmanStage::OpenClBellmanStage(const Problem& problem, const Model& mode
       work_items_ = (n_base + lanes_ - 1) / lanes_;
       if (line_form_) {
         line_controls_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(dp_real) * 2 * std::max(1LL, n_controls_));
+        block_violation_ring_ =
+            cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(dp_real) * (batch_ + 1) * std::max(1LL, work_items_));
         bind(prepare_controls_, 1, params_, exo_, n_exo, controls_, n_u, n_controls, inter_, grid_, memory_layout_,
              line_controls_);
         bind(bellman_, 3, params_, grid_, n_controls, inter_, states_, sinter_, base_states_,
              static_cast<cl_int>(n_base), memory_layout_, memory_penalty_, same_penalty_rows_, cost_to_go_ring_,
-             violation_ring_, policy_ring_, static_cast<cl_int>(line_dim), line_controls_);
+             violation_ring_, policy_ring_, static_cast<cl_int>(line_dim), line_controls_, block_violation_ring_);
       } else {
         bind(prepare_controls_, 1, params_, exo_, n_exo, controls_, n_u, n_controls, inter_, stage_exo_);
         bind(bellman_, 3, params_, grid_, stage_exo_, n_exo, controls_, n_u, n_controls, inter_, states_, sinter_,
@@ -177,11 +180,24 @@ void OpenClBellmanStage::params_changed() {
   }
 }
 
+// The line kernel's block values of a violation row the host uploads: every
+// work item's the row's one value, or NaN where it has more.
+void OpenClBellmanStage::upload_block_violation(const dp_real* violation, int ring_row) {
+  if (!line_form_) return;
+  dp_real value = violation[0];
+  for (long long i = 1; i < n_states_ && value == value; ++i)
+    if (!(violation[i] == value)) value = NAN;
+  block_violation_upload_.assign(static_cast<std::size_t>(work_items_), value);
+  queue_.enqueueWriteBuffer(block_violation_ring_, CL_TRUE, sizeof(dp_real) * ring_row * work_items_,
+                            sizeof(dp_real) * work_items_, block_violation_upload_.data());
+}
+
 void OpenClBellmanStage::run(int stage, const StageRows& rows) {
   try {
     const std::size_t row = sizeof(dp_real) * n_states_;
     queue_.enqueueWriteBuffer(cost_to_go_ring_, CL_FALSE, row, row, rows.cost_to_go_next);
     queue_.enqueueWriteBuffer(violation_ring_, CL_FALSE, row, row, rows.violation_next);
+    upload_block_violation(rows.violation_next, 1);
     enqueue_stage(stage, 1, 0, 0);
     queue_.enqueueReadBuffer(cost_to_go_ring_, CL_FALSE, 0, row, rows.cost_to_go);
     queue_.enqueueReadBuffer(violation_ring_, CL_FALSE, 0, row, rows.violation);
@@ -201,6 +217,7 @@ void OpenClBellmanStage::run_backward(Solution& sol, const Progress& progress) {
     int n = std::min(batch_, top + 1);
     queue_.enqueueWriteBuffer(cost_to_go_ring_, CL_FALSE, n * row, row, sol.cost_to_go_at(sol.n_stages));
     queue_.enqueueWriteBuffer(violation_ring_, CL_FALSE, n * row, row, sol.violation_at(sol.n_stages));
+    upload_block_violation(sol.violation_at(sol.n_stages), n);
     while (top >= 0) {
       const int low = top - n + 1;
       for (int k = top; k >= low; --k) enqueue_stage(k, k - low + 1, k - low, k - low);
@@ -214,6 +231,10 @@ void OpenClBellmanStage::run_backward(Solution& sol, const Progress& progress) {
       if (next_n > 0) {
         queue_.enqueueCopyBuffer(cost_to_go_ring_, cost_to_go_ring_, 0, next_n * row, row);
         queue_.enqueueCopyBuffer(violation_ring_, violation_ring_, 0, next_n * row, row);
+        if (line_form_) {
+          const std::size_t blocks = sizeof(dp_real) * work_items_;
+          queue_.enqueueCopyBuffer(block_violation_ring_, block_violation_ring_, 0, next_n * blocks, blocks);
+        }
       }
       n = next_n;
     }

@@ -51,6 +51,7 @@ class OpenClBellmanStage : public BellmanStage {
 
  private:
   void enqueue_stage(int stage, int next_row, int out_row, int policy_row);
+  void upload_block_violation(const dp_real* violation, int ring_row);
   cl::NDRange global_range(long long items) const;
 
   const Problem& problem_;
@@ -73,6 +74,9 @@ class OpenClBellmanStage : public BellmanStage {
   cl::Buffer params_, grid_, exo_, stage_exo_, controls_, inter_, states_, sinter_;
   cl::Buffer cost_to_go_ring_, violation_ring_, policy_ring_;
   cl::Buffer base_states_, memory_layout_, memory_penalty_, same_penalty_rows_, line_controls_;
+  // Line kernel: per ring row and work item, its states' violation if one value, else NaN.
+  cl::Buffer block_violation_ring_;
+  std::vector<dp_real> block_violation_upload_;
 };
 
 }  // namespace hevdp::dp

@@ -235,10 +235,20 @@ __kernel void dp_bellman_stage_line(int next_offset, int out_offset, int policy_
                                     __global const int* memory_layout, __global const dp_real* memory_penalty,
                                     __global const int* same_penalty_rows,
                                     __global dp_real* cost_to_go_ring, __global dp_real* violation_ring,
-                                    __global uint* policy_ring, int line_dim, __global const dp_real* line) {
+                                    __global uint* policy_ring, int line_dim, __global const dp_real* line,
+                                    __global dp_real* block_violation_ring) {
   int first = get_global_id(0) * DP_LANES;
   if (first >= n_base) return;
   dp_state_grid g = *grid_in;
+  /* Per ring row, per work item: its states' violation where they all have
+   * the same, NaN otherwise (the host writes the row it uploads). When every
+   * work item of the next stage has the same, the violation needs no
+   * gathers (dp_line_value_uniform, as fallback/line_lanes.hpp). */
+  int n_items = (n_base + DP_LANES - 1) / DP_LANES;
+  __global const dp_real* next_blocks = block_violation_ring + next_offset / g.n_states * n_items;
+  dp_real uniform = next_blocks[0];
+  int is_uniform = uniform == uniform;
+  for (int i = 1; i < n_items; ++i) is_uniform = is_uniform && next_blocks[i] == uniform;
   int n_mem = memory_layout[0];
   __global const int* mem_offsets = memory_layout + 1 + 2 * n_mem;
   int base[DP_LANES];
@@ -285,11 +295,15 @@ __kernel void dp_bellman_stage_line(int next_offset, int out_offset, int policy_
     dp_lane_int node = dp_line_node(lo, step, inv_step, size, x_next, &weight, &outside, &valid);
     __global const dp_real* row = cost_to_go_ring + next_offset + mem_offsets[k];
     __global const dp_real* violation_row = violation_ring + next_offset + mem_offsets[k];
+    dp_lane_real at_node = DP_LANE_GATHER(row, node * stride);
+    dp_lane_real at_next_node = DP_LANE_GATHER(row, (node + 1) * stride);
     dp_lane_real violation;
-    dp_lane_real value = dp_line_value(DP_LANE_GATHER(row, node * stride), DP_LANE_GATHER(row, (node + 1) * stride),
-                                       DP_LANE_GATHER(violation_row, node * stride),
-                                       DP_LANE_GATHER(violation_row, (node + 1) * stride), weight, outside, valid,
-                                       &violation);
+    dp_lane_real value;
+    if (is_uniform)
+      value = dp_line_value_uniform(at_node, at_next_node, weight, uniform, outside, valid, &violation);
+    else
+      value = dp_line_value(at_node, at_next_node, DP_LANE_GATHER(violation_row, node * stride),
+                            DP_LANE_GATHER(violation_row, (node + 1) * stride), weight, outside, valid, &violation);
     dp_lane_real before = cost + value;
     least_violation = dp_least(least_violation, violation);
     dp_offer_to_group(dp_violation_key(violation), before, (dp_lane_int)c, &group_violation_key[k], &group_before[k],
@@ -297,6 +311,9 @@ __kernel void dp_bellman_stage_line(int next_offset, int out_offset, int policy_
   }
   dp_real least_values[DP_LANES];
   DP_LANE_STORE(least_violation, least_values);
+  int same_violation = 1;
+  for (int l = 1; l < DP_LANES && first + l < n_base; ++l) same_violation = same_violation && least_values[l] == least_values[0];
+  block_violation_ring[out_offset / g.n_states * n_items + get_global_id(0)] = same_violation ? least_values[0] : NAN;
   for (int m = 0; m < DP_N_GROUPS; ++m) {
     if (same_penalty_rows[m] != m) { /* the argmin of an earlier combination (dp_bellman_stage_structured) */
       int same = mem_offsets[same_penalty_rows[m]];
