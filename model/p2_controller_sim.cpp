@@ -76,14 +76,8 @@ P2Run simulate_p2_controller(const Vehicle& vehicle, const Cycle& cycle, const P
   const auto start = std::chrono::steady_clock::now();
   dp::Problem problem = build_p2_problem(vehicle, cycle, options);
   P2Model model;
-  const std::vector<ImpossibleStage> impossible = find_impossible_stages(problem, model);
-  if (!impossible.empty() && !options.clip_impossible_stages)
-    throw InputError(fmt::format(
-        "mission {}: {} step(s) ask for more than the powertrain can deliver, at any soc:{}\n--clip-infeasible "
-        "drives them at the powertrain's limit instead",
-        cycle.name, impossible.size(), describe_impossible_stages(impossible)));
-  double missed_J = 0;
-  if (!impossible.empty()) missed_J = clip_impossible_stages(problem, model, impossible);
+  const ClippedStages clipped =
+      refuse_or_clip_impossible_stages(problem, model, cycle.name, options.clip_impossible_stages);
 
   const double soc_lo = options.soc_grid.lo;
   const double soc_hi = options.soc_grid.values().back();
@@ -134,8 +128,8 @@ P2Run simulate_p2_controller(const Vehicle& vehicle, const Cycle& cycle, const P
   run.summary.name = settings.name;
   run.summary.backend = settings.backend;
   run.summary.device = settings.device;
-  run.summary.clipped_steps = static_cast<int>(impossible.size());
-  run.summary.wheel_energy_missed_kJ = missed_J / 1000.0;
+  run.summary.clipped_steps = clipped.count;
+  run.summary.wheel_energy_missed_kJ = clipped.wheel_energy_missed_J / 1000.0;
   run.summary.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }

@@ -78,4 +78,20 @@ double clip_impossible_stages(dp::Problem& problem, const dp::Model& model, cons
   return missed_J;
 }
 
+ClippedStages refuse_or_clip_impossible_stages(dp::Problem& problem, const dp::Model& model,
+                                               const std::string& mission, bool clip) {
+  const std::vector<ImpossibleStage> impossible = find_impossible_stages(problem, model);
+  if (!impossible.empty() && !clip)
+    throw InputError(fmt::format(
+        "mission {}: {} step(s) ask for more than the powertrain can deliver, at any soc (no control is feasible "
+        "there, so no grid can solve the mission):{}\n--clip-infeasible drives them at the powertrain's limit instead",
+        mission, impossible.size(), describe_impossible_stages(impossible)));
+  ClippedStages clipped;
+  if (!impossible.empty()) {
+    clipped.wheel_energy_missed_J = clip_impossible_stages(problem, model, impossible);
+    clipped.count = static_cast<int>(impossible.size());
+  }
+  return clipped;
+}
+
 }  // namespace hevdp

@@ -34,4 +34,14 @@ std::string describe_impossible_stages(const std::vector<ImpossibleStage>& stage
 // acceleration makes feasible.
 double clip_impossible_stages(dp::Problem& problem, const dp::Model& model, const std::vector<ImpossibleStage>& stages);
 
+// What every forward simulation of a mission does first: refuse its
+// impossible stages (InputError naming them and the option), or with `clip`
+// clip them. Returns how many were clipped and the wheel energy missed (J).
+struct ClippedStages {
+  int count = 0;
+  double wheel_energy_missed_J = 0;
+};
+ClippedStages refuse_or_clip_impossible_stages(dp::Problem& problem, const dp::Model& model,
+                                               const std::string& mission, bool clip);
+
 }  // namespace hevdp

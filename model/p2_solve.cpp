@@ -69,16 +69,10 @@ P2Solver::P2Solver(Vehicle vehicle, Cycle cycle, P2Options options, SolveSetting
                      false);
   }
   problem_ = build_p2_problem(vehicle_, cycle_, options_);
-  const std::vector<ImpossibleStage> impossible = find_impossible_stages(problem_, model_);
-  if (!impossible.empty() && !options_.clip_impossible_stages)
-    throw InputError(fmt::format(
-        "mission {}: {} step(s) ask for more than the powertrain can deliver, at any soc (no control is feasible "
-        "there, so no grid can solve the mission):{}\n--clip-infeasible drives them at the powertrain's limit instead",
-        cycle_.name, impossible.size(), describe_impossible_stages(impossible)));
-  if (!impossible.empty()) {
-    wheel_energy_missed_J_ = clip_impossible_stages(problem_, model_, impossible);
-    clipped_stages_ = static_cast<int>(impossible.size());
-  }
+  const ClippedStages clipped =
+      refuse_or_clip_impossible_stages(problem_, model_, cycle_.name, options_.clip_impossible_stages);
+  wheel_energy_missed_J_ = clipped.wheel_energy_missed_J;
+  clipped_stages_ = clipped.count;
   stage_ = dp::make_bellman_stage(problem_, model_, settings_.backend, settings_.notice);
   setup_seconds_ = seconds_since(start);
 }

@@ -14,6 +14,8 @@
 namespace hevdp {
 namespace {
 
+using hevdp::testing::point;
+
 TEST(Report, SummaryJsonRoundTripsToTheBit) {
   const P2Run run = solve_p2(parametric_vehicle(), nedc(), testing::coarse_p2_options({0.5, 1, 0.3}),
                              testing::cpu_backend(), "round trip");
@@ -25,13 +27,6 @@ TEST(Report, SummaryJsonRoundTripsToTheBit) {
   EXPECT_EQ(back.engine_starts, run.summary.engine_starts);
 }
 
-P2Summary point(double fuel, double shifts, double reserve) {
-  P2Summary s;
-  s.fuel_g = fuel;
-  s.gear_shifts_per_min = shifts;
-  s.torque_reserve_mean = reserve;
-  return s;
-}
 
 // A fuel-optimal run that uses no fuel (a short mission driven electrically):
 // the increase against it is undefined, written as an empty CSV field and a

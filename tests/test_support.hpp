@@ -18,6 +18,15 @@
 namespace hevdp::testing {
 
 
+// A summary with only the fields a table or a tuning reads set.
+inline P2Summary point(double fuel_g, double shifts_per_min, double reserve) {
+  P2Summary s;
+  s.fuel_g = fuel_g;
+  s.gear_shifts_per_min = shifts_per_min;
+  s.torque_reserve_mean = reserve;
+  return s;
+}
+
 // The structure-aware CPU backend; structure_aware_test.cpp and opencl_test.cpp
 // prove that every backend gives the scalar reference's bits.
 inline SolveSettings cpu_backend() {

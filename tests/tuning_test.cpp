@@ -8,17 +8,13 @@
 #include "model/errors.hpp"
 #include "model/p2_results.hpp"
 #include "model/p2_tuning.hpp"
+#include "test_support.hpp"
 
 namespace hevdp {
 namespace {
 
-P2Summary point(double fuel, double shifts, double reserve) {
-  P2Summary s;
-  s.fuel_g = fuel;
-  s.gear_shifts_per_min = shifts;
-  s.torque_reserve_mean = reserve;
-  return s;
-}
+using hevdp::testing::point;
+
 
 TEST(Tuning, SweepPointsAreTheCartesianProduct) {
   const auto pts = sweep_points({1, 2}, {}, {0.5, 1, 2});
