@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "host/input_error.hpp"
+#include "host/opencl_bellman_stage.hpp"
 
 namespace hevdp::dp {
 

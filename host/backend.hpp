@@ -10,7 +10,7 @@
 
 #include "host/dp_model.hpp"
 #include "host/dp_solver.hpp"
-#include "host/opencl_bellman_stage.hpp"
+#include "host/opencl_options.hpp"
 
 namespace hevdp::dp {
 
