@@ -4,7 +4,8 @@ set(fuzz_flags -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefine
                -fno-sanitize-recover=all)
 set(cycle_csv_sources ${CMAKE_SOURCE_DIR}/model/cycle.cpp ${CMAKE_SOURCE_DIR}/model/input_file.cpp
                       ${CMAKE_SOURCE_DIR}/model/numeric_csv.cpp)
-set(vehicle_json_sources ${CMAKE_SOURCE_DIR}/model/vehicle_io.cpp ${CMAKE_SOURCE_DIR}/model/input_file.cpp)
+set(vehicle_json_sources ${CMAKE_SOURCE_DIR}/model/vehicle_io.cpp ${CMAKE_SOURCE_DIR}/model/input_file.cpp
+                         ${CMAKE_SOURCE_DIR}/host/atomic_write.cpp)
 foreach(loader cycle_csv vehicle_json)
   add_executable(${loader}_fuzz ${loader}_fuzz.cpp ${${loader}_sources})
   target_include_directories(${loader}_fuzz PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/model
