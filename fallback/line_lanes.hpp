@@ -59,17 +59,9 @@ struct Stage {
   bool violation_next_is_uniform;
   dp_real violation_next_uniform;
   // Per block of this stage: its states' violation where they all have the
-  // same, NaN otherwise; the stage before reduces them (uniform_violation).
+  // same, NaN otherwise; the stage before reduces them (one_value).
   dp_real* block_violation;
 };
-
-// One value of a value function at every state, from the blocks' values.
-inline bool uniform_violation(const dp_real* block_violation, int n_blocks, dp_real* value) {
-  for (int b = 0; b < n_blocks; ++b)
-    if (!(block_violation[b] == block_violation[0])) return false;  // NaN is never uniform
-  *value = block_violation[0];
-  return n_blocks > 0;
-}
 
 // Per thread: the best violation key, part before the memory penalty and
 // control per group and lane ([group * lanes + lane]).

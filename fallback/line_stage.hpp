@@ -54,7 +54,7 @@ class LineStage {
     select(controls, 0, controls.size(), 1, selected_);
     find_used_groups(selected_, used_groups_[0]);
     Uniform next;
-    next.is = uniform_over_states(rows.violation_next, &next.value);
+    next.is = one_value(rows.violation_next, problem_.states.n_states(), &next.value);
     const line::Stage s = view(selected_, rows.cost_to_go, rows.violation, rows.policy, 0, next);
 #pragma omp parallel
     {
@@ -87,7 +87,7 @@ class LineStage {
     // written by the thread that finishes the stage, read by those of the
     // stage before once it is done.
     std::vector<Uniform> uniform(static_cast<std::size_t>(n_stages) + 1);
-    uniform[n_stages].is = uniform_over_states(sol.violation_at(n_stages), &uniform[n_stages].value);
+    uniform[n_stages].is = one_value(sol.violation_at(n_stages), sol.n_states, &uniform[n_stages].value);
     const dp_real* params = problem_.params.data();
     to_rows(sol.cost_to_go_at(n_stages), rows_[n_stages & 1]);
     to_rows(sol.violation_at(n_stages), violation_rows_[n_stages & 1]);
@@ -118,7 +118,7 @@ class LineStage {
         for (int b; (b = sc.blocks_claimed.fetch_add(1, std::memory_order_relaxed)) < n_blocks_;) {
           Functions::line_blocks(isa_, s, b, b + 1, w.scratch());
           if (sc.blocks_finished.fetch_add(1, std::memory_order_acq_rel) == n_blocks_ - 1) {
-            uniform[k].is = line::uniform_violation(block_violation_[p].data(), n_blocks_, &uniform[k].value);
+            uniform[k].is = one_value(block_violation_[p].data(), n_blocks_, &uniform[k].value);
             sol.policy.set_stage(k, policy_rows[p].data());
             relay.publish(n_stages - k);
             sc.done.store(1, std::memory_order_release);
@@ -147,14 +147,6 @@ class LineStage {
     dp_real value = 0;
   };
 
-  // Whether a violation (one value per state) is one value everywhere.
-  bool uniform_over_states(const dp_real* violation, dp_real* value) const {
-    const long long n = problem_.states.n_states();
-    for (long long i = 1; i < n; ++i)
-      if (!(violation[i] == violation[0])) return false;
-    *value = violation[0];
-    return n > 0 && violation[0] == violation[0];
-  }
 
   struct Workspace {
     explicit Workspace(int n_groups)

@@ -51,4 +51,13 @@ struct ValueAllocator {
 // One value function of every stage; resize() leaves new values unset.
 using ValueArray = std::vector<dp_real, ValueAllocator<dp_real>>;
 
+// Whether n values (n > 0) are all one value, not NaN, and which: a stage
+// whose next violation is one value blends none (dp_line_value_uniform).
+inline bool one_value(const dp_real* values, long long n, dp_real* value) {
+  for (long long i = 1; i < n; ++i)
+    if (!(values[i] == values[0])) return false;
+  *value = values[0];
+  return n > 0 && values[0] == values[0];
+}
+
 }  // namespace hevdp::dp

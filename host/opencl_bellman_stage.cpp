@@ -184,9 +184,8 @@ void OpenClBellmanStage::params_changed() {
 // work item's the row's one value, or NaN where it has more.
 void OpenClBellmanStage::upload_block_violation(const dp_real* violation, int ring_row) {
   if (!line_form_) return;
-  dp_real value = violation[0];
-  for (long long i = 1; i < n_states_ && value == value; ++i)
-    if (!(violation[i] == value)) value = NAN;
+  dp_real value;
+  if (!one_value(violation, n_states_, &value)) value = NAN;
   block_violation_upload_.assign(static_cast<std::size_t>(work_items_), value);
   queue_.enqueueWriteBuffer(block_violation_ring_, CL_TRUE, sizeof(dp_real) * ring_row * work_items_,
                             sizeof(dp_real) * work_items_, block_violation_upload_.data());

@@ -179,25 +179,6 @@ class ControllerProgram : public ::testing::Test {
 };
 std::filesystem::path ControllerProgram::dir;
 
-// Reads a trajectory's soc and battery current columns.
-void soc_and_current(const std::filesystem::path& csv, std::vector<double>& soc, std::vector<double>& current) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string f; std::getline(hs, f, ',');) header.push_back(f);
-  const auto col = [&](const std::string& name) { return std::find(header.begin(), header.end(), name) - header.begin(); };
-  const size_t isoc = col("soc"), icur = col("battery_current_A");
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ls(line);
-    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
-    soc.push_back(std::stod(f.at(isoc)));
-    current.push_back(std::stod(f.at(icur)));
-  }
-}
-
 TEST_F(ControllerProgram, EveryStrategyStaysInTheBatteryWindowAndEndsInItsBandOnEveryMission) {
   const Vehicle v = builtin_vehicle("p2-table1-em4hev");
   // The bands (docs/controllers.md): A-ECMS sustains the charge by its
@@ -228,8 +209,9 @@ TEST_F(ControllerProgram, EveryStrategyStaysInTheBatteryWindowAndEndsInItsBandOn
         EXPECT_TRUE(s.at("feasible").get<bool>()) << what;
         EXPECT_LE(std::abs(s.at("soc_final").get<double>() - 0.6), tolerance) << what;
         EXPECT_EQ(s.at("soc_outside_grid").get<double>(), 0) << what;
-        std::vector<double> soc, current;
-        soc_and_current(out / "trajectory.csv", soc, current);
+        const testing::Columns trajectory = testing::read_trajectory(out / "trajectory.csv");
+        const std::vector<double>& soc = trajectory["soc"];
+        const std::vector<double>& current = trajectory["battery_current_A"];
         ASSERT_EQ(soc.size(), static_cast<size_t>(s.at("duration_s").get<double>()));
         for (size_t k = 0; k < soc.size(); ++k) {
           ASSERT_GE(soc[k], 0.4) << what << " step " << k;

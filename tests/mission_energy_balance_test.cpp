@@ -39,39 +39,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// trajectory.csv as columns of numbers (the mode column, a word, is skipped).
-struct Columns {
-  std::map<std::string, std::vector<double>> by_name;
-  size_t rows = 0;
-  const std::vector<double>& operator[](const std::string& name) const {
-    auto it = by_name.find(name);
-    if (it == by_name.end()) throw std::runtime_error("trajectory.csv has no column " + name);
-    return it->second;
-  }
-};
-
-Columns read_trajectory(const fs::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
-  Columns c;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    size_t i = 0;
-    for (std::string field; std::getline(row, field, ','); ++i) {
-      if (names.at(i) == "mode") continue;
-      char* end = nullptr;
-      const double value = std::strtod(field.c_str(), &end);
-      if (end == field.c_str() || *end != '\0') throw std::runtime_error("not a number: " + field + " in " + line);
-      c.by_name[names.at(i)].push_back(value);
-    }
-    ++c.rows;
-  }
-  return c;
-}
+using testing::Columns;
+using testing::read_trajectory;
 
 std::vector<double> numbers(const json& j) { return j.get<std::vector<double>>(); }
 
