@@ -22,11 +22,8 @@ find_package(HDF5 REQUIRED COMPONENTS CXX)
 
 include(GNUInstallDirs)
 include(cmake/hevdp_embed.cmake)
-hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_kernels.cpp
-  ${CMAKE_SOURCE_DIR}/kernels/dp_common.h
-  ${CMAKE_SOURCE_DIR}/kernels/dp_lanes.h
-  ${CMAKE_SOURCE_DIR}/kernels/dp_vector_lanes.h
-  ${CMAKE_SOURCE_DIR}/kernels/bellman_stage.cl)
+file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS kernels/*.h kernels/*.cl)
+hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_kernels.cpp ${KERNEL_SOURCES})
 hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_p2_headers.cpp
   ${CMAKE_SOURCE_DIR}/model/p2_physics.h
   ${CMAKE_SOURCE_DIR}/model/p2_lanes.h)

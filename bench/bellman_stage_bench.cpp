@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "host/opencl_bellman_stage.hpp"
+#include "host/opencl_stage.hpp"
 #include "model/parametric_vehicle.hpp"
 #include "model/p2_model.hpp"
 #include "workloads.hpp"
@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
                               std::pair{dp::line::Isa::kAvx512, "avx512"}}) {
       if (!dp::line::supported(isa)) continue;
       benchmark::RegisterBenchmark(fmt::format("stage/{}/cpu-{}", name, label).c_str(), [p, isa](benchmark::State& s) {
-        dp::StructureAwareBellmanStage<P2Functions> stage(*p, isa);
+        dp::StructureAwareStage<P2Functions> stage(*p, isa);
         run_stage(s, *p, stage);
       })->Unit(benchmark::kMillisecond)->UseRealTime();
     }
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
                                      [p, d, lanes](benchmark::State& s) {
                                        dp::OpenClOptions options;
                                        options.lanes = lanes;
-                                       dp::OpenClBellmanStage stage(*p, model, d, options);
+                                       dp::OpenClStage stage(*p, model, d, options);
                                        s.SetLabel(d.name);
                                        run_stage(s, *p, stage);
                                      })

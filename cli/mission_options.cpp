@@ -88,6 +88,10 @@ void add_mission_options(CLI::App* cmd, MissionOptions& o) {
   cmd->add_option("--work-item-lanes", o.backend.opencl.lanes,
                   "soc states per OpenCL work item, 1 or 8 (vector types; default: 1 on GPUs, 8 on CPU devices)")
       ->check(CLI::IsMember({1, 8}));
+  cmd->add_option("--opencl-cache", o.backend.opencl.program_cache,
+                  "Built OpenCL programs: off, or the folder to keep them in (default: $HEVDP_OPENCL_CACHE_DIR, "
+                  "else $XDG_CACHE_HOME/hevdp/opencl or ~/.cache/hevdp/opencl; HEVDP_OPENCL_CACHE=off: none)")
+      ->check(CLI::NonexistentPath | CLI::ExistingDirectory | CLI::IsMember({"off"}));
   cmd->add_flag("-q,--quiet", o.quiet, "No progress display, tables or backend notice (warnings still print)");
   cmd->add_option("--out", o.out, "Output folder")->required();
 }

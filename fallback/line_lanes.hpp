@@ -64,7 +64,8 @@ struct Stage {
 };
 
 // Per thread: the best violation key, part before the memory penalty and
-// control per group and lane ([group * lanes + lane]).
+// control per group and lane ([group * lanes + lane], as dp_best_over_groups
+// reads them).
 struct Scratch {
   dp_real* violation_key;
   dp_real* before;
@@ -81,11 +82,7 @@ struct Scratch {
 template <class F, int kLanes>
 __attribute__((always_inline)) inline void run_block(const Stage& s, int first, const Scratch& w) {
   const int n_groups = s.n_groups;
-  for (int i = 0; i < n_groups * kLanes; ++i) {
-    w.violation_key[i] = INFINITY;
-    w.before[i] = INFINITY;
-    w.control[i] = 0;
-  }
+  dp_clear_candidates(n_groups * kLanes, w.violation_key, w.before, w.control);
   const dp_real* x = s.x + first;
   const dp_real* sinter = s.sinter + first;
   const int lanes = w.lanes;
@@ -181,23 +178,8 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
     dp_real best_total[kLanes];
     dp_real best_before[kLanes];
     int best_control[kLanes];
-    for (int l = 0; l < kLanes; ++l) {
-      best_violation_key[l] = INFINITY;
-      best_total[l] = INFINITY;
-      best_before[l] = INFINITY;
-      best_control[l] = 0;
-    }
-    for (int j = 0; j < s.n_used_groups; ++j) {
-      const int k = s.used_groups[j];
-      const dp_real penalty = s.penalty[m * n_groups + k];
-      const dp_real* group_violation_key = w.violation_key + k * kLanes;
-      const dp_real* group_before = w.before + k * kLanes;
-      const int* group_control = w.control + k * kLanes;
-#pragma omp simd
-      for (int l = 0; l < w.lanes; ++l)
-        dp_offer(group_violation_key[l], group_before[l], group_control[l], penalty, &best_violation_key[l],
-                 &best_total[l], &best_before[l], &best_control[l]);
-    }
+    dp_best_over_groups(w.lanes, s.used_groups, s.n_used_groups, s.penalty + m * n_groups, w.violation_key, w.before,
+                        w.control, best_violation_key, best_total, best_before, best_control);
     for (int same = m; same < n_groups; ++same) {
       if (s.same_penalties_as[same] != m) continue;
       for (int l = 0; l < n_valid; ++l) {

@@ -1,4 +1,6 @@
-// The Bellman stage that exploits the memory dimensions (dp_common.h): each
+// The stage that exploits the memory dimensions (dp_common.h); its OpenCL
+// twin is kernels/structure_aware_stage.cl, and with the line form
+// fallback/line_stage.hpp (kernels/line_stage.cl) runs it. Each
 // (non-memory state, control) pair is evaluated once, the best pair is kept
 // per next memory value, and the memory penalties are added per state. With
 // the candidate order of dp_is_better this gives the full-grid reference's
@@ -24,11 +26,12 @@ template <class F>
 struct HasLineForm<F, std::enable_if_t<F::kLineForm>> : std::true_type {};
 
 template <class Functions>
-class StructureAwareBellmanStage : public BellmanStage {
+class StructureAwareStage : public BellmanStage {
  public:
   // isa: the instruction set of the line-form loops (the widest the CPU has
   // by default); every choice gives the same bits.
-  explicit StructureAwareBellmanStage(const Problem& problem, line::Isa isa = line::best_isa())
+  explicit StructureAwareStage(const Problem&& problem, line::Isa isa = line::best_isa()) = delete;  // would dangle
+  explicit StructureAwareStage(const Problem& problem, line::Isa isa = line::best_isa())
       : problem_(problem),
         grid_(problem.states.to_shared()),
         controls_(problem.controls),
@@ -80,24 +83,28 @@ class StructureAwareBellmanStage : public BellmanStage {
     const int n_base = static_cast<int>(layout_.base_states.size());
 #pragma omp parallel
     {
-      std::vector<Group> groups(n_groups);
+      // Per group, the best pair so far (dp_clear_candidates).
+      std::vector<dp_real> group_violation_key(n_groups), group_before(n_groups);
+      std::vector<int> group_control(n_groups), used_groups(n_groups);
 #pragma omp for schedule(static)
       for (int b = 0; b < n_base; ++b) {
         const dp_real* x = &layout_.base_values[static_cast<std::size_t>(b) * DP_MAX_DIMS];
         const dp_real* sinter = &sinter_[static_cast<std::size_t>(b) * nsi];
-        for (Group& g : groups) g = Group{};
+        dp_clear_candidates(n_groups, group_violation_key.data(), group_before.data(), group_control.data());
         dp_real least_violation = INFINITY;
         dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
         for (int c = 0; c < nc; ++c) {
-          const dp_real cost = Functions::transition(params, exo, controls_.inter(c), sinter, x, controls_.u(c), x_next);
           dp_real violation;
-          const dp_real before =
-              dp_evaluate_pair(cost, &grid_, rows.cost_to_go_next, rows.violation_next, x_next, &violation);
+          const dp_real before = controls_.evaluate(params, exo, c, sinter, x, grid_, rows, x_next, &violation);
           least_violation = dp_least(least_violation, violation);
           if (!(before < INFINITY)) continue;  // its next memory values may be off the grid
-          Group& g = groups[layout_.group_of(x_next)];
-          dp_offer_to_group(dp_violation_key(violation), before, c, &g.violation_key, &g.before_memory, &g.control);
+          const int k = layout_.group_of(x_next);
+          dp_offer_to_group(dp_violation_key(violation), before, c, &group_violation_key[k], &group_before[k],
+                            &group_control[k]);
         }
+        int n_used = 0;  // the groups with a candidate: a finite part before the memory penalty
+        for (int k = 0; k < n_groups; ++k)
+          if (group_before[k] < INFINITY) used_groups[n_used++] = k;
         for (int m = 0; m < n_groups; ++m) {
           const int s = layout_.base_states[b] + layout_.offsets[m];
           rows.violation[s] = least_violation;
@@ -107,27 +114,19 @@ class StructureAwareBellmanStage : public BellmanStage {
             rows.policy[s] = rows.policy[same];
             continue;
           }
-          dp_candidate best = dp_no_candidate();
-          for (int k = 0; k < n_groups; ++k) {
-            const Group& g = groups[k];
-            if (!(g.before_memory < INFINITY)) continue;  // no candidate: an infinite total never wins (dp_better)
-            dp_offer(g.violation_key, g.before_memory, g.control, penalty_[static_cast<std::size_t>(m) * n_groups + k],
-                     &best.violation_key, &best.total, &best.before_memory, &best.control);
-          }
-          rows.cost_to_go[s] = best.total;
-          rows.policy[s] = static_cast<uint32_t>(best.control);
+          dp_real best_violation_key, best_total, best_before;
+          int best_control;
+          dp_best_over_groups(1, used_groups.data(), n_used, &penalty_[static_cast<std::size_t>(m) * n_groups],
+                              group_violation_key.data(), group_before.data(), group_control.data(),
+                              &best_violation_key, &best_total, &best_before, &best_control);
+          rows.cost_to_go[s] = best_total;
+          rows.policy[s] = static_cast<uint32_t>(best_control);
         }
       }
     }
   }
 
  private:
-  struct Group {
-    dp_real violation_key = INFINITY;
-    dp_real before_memory = INFINITY;
-    int control = 0;
-  };
-
   const Problem& problem_;
   dp_state_grid grid_;
   PreparedControls<Functions> controls_;

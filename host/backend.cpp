@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "host/input_error.hpp"
-#include "host/opencl_bellman_stage.hpp"
+#include "host/opencl_stage.hpp"
 
 namespace hevdp::dp {
 
@@ -27,7 +27,7 @@ std::unique_ptr<BellmanStage> make_bellman_stage(const Problem& problem, const M
     throw InputError(fmt::format("--device {}: device numbers start at 0 (see `hevdp devices`)", *choice.device));
   try {
     const OpenClDevice device = select_opencl_device(choice.device.value_or(-1));
-    auto stage = std::make_unique<OpenClBellmanStage>(problem, model, device, choice.opencl);
+    auto stage = std::make_unique<OpenClStage>(problem, model, device, choice.opencl);
     say(fmt::format("backend: opencl on device {} '{}' ({})", device.index, device.name, device.platform));
     return stage;
   } catch (const OpenClUnavailable& e) {

@@ -54,7 +54,8 @@ class Model {
 // Functions must provide: kName (the function prefix), kIntermediate,
 // kStateIntermediate, prepare_control, prepare_state, transition, memory_penalty and
 // kernel_source() (the embedded header's KernelSource); with kLineForm also
-// line_cost, line_next, line_memory and line_lanes_source().
+// line_cost, line_next, line_memory and line_lanes_source(). Defined in
+// fallback/shared_header_model.hpp, with the CPU stages it makes.
 template <class Functions>
 class SharedHeaderModel;
 

@@ -1,6 +1,8 @@
-// How the OpenCL stage runs (host/opencl_bellman_stage.hpp), apart from it so
+// How the OpenCL stage runs (host/opencl_stage.hpp), apart from it so
 // that choosing a backend (host/backend.hpp) needs no OpenCL header.
 #pragma once
+
+#include <string>
 
 namespace hevdp::dp {
 
@@ -18,9 +20,13 @@ struct OpenClOptions {
   // workload: 0.50 s with 1 or 2, 0.52 s with 4, 0.56 s with 8; same bits).
   int local_size = kAuto;
   int batch_stages = 64;  // stages per read-back of cost-to-go and policy
-  // One work item per non-memory state (dp_bellman_stage_structured) rather
-  // than per state over the full control grid (dp_bellman_stage); same bits.
+  // One work item per non-memory state (dp_structure_aware_stage) rather
+  // than per state over the full control grid (dp_reference_stage); same bits.
   bool structure_aware = true;
+  // The program binary cache (host/opencl_program_cache.hpp): empty for its
+  // default location (the environment, then XDG), "off" for none, else the
+  // folder to use.
+  std::string program_cache;
 };
 
 }  // namespace hevdp::dp

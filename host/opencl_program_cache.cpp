@@ -139,7 +139,9 @@ std::optional<cl::Program> program_from_binary(const cl::Context& context, const
 
 }  // namespace
 
-fs::path opencl_program_cache_dir() {
+fs::path opencl_program_cache_dir(const std::string& choice) {
+  if (choice == "off") return {};
+  if (!choice.empty()) return fs::path(choice);
   if (turned_off(std::getenv("HEVDP_OPENCL_CACHE"))) return {};
   if (const char* dir = std::getenv("HEVDP_OPENCL_CACHE_DIR"); dir && *dir) return fs::path(dir);
   if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg && fs::path(xdg).is_absolute())
@@ -154,8 +156,8 @@ ProgramCacheStats opencl_program_cache_stats() {
 }
 
 cl::Program build_opencl_program(const cl::Context& context, const OpenClDevice& device, const std::string& source,
-                                 const std::string& options) {
-  const fs::path dir = opencl_program_cache_dir();
+                                 const std::string& options, const std::string& cache_choice) {
+  const fs::path dir = opencl_program_cache_dir(cache_choice);
   std::string key;
   fs::path entry;
   if (!dir.empty()) {

@@ -12,7 +12,9 @@
 //
 // Location: $XDG_CACHE_HOME/hevdp/opencl, else ~/.cache/hevdp/opencl
 // (the XDG base directory convention). HEVDP_OPENCL_CACHE=off (or 0, no)
-// turns the cache off; HEVDP_OPENCL_CACHE_DIR names another folder.
+// turns the cache off; HEVDP_OPENCL_CACHE_DIR names another folder; a
+// caller's choice (OpenClOptions::program_cache, the CLI's --opencl-cache)
+// comes before both.
 #pragma once
 
 #include <CL/opencl.hpp>
@@ -24,8 +26,9 @@
 namespace hevdp::dp {
 
 // Where the cache lives now, or an empty path when it is turned off (or no
-// location can be found: neither XDG_CACHE_HOME nor HOME set).
-std::filesystem::path opencl_program_cache_dir();
+// location can be found: neither XDG_CACHE_HOME nor HOME set). choice: the
+// caller's, as OpenClOptions::program_cache ("" the default, "off", a folder).
+std::filesystem::path opencl_program_cache_dir(const std::string& choice = "");
 
 // What the builds of this process did, for the tests and the log.
 struct ProgramCacheStats {
@@ -41,6 +44,6 @@ ProgramCacheStats opencl_program_cache_stats();
 // cache when it holds a usable entry, else built (and stored). Throws
 // cl::BuildError as cl::Program::build does when the source does not build.
 cl::Program build_opencl_program(const cl::Context& context, const OpenClDevice& device, const std::string& source,
-                                 const std::string& options);
+                                 const std::string& options, const std::string& cache_choice = "");
 
 }  // namespace hevdp::dp

@@ -9,7 +9,10 @@
 const char* hevdp_embedded_dp_common_h();
 const char* hevdp_embedded_dp_lanes_h();
 const char* hevdp_embedded_dp_vector_lanes_h();
-const char* hevdp_embedded_bellman_stage_cl();
+const char* hevdp_embedded_prepared_controls_cl();
+const char* hevdp_embedded_reference_stage_cl();
+const char* hevdp_embedded_structure_aware_stage_cl();
+const char* hevdp_embedded_line_stage_cl();
 
 namespace hevdp::dp {
 namespace {
@@ -47,7 +50,10 @@ std::string opencl_program_source(const Model& model, int n_groups, int lanes) {
   std::vector<KernelSource> files = {{"dp_common.h", hevdp_embedded_dp_common_h()},
                                      {"dp_lanes.h", hevdp_embedded_dp_lanes_h()},
                                      {"dp_vector_lanes.h", hevdp_embedded_dp_vector_lanes_h()},
-                                     {"bellman_stage.cl", hevdp_embedded_bellman_stage_cl()},
+                                     {"prepared_controls.cl", hevdp_embedded_prepared_controls_cl()},
+                                     {"reference_stage.cl", hevdp_embedded_reference_stage_cl()},
+                                     {"structure_aware_stage.cl", hevdp_embedded_structure_aware_stage_cl()},
+                                     {"line_stage.cl", hevdp_embedded_line_stage_cl()},
                                      model_source};
   if (!model_lanes.name.empty()) files.push_back(model_lanes);
   const std::string prefix = model.name();
@@ -75,7 +81,11 @@ std::string opencl_program_source(const Model& model, int n_groups, int lanes) {
     if (lanes > 1)  // the per-lane functions once more, on vectors (same names, overloaded)
       top += fmt::format("#include \"dp_vector_lanes.h\"\n#include \"dp_lanes.h\"\n#include \"{}\"\n", model_lanes.name);
   }
-  top += "#include \"bellman_stage.cl\"\n";
+  top +=
+      "#include \"prepared_controls.cl\"\n"
+      "#include \"reference_stage.cl\"\n"
+      "#include \"structure_aware_stage.cl\"\n"
+      "#include \"line_stage.cl\"\n";
   std::string out;
   expand(top, files, 0, out);
   return out;

@@ -68,11 +68,15 @@
 #define DP_INLINE inline
 /* dp_lanes.h is stamped per lane width with the same names. */
 #define DP_OVERLOADABLE __attribute__((overloadable))
+#define DP_SIMD_LOOP
 #else
 #include <math.h> /* INFINITY and sqrt, the C names the kernels use too */
 #define DP_GLOBAL
 #define DP_INLINE static inline
 #define DP_OVERLOADABLE
+/* Lanes of the vectorized CPU loops (fallback/line_lanes.hpp): each
+ * iteration is independent, so the compiler may run them side by side. */
+#define DP_SIMD_LOOP _Pragma("omp simd")
 #endif
 
 /* Double only: the kernels need cl_khr_fp64 (see docs/opencl.md). */
@@ -110,6 +114,15 @@ typedef struct {
   dp_real inv_step[DP_MAX_DIMS]; /* 1 / step, so that locating a state multiplies */
 } dp_state_grid;
 
+/* The rows of the OpenCL rings a stage kernel reads and writes, as flat
+ * offsets: the next stage's cost-to-go and violation, this stage's outputs
+ * and its policy: the first argument of every stage kernel. */
+typedef struct {
+  int next;
+  int out;
+  int policy;
+} dp_ring_rows;
+
 DP_INLINE int dp_state_index(const dp_state_grid* g, int flat, int d) {
   return (flat / g->stride[d]) % g->size[d];
 }
@@ -128,7 +141,13 @@ DP_INLINE dp_real dp_state_value(const dp_state_grid* g, int d, int i) {
 #define DP_LANE_GATHER(row, i) ((row)[i])
 #define DP_LANE_LOAD(values) ((values)[0]) /* dp_lane_real from DP_LANES consecutive values, and back */
 #define DP_LANE_STORE(lanes, values) ((values)[0] = (lanes))
+#if defined(__GNUC__) && !defined(__OPENCL_VERSION__)
+/* Inlined into the vectorized CPU loops, which are built per instruction set
+ * (fallback/line_lanes.hpp): a call would run the baseline build. */
+#define DP_LANE_FN DP_INLINE DP_OVERLOADABLE __attribute__((always_inline))
+#else
 #define DP_LANE_FN DP_INLINE DP_OVERLOADABLE
+#endif
 #include "dp_lanes.h"
 
 /* A discrete next value must be an exact index. */

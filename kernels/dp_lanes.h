@@ -183,3 +183,44 @@ DP_LANE_FN void dp_offer(dp_lane_real violation_key, dp_lane_real before_memory,
 
 /* The state's level-set value: the least violation over all its pairs. */
 DP_LANE_FN dp_lane_real dp_least(dp_lane_real a, dp_lane_real b) { return b < a ? b : a; }
+
+/* The structure-aware reduction around those two steps, for n_lanes states
+ * side by side: per group (next memory values) and lane, the best
+ * candidate at [group * n_lanes + lane]. Every backend's structure-aware
+ * loop calls these three (fallback/structure_aware_stage.hpp,
+ * fallback/line_lanes.hpp, kernels/structure_aware_stage.cl,
+ * kernels/line_stage.cl); n_lanes is 1 where a lane type holds the states
+ * (the scalar and OpenCL-vector kernels), the block's states in the
+ * vectorized CPU loops.
+ * dp_clear_candidates: no candidate yet in any of n slots (n_groups *
+ * n_lanes for the groups). */
+DP_LANE_FN void dp_clear_candidates(int n, dp_lane_real* violation_key, dp_lane_real* before_memory,
+                                    dp_lane_int* control) {
+  for (int i = 0; i < n; ++i) {
+    violation_key[i] = (dp_lane_real)INFINITY;
+    before_memory[i] = (dp_lane_real)INFINITY;
+    control[i] = (dp_lane_int)0;
+  }
+}
+
+/* A memory combination's argmin: every listed group's best with the memory
+ * penalty into it (penalty_row[group]) offered in the full order (dp_offer),
+ * groups in increasing order, into best_* (one per lane). Groups that hold
+ * no candidate may be left out of the list: an infinite total never wins. */
+DP_LANE_FN void dp_best_over_groups(int n_lanes, const int* groups, int n_listed, DP_GLOBAL const dp_real* penalty_row,
+                                    const dp_lane_real* group_violation_key, const dp_lane_real* group_before_memory,
+                                    const dp_lane_int* group_control, dp_lane_real* best_violation_key,
+                                    dp_lane_real* best_total, dp_lane_real* best_before_memory,
+                                    dp_lane_int* best_control) {
+  dp_clear_candidates(n_lanes, best_violation_key, best_before_memory, best_control);
+  for (int l = 0; l < n_lanes; ++l) best_total[l] = (dp_lane_real)INFINITY;
+  for (int j = 0; j < n_listed; ++j) {
+    int k = groups[j];
+    dp_real penalty = penalty_row[k];
+    DP_SIMD_LOOP
+    for (int l = 0; l < n_lanes; ++l)
+      dp_offer(group_violation_key[k * n_lanes + l], group_before_memory[k * n_lanes + l],
+               group_control[k * n_lanes + l], penalty, &best_violation_key[l], &best_total[l],
+               &best_before_memory[l], &best_control[l]);
+  }
+}

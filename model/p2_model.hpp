@@ -2,7 +2,7 @@
 #pragma once
 
 #include "dp_common.h"
-#include "fallback/bellman_stage.hpp"
+#include "fallback/shared_header_model.hpp"
 #include "p2_physics.h"
 
 const char* hevdp_embedded_p2_physics_h();

@@ -18,9 +18,8 @@ cp -r host fallback kernels "$src/"
 cp include/hevdp/engine.hpp "$src/include/hevdp/"
 cp tests/integrator_model.h tests/integrator_problem.hpp tests/engine_only/tiny_model_backends.cpp "$src/tests/"
 # The embedded kernel sources, as CMake generates them (cmake/hevdp_embed.cmake).
-cmake "-DOUT=$src/embedded_kernels.cpp" \
-  "-DFILES=$src/kernels/dp_common.h|$src/kernels/dp_lanes.h|$src/kernels/dp_vector_lanes.h|$src/kernels/bellman_stage.cl" \
-  -P cmake/embed_sources.cmake
+kernel_files=("$src"/kernels/*)
+cmake "-DOUT=$src/embedded_kernels.cpp" "-DFILES=$(IFS='|'; echo "${kernel_files[*]}")" -P cmake/embed_sources.cmake
 cmake "-DOUT=$src/embedded_test_models.cpp" "-DFILES=$src/tests/integrator_model.h" -P cmake/embed_sources.cmake
 # The engine's flags (CMakeLists.txt): bit identity needs no contraction and no fast-math.
 flags=(-std=c++17 -O2 -ffp-contract=off -fno-fast-math -fopenmp

@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "fallback/bellman_stage.hpp"
+#include "fallback/shared_header_model.hpp"
 #include "host/dp_solver.hpp"
 #include "min_energy_model.h"
 #include "solution_bits.hpp"

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <functional>
 
-#include "fallback/bellman_stage.hpp"
+#include "fallback/shared_header_model.hpp"
 #include "host/dp_solver.hpp"
 #include "host/input_error.hpp"
 #include "integrator_problem.hpp"

@@ -2,7 +2,7 @@
 // a problem on it whose transitions all land on grid nodes.
 #pragma once
 
-#include "fallback/bellman_stage.hpp"
+#include "fallback/shared_header_model.hpp"
 #include "integrator_model.h"
 
 #include <vector>

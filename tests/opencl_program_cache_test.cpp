@@ -74,7 +74,7 @@ TEST_F(ProgramCache, SecondBuildHitsTheCacheAndGivesTheSameProgram) {
   EXPECT_EQ(s2.builds, s1.builds);
   EXPECT_EQ(binary_of(second), binary_of(first));
   // Both have the stage's kernels.
-  for (const char* k : {"dp_prepare_line_controls", "dp_bellman_stage_line", "dp_prepare_states"})
+  for (const char* k : {"dp_prepare_line_controls", "dp_line_stage", "dp_prepare_states"})
     EXPECT_NO_THROW(cl::Kernel(second, k)) << k;
   std::cout << fmt::format("[ program cache ] p2 program on '{}': built in {:.3f} s, loaded from the cache in {:.3f} s\n",
                            device.name, std::chrono::duration<double>(t1 - t0).count(),
@@ -128,6 +128,22 @@ TEST_F(ProgramCache, OffBuildsEveryTimeAndWritesNothing) {
   build();
   EXPECT_EQ(opencl_program_cache_stats().builds, before.builds + 2);
   EXPECT_EQ(opencl_program_cache_stats().hits, before.hits);
+  EXPECT_FALSE(fs::exists(dir / "cache"));
+}
+
+TEST_F(ProgramCache, CallersChoiceComesFirst) {
+  // The environment names dir/cache; the caller's folder or "off" wins.
+  EXPECT_EQ(opencl_program_cache_dir((dir / "mine").string()), dir / "mine");
+  EXPECT_TRUE(opencl_program_cache_dir("off").empty());
+  EXPECT_EQ(opencl_program_cache_dir(""), dir / "cache");
+  const ProgramCacheStats before = opencl_program_cache_stats();
+  build_opencl_program(context, device, source, "", (dir / "mine").string());
+  build_opencl_program(context, device, source, "", (dir / "mine").string());
+  build_opencl_program(context, device, source, "", "off");
+  const ProgramCacheStats after = opencl_program_cache_stats();
+  EXPECT_EQ(after.builds, before.builds + 2);  // the first into dir/mine, and the one with the cache off
+  EXPECT_EQ(after.hits, before.hits + 1);
+  EXPECT_EQ(entries(dir / "mine").size(), 1u);
   EXPECT_FALSE(fs::exists(dir / "cache"));
 }
 

@@ -13,7 +13,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "host/opencl_bellman_stage.hpp"
+#include "host/opencl_stage.hpp"
 #include "integrator_problem.hpp"
 #include "model/builtin_vehicles.hpp"
 #include "model/parametric_vehicle.hpp"
@@ -46,7 +46,7 @@ Solution opencl(const Problem& p, const Model& model, int local_size, int batch 
   options.local_size = local_size;
   options.batch_stages = batch;
   options.structure_aware = structure_aware;
-  OpenClBellmanStage stage(p, model, select_opencl_device(-1), options);
+  OpenClStage stage(p, model, select_opencl_device(-1), options);
   return solve_with(p, model, stage);
 }
 
@@ -197,7 +197,7 @@ TEST(OpenCl, GridTooLargeForTheDeviceIsRefused) {
   const IntegratorModel model;
   OpenClDevice d = select_opencl_device(-1);
   d.global_memory_bytes = 1024;  // pretend a tiny device
-  EXPECT_THROW(OpenClBellmanStage(p, model, d), OpenClUnavailable);
+  EXPECT_THROW(OpenClStage(p, model, d), OpenClUnavailable);
 }
 
 }  // namespace

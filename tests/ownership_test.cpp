@@ -10,6 +10,7 @@
 
 #include "host/backend.hpp"
 #include "host/dp_solver.hpp"
+#include "host/opencl_stage.hpp"
 #include "model/builtin_vehicles.hpp"
 #include "model/cycle.hpp"
 #include "model/p2_model.hpp"
@@ -37,6 +38,15 @@ static_assert(!can_make_stage<dp::Problem&&, P2Model&&>::value);
 static_assert(std::is_constructible_v<dp::FeasibilityCheck, const dp::Problem&, const dp::Model&>);
 static_assert(!std::is_constructible_v<dp::FeasibilityCheck, dp::Problem&&, const dp::Model&>);
 static_assert(!std::is_constructible_v<dp::FeasibilityCheck, const dp::Problem&, P2Model&&>);
+
+// The stages refer to the problem (and the OpenCL one to the model).
+static_assert(std::is_constructible_v<dp::ReferenceStage<P2Functions>, const dp::Problem&>);
+static_assert(!std::is_constructible_v<dp::ReferenceStage<P2Functions>, dp::Problem&&>);
+static_assert(std::is_constructible_v<dp::StructureAwareStage<P2Functions>, const dp::Problem&>);
+static_assert(!std::is_constructible_v<dp::StructureAwareStage<P2Functions>, dp::Problem&&>);
+static_assert(std::is_constructible_v<dp::OpenClStage, const dp::Problem&, const dp::Model&, const dp::OpenClDevice&>);
+static_assert(!std::is_constructible_v<dp::OpenClStage, dp::Problem&&, const dp::Model&, const dp::OpenClDevice&>);
+static_assert(!std::is_constructible_v<dp::OpenClStage, const dp::Problem&, P2Model&&, const dp::OpenClDevice&>);
 
 // The solver takes its inputs by value: temporaries are fine, and it is
 // neither copyable nor movable (its stage refers to its own members).

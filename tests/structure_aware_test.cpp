@@ -78,7 +78,7 @@ TEST(StructureAware, P2IdenticalOnEveryInstructionSet) {
       not_on_this_cpu += std::string(not_on_this_cpu.empty() ? "" : " ") + name;
       continue;
     }
-    StructureAwareBellmanStage<P2Functions> stage(p, isa);
+    StructureAwareStage<P2Functions> stage(p, isa);
     const Solution b = solve_backward(p, model, stage, std::size_t(1) << 34);
     EXPECT_TRUE(hevdp::testing::same_solution_bits(a, b)) << "instruction set " << name;
     ran += std::string(ran.empty() ? "" : " ") + name;

@@ -5,10 +5,10 @@
 // backward and forward passes. It knows no vehicles.
 #pragma once
 
-#include "fallback/bellman_stage.hpp"  // dp::SharedHeaderModel: a shared header bound to the engine
-#include "host/backend.hpp"            // dp::BackendChoice, dp::make_bellman_stage
-#include "host/dp_grid.hpp"            // dp::StateGrid, dp::ControlGrid, dp::UniformRange
-#include "host/dp_problem.hpp"         // dp::Problem
-#include "host/dp_solver.hpp"          // dp::solve_backward, dp::forward_value_based, dp::forward_stored_policy
-#include "host/input_error.hpp"        // InputError: what a user can fix
-#include "host/opencl_device.hpp"      // dp::list_opencl_devices
+#include "fallback/shared_header_model.hpp"  // dp::SharedHeaderModel: a shared header bound to the engine
+#include "host/backend.hpp"                  // dp::BackendChoice, dp::make_bellman_stage
+#include "host/dp_grid.hpp"                  // dp::StateGrid, dp::ControlGrid, dp::UniformRange
+#include "host/dp_problem.hpp"               // dp::Problem
+#include "host/dp_solver.hpp"                // dp::solve_backward, dp::forward_value_based, dp::forward_stored_policy
+#include "host/input_error.hpp"              // InputError: what a user can fix
+#include "host/opencl_device.hpp"            // dp::list_opencl_devices

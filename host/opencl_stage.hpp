@@ -1,6 +1,6 @@
-// The Bellman stage on an OpenCL device (kernels/bellman_stage.cl), generic
-// in the model: the program is built from the sources embedded in the binary
-// and the model's own shared header. Cost-to-go stays on the device between
+// The Bellman stage on an OpenCL device, generic in the model: one of the
+// three stage kernels (host/opencl_stage_kernels.hpp) in a program built from
+// the sources embedded in the binary and the model's own shared header. Cost-to-go stays on the device between
 // stages; cost-to-go and policy come back in batches of stages.
 #pragma once
 
@@ -12,15 +12,21 @@
 #include "host/dp_solver.hpp"
 #include "host/opencl_device.hpp"
 #include "host/opencl_options.hpp"
+#include "host/opencl_stage_kernels.hpp"
 
 namespace hevdp::dp {
 
-class OpenClBellmanStage : public BellmanStage {
+class OpenClStage : public BellmanStage {
  public:
   // Throws OpenClUnavailable when the program does not build or the problem
   // does not fit the device's memory.
-  OpenClBellmanStage(const Problem& problem, const Model& model, const OpenClDevice& device,
-                     const OpenClOptions& options = {});
+  OpenClStage(const Problem& problem, const Model& model, const OpenClDevice& device,
+              const OpenClOptions& options = {});
+  // The stage refers to the problem and the model: temporaries would dangle.
+  OpenClStage(const Problem&& problem, const Model& model, const OpenClDevice& device,
+              const OpenClOptions& options = {}) = delete;
+  OpenClStage(const Problem& problem, const Model&& model, const OpenClDevice& device,
+              const OpenClOptions& options = {}) = delete;
 
   std::string backend_name() const override { return "opencl"; }
   std::string device_name() const override { return device_.name; }
@@ -49,15 +55,10 @@ class OpenClBellmanStage : public BellmanStage {
   cl::Context context_;
   cl::CommandQueue queue_;
   cl::Program program_;
-  cl::Kernel prepare_controls_;
   cl::Kernel prepare_states_;
-  cl::Kernel bellman_;
+  OpenClStageKernels kernels_;
   long long work_items_ = 0;  // states, or base states when structure-aware
-  cl::Buffer params_, grid_, exo_, stage_exo_, controls_, inter_, states_, sinter_;
-  cl::Buffer cost_to_go_ring_, violation_ring_, policy_ring_;
-  cl::Buffer base_states_, memory_layout_, memory_penalty_, same_penalty_rows_, line_controls_;
-  // Line kernel: per ring row and work item, its states' violation if one value, else NaN.
-  cl::Buffer block_violation_ring_;
+  OpenClStageBuffers buffers_;
   std::vector<dp_real> block_violation_upload_;
 };
 

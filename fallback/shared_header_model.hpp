@@ -1,81 +1,17 @@
-// The scalar reference Bellman stage over the full state x control grid: the
-// definition every other backend must reproduce bit for bit. Scalar per
-// (state, control) pair; states are spread over OpenMP threads. Generic in the
-// model, whose shared-header functions come in as the template argument
-// (see SharedHeaderModel below).
+// A model whose arithmetic is written once in a shared header, bound to the
+// engine: SharedHeaderModel<Functions> adapts a struct of static functions
+// that forward to the header (HEVDP_SHARED_HEADER_FUNCTIONS writes one) to
+// dp::Model, and makes its CPU stages from fallback/.
 #pragma once
 
-#include <vector>
+#include <memory>
+#include <string>
 
-#include "host/dp_model.hpp"
-#include "fallback/prepared_controls.hpp"
-#include "host/dp_problem.hpp"
+#include "fallback/reference_stage.hpp"
 #include "fallback/structure_aware_stage.hpp"
-#include "host/dp_solver.hpp"
+#include "host/dp_model.hpp"
 
 namespace hevdp::dp {
-
-template <class Functions>
-class ReferenceBellmanStage : public BellmanStage {
- public:
-  explicit ReferenceBellmanStage(const Problem& problem)
-      : problem_(problem),
-        grid_(problem.states.to_shared()),
-        controls_(problem.controls),
-        states_(static_cast<std::size_t>(grid_.n_states) * DP_MAX_DIMS),
-        sinter_(static_cast<std::size_t>(grid_.n_states) * Functions::kStateIntermediate) {
-    for (int s = 0; s < grid_.n_states; ++s) {
-      dp_real* x = &states_[static_cast<std::size_t>(s) * DP_MAX_DIMS];
-      for (int d = 0; d < grid_.n_dims; ++d) x[d] = dp_state_value(&grid_, d, dp_state_index(&grid_, s, d));
-    }
-    params_changed();
-  }
-
-  // States and their state-only intermediates do not change between stages.
-  void params_changed() override {
-    for (int s = 0; s < grid_.n_states; ++s)
-      Functions::prepare_state(problem_.params.data(), &states_[static_cast<std::size_t>(s) * DP_MAX_DIMS],
-                               &sinter_[static_cast<std::size_t>(s) * Functions::kStateIntermediate]);
-  }
-
-  std::string backend_name() const override { return "reference"; }
-  std::string device_name() const override { return "scalar full-grid reference"; }
-
-  void run(int stage, const StageRows& rows) override {
-    const dp_real* params = problem_.params.data();
-    const dp_real* exo = problem_.exo_at(stage);
-    controls_.prepare(params, exo);
-    const int nc = controls_.size();
-    constexpr int nsi = Functions::kStateIntermediate;
-    // States are independent, so threads change nothing in the result bits.
-#pragma omp parallel for schedule(static)
-    for (int s = 0; s < grid_.n_states; ++s) {
-      dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
-      const dp_real* x = &states_[static_cast<std::size_t>(s) * DP_MAX_DIMS];
-      const dp_real* sinter = &sinter_[static_cast<std::size_t>(s) * nsi];
-      dp_candidate best = dp_no_candidate();
-      dp_real least_violation = INFINITY;
-      for (int c = 0; c < nc; ++c) {
-        const dp_real cost = Functions::transition(params, exo, controls_.inter(c), sinter, x, controls_.u(c), x_next);
-        dp_real violation;
-        const dp_real before =
-            dp_evaluate_pair(cost, &grid_, rows.cost_to_go_next, rows.violation_next, x_next, &violation);
-        least_violation = dp_least(least_violation, violation);
-        dp_offer_candidate(&best, violation, before, c, Functions::memory_penalty(params, x, x_next));
-      }
-      rows.cost_to_go[s] = best.total;
-      rows.violation[s] = least_violation;
-      rows.policy[s] = static_cast<uint32_t>(best.control);
-    }
-  }
-
- private:
-  const Problem& problem_;
-  dp_state_grid grid_;
-  PreparedControls<Functions> controls_;
-  std::vector<dp_real> states_;  // DP_MAX_DIMS values per state
-  std::vector<dp_real> sinter_;
-};
 
 // The struct of static functions that SharedHeaderModel adapts, for a model
 // whose shared header names its four functions PREFIX_prepare_control,
@@ -131,10 +67,10 @@ class SharedHeaderModel : public Model {
     return Functions::memory_penalty(params, x, x_next);
   }
   std::unique_ptr<BellmanStage> make_reference_stage(const Problem& problem) const override {
-    return std::make_unique<ReferenceBellmanStage<Functions>>(problem);
+    return std::make_unique<ReferenceStage<Functions>>(problem);
   }
   std::unique_ptr<BellmanStage> make_structure_aware_stage(const Problem& problem) const override {
-    return std::make_unique<StructureAwareBellmanStage<Functions>>(problem);
+    return std::make_unique<StructureAwareStage<Functions>>(problem);
   }
 };
 
