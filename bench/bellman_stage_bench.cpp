@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
     }
     // OpenCL with the device's default lanes, then with the other lane
     // width (1 or 8 soc states per work item) for comparison.
-    for (const dp::OpenClDevice& d : dp::list_opencl_devices()) {
+    for (const dp::OpenClDevice& d : dp::opencl_devices()) {
       if (!d.fp64) continue;
       for (const char* variant : {"", "-lanes1", "-lanes8"}) {
         const int lanes = variant[0] ? variant[6] - '0' : dp::OpenClOptions::kAuto;

@@ -9,7 +9,7 @@
 #include "cli/dp_export_files.hpp"
 #include "cli/plot_runner.hpp"
 #include "cli/report.hpp"
-#include "host/opencl_device.hpp"
+#include "host/opencl_device_info.hpp"
 #include "model/p2_costate.hpp"
 
 namespace hevdp::cli {
@@ -49,7 +49,7 @@ int cmd_plot(const std::vector<std::string>& from_dirs, const std::string& out_d
 }
 
 int cmd_devices() {
-  const std::vector<dp::OpenClDevice> devices = dp::list_opencl_devices();
+  const std::vector<dp::OpenClDeviceInfo> devices = dp::list_opencl_devices();
   if (devices.empty()) {
     fmt::print("no OpenCL platform or device found; `--backend auto` uses the CPU path\n");
     return 0;

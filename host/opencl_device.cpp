@@ -35,7 +35,7 @@ std::string describe_cl_error(const cl::Error& e) {
   return fmt::format("{} failed: {} ({})", e.what(), cl_error_name(e.err()), e.err());
 }
 
-std::vector<OpenClDevice> list_opencl_devices() {
+std::vector<OpenClDevice> opencl_devices() {
   std::vector<OpenClDevice> out;
   std::vector<cl::Platform> platforms;
   try {
@@ -70,6 +70,15 @@ std::vector<OpenClDevice> list_opencl_devices() {
   return out;
 }
 
+std::vector<OpenClDeviceInfo> list_opencl_devices() {
+  try {
+    const std::vector<OpenClDevice> devices = opencl_devices();
+    return std::vector<OpenClDeviceInfo>(devices.begin(), devices.end());
+  } catch (const cl::Error& e) {
+    throw OpenClUnavailable(fmt::format("OpenCL device discovery failed: {}", describe_cl_error(e)));
+  }
+}
+
 void check_work_group_size(const OpenClDevice& device, int local_size) {
   if (local_size > 0 && static_cast<std::size_t>(local_size) > device.max_work_group_size)
     throw InputError(fmt::format("--work-group-size {}: OpenCL device {} '{}' takes at most {}", local_size,
@@ -86,7 +95,7 @@ void check_kernel_work_group_size(const cl::Kernel& kernel, const OpenClDevice& 
 OpenClDevice select_opencl_device(int index) {
   std::vector<OpenClDevice> devices;
   try {
-    devices = list_opencl_devices();
+    devices = opencl_devices();
   } catch (const cl::Error& e) {  // a device that fails a query: `auto` falls back to the CPU
     throw OpenClUnavailable(fmt::format("OpenCL device discovery failed: {}", describe_cl_error(e)));
   }

@@ -1,35 +1,22 @@
-// OpenCL platforms and devices: discovery, listing and selection. Devices are
-// numbered across all platforms in the order the ICD loader reports them.
+// OpenCL devices for the backend: discovery with the device handle, and
+// selection. What is known of them without the OpenCL headers is
+// host/opencl_device_info.hpp.
 #pragma once
 
 #include <CL/opencl.hpp>
 #include <string>
 #include <vector>
 
+#include "host/opencl_device_info.hpp"
+
 namespace hevdp::dp {
 
-struct OpenClDevice {
-  int index = 0;
-  std::string platform;
-  std::string name;
-  std::string version;
-  bool fp64 = false;
-  bool is_gpu = false;
-  unsigned long long global_memory_bytes = 0;
-  unsigned long long max_allocation_bytes = 0;
-  std::size_t max_work_group_size = 0;  // the smaller of the device's and its first dimension's limit
+struct OpenClDevice : OpenClDeviceInfo {
   cl::Device device;
 };
 
-// Every device of every platform; empty when no platform is installed.
-std::vector<OpenClDevice> list_opencl_devices();
-
-// Thrown when no usable OpenCL device is there or it cannot run the solve;
-// `auto` falls back to the CPU on it, `opencl` turns it into exit code 2.
-class OpenClUnavailable : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// Every device of every platform (list_opencl_devices, with the handles).
+std::vector<OpenClDevice> opencl_devices();
 
 // The device numbered `index`, or (index < 0) the first with fp64, GPUs first.
 OpenClDevice select_opencl_device(int index);

@@ -11,7 +11,7 @@
 
 #include "cli/command_line.hpp"
 #include "cli/output_dir.hpp"
-#include "host/opencl_device.hpp"
+#include "host/opencl_device_info.hpp"
 #include "model/builtin_cycles.hpp"
 #include "model/builtin_vehicles.hpp"
 #include "model/errors.hpp"
@@ -97,7 +97,7 @@ py::list command_options(const std::string& command) {
 
 py::list opencl_devices() {
   py::list out;
-  for (const dp::OpenClDevice& d : dp::list_opencl_devices())
+  for (const dp::OpenClDeviceInfo& d : dp::list_opencl_devices())
     out.append(py::dict(py::arg("index") = d.index, py::arg("platform") = d.platform, py::arg("name") = d.name,
                         py::arg("version") = d.version, py::arg("fp64") = d.fp64, py::arg("gpu") = d.is_gpu,
                         py::arg("global_memory_bytes") = d.global_memory_bytes,

@@ -6,7 +6,8 @@
 # cli/ or anything else fails the build, and links the tiny integrator model
 # of the tests (tests/engine_only/tiny_model_backends.cpp) against those
 # objects alone, with nothing of model/ or cli/, and runs it: reference, cpu
-# and opencl (PoCL in CI) must give the same bits. Called by run-tests.sh.
+# and opencl (PoCL in CI) must give the same bits; and that the OpenCL
+# headers reach no engine header outside host/opencl_*. Called by run-tests.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${HEVDP_JOBS:-2}
@@ -29,6 +30,16 @@ sources=("$src"/host/*.cpp "$src/embedded_kernels.cpp")
 for header in "$src"/fallback/*.hpp "$src"/host/*.hpp "$src/include/hevdp/engine.hpp"; do
   printf '#include "%s"\n' "${header#"$src/"}" > "$scratch/obj/$(basename "$header").cpp"  # each header stands alone
   sources+=("$scratch/obj/$(basename "$header").cpp")
+done
+# The OpenCL headers stay inside the OpenCL backend's files (host/opencl_*):
+# no other engine header, engine.hpp included, pulls them in.
+for header in "$src"/fallback/*.hpp "$src"/host/*.hpp "$src/include/hevdp/engine.hpp"; do
+  case "$(basename "$header")" in opencl_*) continue ;; esac
+  included=$(g++ "${flags[@]}" -H -fsyntax-only "$scratch/obj/$(basename "$header").cpp" 2>&1 >/dev/null)
+  if grep -q '/CL/' <<< "$included"; then
+    echo "check-engine-includes: ${header#"$src/"} includes the OpenCL headers" >&2
+    exit 1
+  fi
 done
 printf '%s\n' "${sources[@]}" |
   xargs -P "$jobs" -I{} sh -c 'g++ "$@" -c "{}" -o "'"$scratch"'/obj/$(basename "{}").o"' _ "${flags[@]}"

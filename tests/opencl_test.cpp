@@ -51,7 +51,7 @@ Solution opencl(const Problem& p, const Model& model, int local_size, int batch 
 }
 
 TEST(OpenCl, DeviceWithDoublePrecisionIsThere) {
-  const std::vector<OpenClDevice> devices = list_opencl_devices();
+  const std::vector<OpenClDeviceInfo> devices = list_opencl_devices();
   ASSERT_FALSE(devices.empty()) << "no OpenCL device: install pocl-opencl-icd (scripts/install-deps.sh)";
   EXPECT_TRUE(select_opencl_device(-1).fp64);
 }

@@ -11,4 +11,4 @@
 #include "host/dp_problem.hpp"               // dp::Problem
 #include "host/dp_solver.hpp"                // dp::solve_backward, dp::forward_value_based, dp::forward_stored_policy
 #include "host/input_error.hpp"              // InputError: what a user can fix
-#include "host/opencl_device.hpp"            // dp::list_opencl_devices
+#include "host/opencl_device_info.hpp"       // dp::list_opencl_devices
