@@ -416,6 +416,11 @@ RuleSet load_rules_json(const std::string& path, const Vehicle& vehicle) {
 // In the low-soc guard the rules charge: half the demand again on the engine
 // (less where its torque limit leaves less; the nearest feasible alpha).
 constexpr double kGuardAlpha = 1.5;
+// ... and keep charging, once the engine runs, up to this fraction of the
+// guard's width above it: a guard without hysteresis toggles the engine
+// every second or two at steady speed (one start each time it charges the
+// soc back over the edge).
+constexpr double kGuardHysteresis = 0.5;
 
 P2Controller rule_controller(const StrategyRules& r, double soc_lo) {
   return [&r, soc_lo](const P2ControllerInput& in, const P2StageChoices& c) {
@@ -433,7 +438,8 @@ P2Controller rule_controller(const StrategyRules& r, double soc_lo) {
       const double half = r.engine_hysteresis_kW / 2;
       want_on = in.previous_engine_on ? P > threshold - half : P > threshold + half;
       if (want_on) alpha = r.split.at(P, in.soc);
-      if (in.soc < soc_lo + r.ecms.guard_soc) {
+      const double guard_top = soc_lo + r.ecms.guard_soc * (in.previous_engine_on ? 1 + kGuardHysteresis : 1.0);
+      if (in.soc < guard_top) {
         want_on = 1;
         alpha = std::max(alpha, kGuardAlpha);
       }

@@ -120,7 +120,8 @@ RuleSet load_rules_json(const std::string& path, const Vehicle& vehicle);
 // control inside the soc window nearest to that wish (engine state first,
 // then gear, then alpha; p2_best_control). Within rules.ecms.guard_soc of the
 // window's bottom, soc_lo, the engine runs whenever the car pulls, at alpha >= 1.5
-// (charging). `rules` must outlive the controller.
+// (charging), and once running it keeps doing so up to half the guard's width
+// above it. `rules` must outlive the controller.
 P2Controller rule_controller(const StrategyRules& rules, double soc_lo);
 
 }  // namespace hevdp

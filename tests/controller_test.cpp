@@ -152,6 +152,47 @@ TEST(RuleFit, RecoversAKnownScheduleThresholdAndSplit) {
   EXPECT_EQ(r.dp_curvature_g, 60);
 }
 
+// The rules' low-soc guard: below soc_lo + guard the engine runs whenever the
+// car pulls; once it runs it keeps running up to half the guard's width above
+// that, where the fitted threshold (here: never on) takes over again.
+TEST(RuleController, LowSocGuardHasHysteresis) {
+  StrategyRules r;
+  for (BinTable* t : {&r.gear, &r.engine_threshold, &r.split}) {
+    t->x.edges = {0, 200};
+    t->y.edges = {-100, 100};
+    t->resize();
+  }
+  r.gear.value = {1};
+  r.engine_threshold.value = {1e3};  // kW: the rule alone never starts the engine
+  r.split.value = {1};
+  r.ecms.guard_soc = 0.05;
+  const P2Controller rule = rule_controller(r, 0.4);
+  P2StageChoices c;
+  c.n_controls = 2;
+  c.n_gears = 1;
+  c.alpha = {0, 1.5};
+  c.gear = {0, 0};
+  c.line_cost = {1, 2};
+  c.soc_next = {0.5, 0.5};
+  c.memory_g = {0, 0};
+  c.engine_on = {0, 1};
+  c.outside = {-0.1, -0.1};
+  const auto engine = [&](double soc, int previous_on) {
+    P2ControllerInput in;
+    in.speed_mps = 10;
+    in.wheel_power_W = 5000;
+    in.soc = soc;
+    in.previous_engine_on = previous_on;
+    return c.engine_on[rule(in, c)];
+  };
+  EXPECT_EQ(engine(0.44, 0), 1);   // in the guard
+  EXPECT_EQ(engine(0.44, 1), 1);
+  EXPECT_EQ(engine(0.46, 0), 0);   // above it, stopped: the rule
+  EXPECT_EQ(engine(0.46, 1), 1);   // above it, running: kept on up to 0.475
+  EXPECT_EQ(engine(0.474, 1), 1);
+  EXPECT_EQ(engine(0.476, 1), 0);  // beyond the hysteresis: the rule
+}
+
 TEST(RuleFit, MedianIgnoresUndefinedSamples) {
   const double nan = std::nan("");
   EXPECT_EQ(median_of_finite({3, nan, 1, 2}), 2);
