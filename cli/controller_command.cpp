@@ -113,9 +113,38 @@ Cycle mission_from_steps(const std::vector<RuleSample>& steps, const std::string
   return cycle_from_samples(name, t, v);
 }
 
+// The phases of a DP trajectory's mission (study.json's or summary.json's
+// mission.phases, when it has two or more), each as a mission of its own:
+// the A-ECMS calibration asks the controller to sustain the charge over each
+// kind of driving the training mission has, not only over their sum.
+std::vector<Cycle> phase_missions(const std::vector<RuleSample>& steps, const Json& mission, const std::string& name,
+                                  const std::string& where) {
+  std::vector<Cycle> out;
+  if (!mission.is_object() || !mission.contains("phases")) return out;
+  const Json& phases = mission.at("phases");
+  if (!phases.is_array()) throw InputError(fmt::format("{}: field 'mission.phases': expected an array", where));
+  if (phases.size() < 2) return out;
+  for (size_t i = 0; i < phases.size(); ++i) {
+    const Json& ph = phases[i];
+    const auto field = [&](const char* key) {
+      if (!ph.is_object() || !ph.contains(key) || !ph.at(key).is_number())
+        throw InputError(fmt::format("{}: field 'mission.phases[{}].{}': expected a number", where, i, key));
+      return ph.at(key).get<double>();
+    };
+    const double a = field("start_s"), b = field("end_s");
+    if (!(a >= 0 && b > a + 1 && b <= static_cast<double>(steps.size())))
+      throw InputError(fmt::format("{}: field 'mission.phases[{}]': [{}, {}] s is not a phase of the {} steps", where,
+                                   i, a, b, steps.size()));
+    const std::vector<RuleSample> part(steps.begin() + static_cast<long>(a), steps.begin() + static_cast<long>(b));
+    out.push_back(mission_from_steps(part, fmt::format("{}:phase{}", name, i)));
+  }
+  return out;
+}
+
 struct StrategyData {
   Penalties penalties;
-  std::vector<Cycle> missions;
+  std::vector<Cycle> missions;  // the DP's missions, whole
+  std::vector<Cycle> phases;    // each phase of each of them (phase_missions)
   std::vector<std::string> sources;
   std::vector<RuleSample> samples;
   std::vector<CostateSample> costate;
@@ -154,7 +183,9 @@ int cmd_controller_fit(const std::vector<std::string>& from_dirs, const std::str
     // A study folder (study.json, one trajectory per strategy) or a solve's.
     std::vector<std::tuple<std::string, Penalties, fs::path, fs::path>> runs;
     Json mission;
+    std::string mission_file;
     if (fs::exists(d / "study.json")) {
+      mission_file = (d / "study.json").string();
       const Json study = read_json_file(d / "study.json");
       mission = study.value("mission", Json());
       for (const Json& s : study.at("strategies")) {
@@ -163,6 +194,7 @@ int cmd_controller_fit(const std::vector<std::string>& from_dirs, const std::str
                           d / ("costate_" + name + ".csv"));
       }
     } else if (fs::exists(d / "summary.json")) {
+      mission_file = (d / "summary.json").string();
       const Json summary = read_json_file(d / "summary.json");
       mission = summary.value("mission", Json());
       runs.emplace_back(summary.at("name").get<std::string>(), read_penalties(summary, (d / "summary.json").string()),
@@ -189,6 +221,8 @@ int cmd_controller_fit(const std::vector<std::string>& from_dirs, const std::str
       const std::vector<CostateSample> costate = read_costate(costate_file);
       if (steps.empty()) throw InputError(trajectory.string() + ": no steps");
       sd.missions.push_back(mission_from_steps(steps, name + "@" + dir));
+      for (Cycle& phase : phase_missions(steps, mission, name + "@" + dir, mission_file))
+        sd.phases.push_back(std::move(phase));
       sd.samples.insert(sd.samples.end(), steps.begin(), steps.end());
       sd.costate.insert(sd.costate.end(), costate.begin(), costate.end());
       sd.sources.push_back(trajectory.string());
@@ -220,17 +254,28 @@ int cmd_controller_fit(const std::vector<std::string>& from_dirs, const std::str
     s.ecms.soc_target = options.soc_init;
     s.ecms.soc_lo = options.soc_grid.lo;
     s.ecms.soc_hi = options.soc_grid.values().back();
-    const EcmsCalibrationResult c = calibrate_a_ecms(s, *vehicle, sd.missions, options);
+    std::vector<Cycle> missions = sd.missions;
+    missions.insert(missions.end(), sd.phases.begin(), sd.phases.end());
+    const StartAmortizationResult a = calibrate_start_amortization(s, *vehicle, missions, options);
+    const EcmsCalibrationResult c = calibrate_a_ecms(s, *vehicle, missions, options);
     s.calibration = {{"kp_g_per_soc2", c.kp_g_per_soc2},
                      {"kinetic_fraction", c.kinetic_fraction},
                      {"within_band", c.within_band},
                      {"worst_soc_error", c.worst_soc_error},
-                     {"fuel_corrected_g", c.fuel_corrected_g},
+                     {"cost_corrected_g", c.cost_corrected_g},
                      {"candidates", c.candidates},
                      {"missions", sd.missions.size()},
+                     {"phases", sd.phases.size()},
                      {"rule", "of kp x kinetic fraction that keep the soc in the window and |final soc - initial| "
-                              "<= 0.01 on every training mission, the largest kp within 0.5 % of the least fuel "
-                              "(corrected by s0)"}};
+                              "<= 0.01 on every training mission and each of its phases, the largest kp within "
+                              "0.5 % of the least cost (fuel + penalties, corrected by s0)"},
+                     {"start_amortization",
+                      {{"start_amortization_s", a.start_amortization_s},
+                       {"candidates_s", a.candidates_s},
+                       {"cost_corrected_g", a.costs_g},
+                       {"rule", "the constant-factor ECMS on every training mission and phase with each candidate "
+                                "(1 s and eighths of the DP's median engine-on run): the least cost (fuel + "
+                                "penalties, corrected by s0) that keeps the soc in the window"}}}};
     rules.strategies.push_back(s);
   }
   ResultFiles files;
@@ -240,10 +285,11 @@ int cmd_controller_fit(const std::vector<std::string>& from_dirs, const std::str
   files.add("vehicle.json", vehicle_to_json(*vehicle).dump(2) + "\n");
   files.write(out_dir);
   if (!quiet) {
-    fmt::print("| strategy | DP steps | ECMS s0 g/soc | s0 (fuel/battery power) | A-ECMS kp g/soc^2 |\n|---|---|---|---|---|\n");
+    fmt::print("| strategy | DP steps | ECMS s0 g/soc | s0 (fuel/battery power) | A-ECMS kp g/soc^2 | start amortized over s |\n"
+               "|---|---|---|---|---|---|\n");
     for (const StrategyRules& s : rules.strategies)
-      fmt::print("| {} | {} | {:.1f} | {:.3f} | {:.1f} |\n", s.name, s.steps, s.ecms.s0_g_per_soc,
-                 s.ecms_s0_dimensionless, s.ecms.kp_g_per_soc2);
+      fmt::print("| {} | {} | {:.1f} | {:.3f} | {:.1f} | {:.4g} |\n", s.name, s.steps, s.ecms.s0_g_per_soc,
+                 s.ecms_s0_dimensionless, s.ecms.kp_g_per_soc2, s.ecms.start_amortization_s);
   }
   return 0;
 }
@@ -287,6 +333,7 @@ ResultFiles controller_files(const MissionOptions&, const Setup& setup_in, const
               {"kp_g_per_soc2", ecms.kp_g_per_soc2},
               {"kinetic_soc_per_mps2", ecms.kinetic_soc_per_mps2},
               {"engine_on_value_g", {{"engine_off", ecms.engine_on_value_g[0]}, {"engine_on", ecms.engine_on_value_g[1]}}},
+              {"start_amortization_s", ecms.start_amortization_s},
               {"soc_target", ecms.soc_target},
               {"guard_soc", ecms.guard_soc}});
   summary["controller"] = c;

@@ -184,6 +184,20 @@ StrategyRules fit_strategy_rules(const std::vector<RuleSample>& samples, const s
     const double mu = median_of_finite(engine_value[on]);
     r.ecms.engine_on_value_g[on] = std::isfinite(mu) && mu < 0 ? mu : 0.0;
   }
+  // The DP's engine-on runs (the trajectories start at standstill, engine
+  // off, so a run never spans two of the pooled ones).
+  std::vector<double> runs;
+  int run = 0;
+  for (size_t i = 0; i <= samples.size(); ++i) {
+    if (i < samples.size() && samples[i].engine_on) {
+      ++run;
+    } else if (run > 0) {
+      runs.push_back(run);
+      run = 0;
+    }
+  }
+  const double on_run = median_of_finite(runs);
+  r.dp_engine_on_run_median_s = std::isfinite(on_run) ? on_run : 0.0;
   r.ecms.soc_target = fs.soc_target;
   r.ecms.guard_soc = fs.guard_soc;
   return r;
@@ -253,6 +267,8 @@ Json rules_to_json(const RuleSet& rules) {
                  {"soc_target", s.ecms.soc_target},
                  {"guard_soc", s.ecms.guard_soc},
                  {"dp_curvature_median_g_per_soc2", s.dp_curvature_g},
+                 {"start_amortization_s", s.ecms.start_amortization_s},
+                 {"dp_engine_on_run_median_s", s.dp_engine_on_run_median_s},
                  {"calibration", s.calibration}};
     j["strategies"].push_back(o);
   }
@@ -394,6 +410,13 @@ RuleSet rules_from_json(const Json& j, const std::string& source, const Vehicle&
     if (s.ecms.kinetic_soc_per_mps2 < 0) r.fail(p + ".ecms.kinetic_soc_per_mps2", "must be >= 0");
     if (s.ecms.guard_soc < 0 || s.ecms.guard_soc > 0.5) r.fail(p + ".ecms.guard_soc", "must lie in [0, 0.5]");
     s.dp_curvature_g = r.number(e, p + ".ecms", "dp_curvature_median_g_per_soc2");
+    s.ecms.start_penalty_g = s.penalties.start_g;
+    // Fields a rules file fitted before the start amortization lacks: refused
+    // as missing, like any other (fit the rules again).
+    s.ecms.start_amortization_s = r.number(e, p + ".ecms", "start_amortization_s");
+    if (s.ecms.start_amortization_s < 1) r.fail(p + ".ecms.start_amortization_s", "must be >= 1 (s)");
+    s.dp_engine_on_run_median_s = r.number(e, p + ".ecms", "dp_engine_on_run_median_s");
+    if (s.dp_engine_on_run_median_s < 0) r.fail(p + ".ecms.dp_engine_on_run_median_s", "must be >= 0");
     s.calibration = e.contains("calibration") ? e.at("calibration") : Json();
     s.costate_samples = static_cast<int>(r.number(e, p + ".ecms", "costate_samples"));
     s.ecms_s0_dimensionless = r.number(e, p + ".ecms", "s0_dimensionless");

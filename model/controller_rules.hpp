@@ -61,6 +61,9 @@ struct StrategyRules {
   int costate_samples = 0;           // finite costate samples behind s0
   double ecms_s0_dimensionless = 0;  // s0 as a ratio of fuel power to battery power (informative)
   double dp_curvature_g = 0;         // median d2J/dsoc2 along the DP trajectory (informative)
+  // The median length of the DP's runs of consecutive engine-on steps: the
+  // scale of the start amortization's candidates (model/ecms_calibration.hpp).
+  double dp_engine_on_run_median_s = 0;
   nlohmann::ordered_json calibration;  // what the calibration of kp found (informative)
 };
 

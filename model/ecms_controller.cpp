@@ -22,8 +22,13 @@ double ecms_factor(const EcmsSettings& e, double soc, double speed_mps) {
 int ecms_choose(const EcmsSettings& e, const P2ControllerInput& in, const P2StageChoices& c) {
   const double s = ecms_factor(e, in.soc, in.speed_mps);
   const double engine_value = e.engine_on_value_g[in.previous_engine_on ? 1 : 0];
+  // What the amortization takes off the start penalty the shared header adds
+  // (memory_g) to a control that starts the engine.
+  const double start_rebate =
+      in.previous_engine_on || !(e.start_amortization_s > 1) ? 0.0 : e.start_penalty_g * (1 - 1 / e.start_amortization_s);
   return p2_best_control(c, [&](int u) {
-    return c.line_cost[u] + c.memory_g[u] + s * (in.soc - c.soc_next[u]) + engine_value * c.engine_on[u];
+    return c.line_cost[u] + c.memory_g[u] - start_rebate * c.engine_on[u] + s * (in.soc - c.soc_next[u]) +
+           engine_value * c.engine_on[u];
   });
 }
 

@@ -40,6 +40,16 @@ struct EcmsSettings {
   // (stopping costs the next start), while it does not, nothing; 0 without a
   // start penalty.
   double engine_on_value_g[2] = {0, 0};
+  // The start penalty amortized: the DP starts the engine when the whole
+  // on-period pays for the start, an instantaneous choice that prices the
+  // start in full in its one second starts only where that second alone pays
+  // phi_start. The Hamiltonian instead charges a start phi_start /
+  // start_amortization_s, the start spread over the seconds the engine will
+  // then run (calibrated on the training missions, model/ecms_calibration.hpp);
+  // 1 is the full price in one second. The run itself still pays phi_start
+  // per start (the DP's cost). start_penalty_g is the strategy's phi_start.
+  double start_penalty_g = 0;
+  double start_amortization_s = 1;
 };
 
 // The equivalence factor at a soc and speed (never below 0: a negative price
@@ -48,6 +58,7 @@ double ecms_factor(const EcmsSettings& settings, double soc, double speed_mps);
 
 // The instantaneous minimum of the Hamiltonian
 //   H(u) = fuel(u) + reserve penalty(u) + gear and start penalties(u | previous gear, engine)
+//          - start_penalty_g (1 - 1 / start_amortization_s) [u starts the engine]
 //          + s (soc - soc_next(u)) + engine_on_value_g[engine on before] [engine on after u],
 // over the DP's controls, each term computed by the shared header as the DP
 // computes it (p2_stage_choices); controls that leave the battery's soc window
