@@ -6,7 +6,9 @@ whose final soc differs from the initial one by more than 0.01 is also given
 with its fuel corrected by the strategy's ECMS factor s0 (g per unit soc, the
 median DP costate on the training mission): fuel + s0 (soc_final - soc_initial)
 subtracted, i.e. the fuel the soc difference is worth at the price the DP put
-on soc.
+on soc. The cost (fuel + the driveability penalties the run paid, the DP's
+objective) is compared with the DP's likewise: a controller can buy fuel with
+starts or shifts, which the fuel alone does not show.
 """
 import argparse
 import datetime
@@ -30,6 +32,7 @@ def table(args):
     s0 = {s["name"]: s["ecms"]["s0_g_per_soc"] for s in rules["strategies"]}
     rows = []
     misses = []
+    costly = []
     for m in args.missions:
         dp = {s["name"]: s for s in load(os.path.join(args.out, "dp_" + m, "study.json"))["strategies"]}
         for s in args.strategies:
@@ -40,26 +43,31 @@ def table(args):
                 dsoc = c["soc_final"] - c["soc_initial"]
                 corrected = c["fuel_g"] - s0[s] * dsoc
                 vs = (corrected if abs(dsoc) > SOC_BAND else c["fuel_g"]) / d["fuel_g"] - 1
-                rows.append((m, s, k, c, corrected, vs))
+                cost = c["total_cost_g"] - (s0[s] * dsoc if abs(dsoc) > SOC_BAND else 0)
+                rows.append((m, s, k, c, corrected, (vs, cost / d["total_cost_g"] - 1)))
                 if m != TRAINING and vs > GOAL[k]:
                     misses.append(f"{k} {s} on {m}: {100 * vs:+.1f} % (goal {100 * GOAL[k]:.0f} %)")
+                if m != TRAINING and cost / d["total_cost_g"] - 1 > GOAL[k]:
+                    costly.append(f"{k} {s} on {m}: {100 * (cost / d['total_cost_g'] - 1):+.1f} %")
     out = [
         "| mission | strategy | controller | fuel g | vs DP | final soc | fuel corrected g | vs DP, judged | "
-        "shifts /min | starts /min | reserve % | soc range |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "cost g | cost vs DP, judged | shifts /min | starts /min | reserve % | soc range |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for m, s, k, c, corrected, vs in rows:
         seen = "" if m == TRAINING else " (unseen)"
         raw = "" if k == "DP" else f"{100 * (c['fuel_g'] / dpfuel(rows, m, s) - 1):+.1f} %"
         corr = "" if k == "DP" else (f"{corrected:.1f}" if abs(c["soc_final"] - c["soc_initial"]) > SOC_BAND else "-")
-        judged = "" if k == "DP" else f"{100 * vs:+.1f} %"
+        judged = "" if k == "DP" else f"{100 * vs[0]:+.1f} %"
+        cost_judged = "" if k == "DP" else f"{100 * vs[1]:+.1f} %"
         rng = soc_range(args.out, m, k, s)
         out.append(
             f"| {m}{seen} | {s} | {k} | {c['fuel_g']:.1f} | {raw} | {c['soc_final']:.4f} | {corr} | {judged} | "
+            f"{c['total_cost_g']:.1f} | {cost_judged} | "
             f"{c['gear_shifts_per_min']:.2f} | {c['engine_starts_per_min']:.2f} | {100 * c['torque_reserve_mean']:.1f} | "
             f"{rng} |"
         )
-    return "\n".join(out) + "\n", misses, rules
+    return "\n".join(out) + "\n", misses, costly, rules
 
 
 def dpfuel(rows, m, s):
@@ -87,19 +95,27 @@ def main():
     ap.add_argument("--strategies", nargs="+", required=True)
     ap.add_argument("--kinds", nargs="+", required=True)
     args = ap.parse_args()
-    text, misses, rules = table(args)
-    factors = ["| strategy | penalties (gear, start, reserve) g | s0 g/soc | s0 dimensionless | kp g/soc^2 |",
-               "|---|---|---|---|---|"]
+    text, misses, costly, rules = table(args)
+    factors = ["| strategy | penalties (gear, start, reserve) g | s0 g/soc | s0 dimensionless | kp g/soc^2 | "
+               "kinetic fraction | start amortized over s (DP median on-run s) |",
+               "|---|---|---|---|---|---|---|"]
     for s in rules["strategies"]:
         p, e = s["penalties"], s["ecms"]
         factors.append(f"| {s['name']} | {p['gear']:.4g}, {p['start']:.4g}, {p['reserve']:.4g} | "
-                       f"{e['s0_g_per_soc']:.1f} | {e['s0_dimensionless']:.3f} | {e['kp_g_per_soc2']:.0f} |")
+                       f"{e['s0_g_per_soc']:.1f} | {e['s0_dimensionless']:.3f} | {e['kp_g_per_soc2']:.0f} | "
+                       f"{e['calibration']['kinetic_fraction']:.2f} | "
+                       f"{e['start_amortization_s']:.4g} ({e['dp_engine_on_run_median_s']:.4g}) |")
+    phases = rules["strategies"][0]["ecms"]["calibration"]["phases"]
     date = datetime.date.today().isoformat()
     body = (f"Measured {date} (scripts/compare-controllers.sh), default vehicle {rules['vehicle']['name']}, "
-            "default grid, cpu backend. Fitted on the Artemis mission's four DP solutions:\n\n"
+            "default grid, cpu backend. Fitted on the Artemis mission's four DP solutions (the ECMS kinds "
+            f"calibrated on the mission and on each of its {phases} phases):\n\n"
             + "\n".join(factors) + "\n\n" + text + "\n"
             + ("Goals missed on unseen missions:\n\n" + "\n".join("- " + x for x in misses) + "\n" if misses
-               else "Every goal is met on the unseen missions.\n"))
+               else "Every goal is met on the unseen missions.\n")
+            + ("\nCost (fuel + penalties, judged alike) above the DP's by more than the goal on unseen missions "
+               "(not a goal of the issue; what the fuel does not show):\n\n"
+               + "\n".join("- " + x for x in costly) + "\n" if costly else ""))
     print(body)
     if args.docs:
         with open(args.docs) as f:
