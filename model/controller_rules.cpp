@@ -184,6 +184,20 @@ StrategyRules fit_strategy_rules(const std::vector<RuleSample>& samples, const s
     const double mu = median_of_finite(engine_value[on]);
     r.ecms.engine_on_value_g[on] = std::isfinite(mu) && mu < 0 ? mu : 0.0;
   }
+  // The DP's engine-on runs (the trajectories start at standstill, engine
+  // off, so a run never spans two of the pooled ones).
+  std::vector<double> runs;
+  int run = 0;
+  for (size_t i = 0; i <= samples.size(); ++i) {
+    if (i < samples.size() && samples[i].engine_on) {
+      ++run;
+    } else if (run > 0) {
+      runs.push_back(run);
+      run = 0;
+    }
+  }
+  const double on_run = median_of_finite(runs);
+  r.dp_engine_on_run_median_s = std::isfinite(on_run) ? on_run : 0.0;
   r.ecms.soc_target = fs.soc_target;
   r.ecms.guard_soc = fs.guard_soc;
   return r;
@@ -253,6 +267,8 @@ Json rules_to_json(const RuleSet& rules) {
                  {"soc_target", s.ecms.soc_target},
                  {"guard_soc", s.ecms.guard_soc},
                  {"dp_curvature_median_g_per_soc2", s.dp_curvature_g},
+                 {"start_amortization_s", s.ecms.start_amortization_s},
+                 {"dp_engine_on_run_median_s", s.dp_engine_on_run_median_s},
                  {"calibration", s.calibration}};
     j["strategies"].push_back(o);
   }
@@ -394,6 +410,13 @@ RuleSet rules_from_json(const Json& j, const std::string& source, const Vehicle&
     if (s.ecms.kinetic_soc_per_mps2 < 0) r.fail(p + ".ecms.kinetic_soc_per_mps2", "must be >= 0");
     if (s.ecms.guard_soc < 0 || s.ecms.guard_soc > 0.5) r.fail(p + ".ecms.guard_soc", "must lie in [0, 0.5]");
     s.dp_curvature_g = r.number(e, p + ".ecms", "dp_curvature_median_g_per_soc2");
+    s.ecms.start_penalty_g = s.penalties.start_g;
+    // Fields a rules file fitted before the start amortization lacks: refused
+    // as missing, like any other (fit the rules again).
+    s.ecms.start_amortization_s = r.number(e, p + ".ecms", "start_amortization_s");
+    if (s.ecms.start_amortization_s < 1) r.fail(p + ".ecms.start_amortization_s", "must be >= 1 (s)");
+    s.dp_engine_on_run_median_s = r.number(e, p + ".ecms", "dp_engine_on_run_median_s");
+    if (s.dp_engine_on_run_median_s < 0) r.fail(p + ".ecms.dp_engine_on_run_median_s", "must be >= 0");
     s.calibration = e.contains("calibration") ? e.at("calibration") : Json();
     s.costate_samples = static_cast<int>(r.number(e, p + ".ecms", "costate_samples"));
     s.ecms_s0_dimensionless = r.number(e, p + ".ecms", "s0_dimensionless");
@@ -416,6 +439,11 @@ RuleSet load_rules_json(const std::string& path, const Vehicle& vehicle) {
 // In the low-soc guard the rules charge: half the demand again on the engine
 // (less where its torque limit leaves less; the nearest feasible alpha).
 constexpr double kGuardAlpha = 1.5;
+// ... and keep charging, once the engine runs, up to this fraction of the
+// guard's width above it: a guard without hysteresis toggles the engine
+// every second or two at steady speed (one start each time it charges the
+// soc back over the edge).
+constexpr double kGuardHysteresis = 0.5;
 
 P2Controller rule_controller(const StrategyRules& r, double soc_lo) {
   return [&r, soc_lo](const P2ControllerInput& in, const P2StageChoices& c) {
@@ -433,7 +461,8 @@ P2Controller rule_controller(const StrategyRules& r, double soc_lo) {
       const double half = r.engine_hysteresis_kW / 2;
       want_on = in.previous_engine_on ? P > threshold - half : P > threshold + half;
       if (want_on) alpha = r.split.at(P, in.soc);
-      if (in.soc < soc_lo + r.ecms.guard_soc) {
+      const double guard_top = soc_lo + r.ecms.guard_soc * (in.previous_engine_on ? 1 + kGuardHysteresis : 1.0);
+      if (in.soc < guard_top) {
         want_on = 1;
         alpha = std::max(alpha, kGuardAlpha);
       }

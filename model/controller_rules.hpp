@@ -61,6 +61,9 @@ struct StrategyRules {
   int costate_samples = 0;           // finite costate samples behind s0
   double ecms_s0_dimensionless = 0;  // s0 as a ratio of fuel power to battery power (informative)
   double dp_curvature_g = 0;         // median d2J/dsoc2 along the DP trajectory (informative)
+  // The median length of the DP's runs of consecutive engine-on steps: the
+  // scale of the start amortization's candidates (model/ecms_calibration.hpp).
+  double dp_engine_on_run_median_s = 0;
   nlohmann::ordered_json calibration;  // what the calibration of kp found (informative)
 };
 
@@ -120,7 +123,8 @@ RuleSet load_rules_json(const std::string& path, const Vehicle& vehicle);
 // control inside the soc window nearest to that wish (engine state first,
 // then gear, then alpha; p2_best_control). Within rules.ecms.guard_soc of the
 // window's bottom, soc_lo, the engine runs whenever the car pulls, at alpha >= 1.5
-// (charging). `rules` must outlive the controller.
+// (charging), and once running it keeps doing so up to half the guard's width
+// above it. `rules` must outlive the controller.
 P2Controller rule_controller(const StrategyRules& rules, double soc_lo);
 
 }  // namespace hevdp
