@@ -7,7 +7,7 @@ packages=(
   libgtest-dev libbenchmark-dev time
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   libopenmpi-dev openmpi-bin
-  libhdf5-dev python3-h5py
+  libhdf5-dev python3-h5py octave
   python3 python3-matplotlib python3-markdown
   python3-dev python3-venv python3-pybind11 pybind11-dev python3-numpy python3-pandas python3-pytest
   clang libclang-rt-14-dev libomp-dev

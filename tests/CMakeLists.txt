@@ -43,3 +43,7 @@ target_link_libraries(dp_export_dump PRIVATE hevdp_cli)
 add_test(NAME dp_export_h5py COMMAND ${plot_python} ${CMAKE_CURRENT_SOURCE_DIR}/dp_export/check_h5py.py -v)
 set_tests_properties(dp_export_h5py PROPERTIES TIMEOUT 300 ENVIRONMENT
   "PYTHONDONTWRITEBYTECODE=1;HEVDP_BINARY=$<TARGET_FILE:hevdp>;DP_EXPORT_DUMP=$<TARGET_FILE:dp_export_dump>;HEVDP_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+# ... and with Octave's own HDF5 reader (Debian's octave; missing, the test fails).
+add_test(NAME dp_export_octave COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dp_export/check_octave.sh)
+set_tests_properties(dp_export_octave PROPERTIES TIMEOUT 300 ENVIRONMENT
+  "HEVDP_BINARY=$<TARGET_FILE:hevdp>;DP_EXPORT_DUMP=$<TARGET_FILE:dp_export_dump>")
