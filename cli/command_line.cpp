@@ -3,11 +3,16 @@
 #include "cli/build_info.hpp"
 #include "cli/option_checks.hpp"
 
+#include <cstdlib>
+
 namespace hevdp::cli {
 namespace {
 
+constexpr double kPenaltyMax_g = 1e12;
+constexpr const char* kPenaltyRange = "from 0 to 1e12 g";
+
 const CLI::Validator& penalty_value() {
-  static const CLI::Validator v = finite_within(0, 1e12, "from 0 to 1e12 g");
+  static const CLI::Validator v = finite_within(0, kPenaltyMax_g, kPenaltyRange);
   return v;
 }
 
@@ -16,7 +21,16 @@ void add_penalty(CLI::App* cmd, const std::string& name, double& value, const st
 }
 
 void add_penalty_list(CLI::App* cmd, const std::string& name, std::vector<double>& values, const std::string& what) {
-  cmd->add_option(name, values, what + " values, comma-separated")->delimiter(',')->check(penalty_value());
+  static const CLI::Validator list = finite_list_within(0, kPenaltyMax_g, kPenaltyRange);
+  cmd->add_option_function<std::vector<std::string>>(
+         name,
+         [&values](const std::vector<std::string>& lists) {
+           values.clear();  // each list is checked (list) before this runs
+           for (const std::string& text : lists)
+             for (const std::string& item : comma_items(text)) values.push_back(std::strtod(item.c_str(), nullptr));
+         },
+         what + " values, comma-separated")
+      ->check(list);
 }
 
 }  // namespace

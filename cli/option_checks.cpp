@@ -5,16 +5,43 @@
 
 namespace hevdp::cli {
 
+namespace {
+
+std::string finite_within_error(const std::string& text, double lo, double hi, const std::string& range) {
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(x) || x < lo || x > hi)
+    return "'" + text + "' is not a number " + range;
+  return {};
+}
+
+}  // namespace
+
 CLI::Validator finite_within(double lo, double hi, const std::string& range) {
   return CLI::Validator(
+      [lo, hi, range](std::string& text) { return finite_within_error(text, lo, hi, range); }, "NUMBER " + range);
+}
+
+std::vector<std::string> comma_items(const std::string& text) {
+  std::vector<std::string> items;
+  std::string::size_type begin = 0;
+  for (;;) {
+    const std::string::size_type comma = text.find(',', begin);
+    items.push_back(text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin));
+    if (comma == std::string::npos) return items;
+    begin = comma + 1;
+  }
+}
+
+CLI::Validator finite_list_within(double lo, double hi, const std::string& range) {
+  return CLI::Validator(
       [lo, hi, range](std::string& text) -> std::string {
-        char* end = nullptr;
-        const double x = std::strtod(text.c_str(), &end);
-        if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(x) || x < lo || x > hi)
-          return "'" + text + "' is not a number " + range;
+        for (const std::string& item : comma_items(text))
+          if (std::string error = finite_within_error(item, lo, hi, range); !error.empty())
+            return error + (item == text ? "" : " (in '" + text + "')");
         return {};
       },
-      "NUMBER " + range);
+      "NUMBER,... " + range);
 }
 
 CLI::Validator device_number() {
