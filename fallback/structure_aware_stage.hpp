@@ -102,9 +102,7 @@ class StructureAwareStage : public BellmanStage {
           dp_offer_to_group(dp_violation_key(violation), before, c, &group_violation_key[k], &group_before[k],
                             &group_control[k]);
         }
-        int n_used = 0;  // the groups with a candidate: a finite part before the memory penalty
-        for (int k = 0; k < n_groups; ++k)
-          if (group_before[k] < INFINITY) used_groups[n_used++] = k;
+        const int n_used = dp_groups_with_candidates(group_before.data(), n_groups, used_groups.data());
         for (int m = 0; m < n_groups; ++m) {
           const int s = layout_.base_states[b] + layout_.offsets[m];
           rows.violation[s] = least_violation;

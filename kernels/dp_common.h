@@ -264,6 +264,16 @@ DP_INLINE dp_candidate dp_no_candidate(void) {
   return c;
 }
 
+/* The groups that hold a candidate, a finite part before the memory penalty
+ * (dp_offer_to_group), in increasing order into list (for
+ * dp_best_over_groups); returns how many. */
+DP_INLINE int dp_groups_with_candidates(const dp_real* group_before_memory, int n_groups, int* list) {
+  int n = 0;
+  for (int k = 0; k < n_groups; ++k)
+    if (group_before_memory[k] < INFINITY) list[n++] = k;
+  return n;
+}
+
 DP_INLINE void dp_offer_candidate(dp_candidate* best, dp_real violation, dp_real before_memory, int control,
                                   dp_real memory_penalty) {
   dp_offer(dp_violation_key(violation), before_memory, control, memory_penalty, &best->violation_key, &best->total,

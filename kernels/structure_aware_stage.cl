@@ -48,11 +48,8 @@ __kernel void dp_structure_aware_stage(dp_ring_rows rows, __global const dp_real
     dp_offer_to_group(dp_violation_key(violation), before, c, &group_violation_key[k], &group_before[k],
                       &group_control[k]);
   }
-  /* The groups with a candidate: a finite part before the memory penalty. */
   int used_groups[DP_N_GROUPS];
-  int n_used = 0;
-  for (int k = 0; k < DP_N_GROUPS; ++k)
-    if (group_before[k] < INFINITY) used_groups[n_used++] = k;
+  int n_used = dp_groups_with_candidates(group_before, DP_N_GROUPS, used_groups);
   for (int m = 0; m < DP_N_GROUPS; ++m) {
     int s = base + mem_offsets[m];
     violation_ring[rows.out + s] = least_violation;

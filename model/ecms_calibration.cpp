@@ -37,7 +37,7 @@ EcmsCalibrationResult calibrate_a_ecms(StrategyRules& rules, const Vehicle& vehi
                      t.worst_soc_error, t.cost_corrected_g, 0});
     }
   // The least cost in the band, then the strongest feedback within
-  // fuel_margin of it: the training missions cannot tell the gains that
+  // cost_margin of it: the training missions cannot tell the gains that
   // cost (nearly) nothing apart, and on a mission they did not see the
   // stronger one sustains the charge where a weaker one lets it drift.
   double least = INFINITY;
@@ -48,7 +48,7 @@ EcmsCalibrationResult calibrate_a_ecms(StrategyRules& rules, const Vehicle& vehi
   for (const EcmsCalibrationResult& c : all) {
     bool better;
     if (std::isfinite(least)) {
-      if (!c.within_band || c.cost_corrected_g > least * (1 + cal.fuel_margin)) continue;
+      if (!c.within_band || c.cost_corrected_g > least * (1 + cal.cost_margin)) continue;
       better = !have || c.kp_g_per_soc2 > best.kp_g_per_soc2 ||
                (c.kp_g_per_soc2 == best.kp_g_per_soc2 && c.cost_corrected_g < best.cost_corrected_g);
     } else {

@@ -24,7 +24,7 @@ struct EcmsCalibration {
   // run (and 1 s, the start priced in full in its second).
   std::vector<double> amortization_fraction = {0.125, 0.25, 0.375, 0.5, 0.625, 0.75, 0.875, 1};
   double soc_band = 0.01;  // |final soc - initial| on every training mission
-  double fuel_margin = 0.005;  // of the least cost in the band, for the strongest gain
+  double cost_margin = 0.005;  // of the least cost in the band, for the strongest gain
 };
 
 // One candidate's runs on every training mission.
@@ -48,7 +48,7 @@ struct EcmsCalibrationResult {
 // Of the candidates that keep the soc inside the window and within the band
 // on every mission, the one with the largest kp whose cost (fuel and
 // penalties, corrected by s0 for the remaining soc difference) is within
-// fuel_margin of the least; among equal kp the least cost, ties to the first
+// cost_margin of the least; among equal kp the least cost, ties to the first
 // (kinetic fraction increasing). Without one, the one with the smallest
 // worst soc error. Sets rules.ecms's kp and kinetic_soc_per_mps2; runs with
 // rules.ecms's start amortization (calibrate_start_amortization first).
