@@ -27,6 +27,11 @@ hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_kernels.cpp ${KERNEL_SOURCES})
 hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_p2_headers.cpp
   ${CMAKE_SOURCE_DIR}/model/p2_physics.h
   ${CMAKE_SOURCE_DIR}/model/p2_lanes.h)
+# The series hybrid (model/shev/): its shared headers and its built-in data.
+hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_shev.cpp
+  ${CMAKE_SOURCE_DIR}/model/shev/shev_physics.h
+  ${CMAKE_SOURCE_DIR}/model/shev/shev_lanes.h
+  ${CMAKE_SOURCE_DIR}/model/shev/shev-wltp3.json)
 
 # The libraries are position independent so that the Python module (python/)
 # can link them; installed as hevdp::engine and hevdp::p2 (cmake/install.cmake).
@@ -54,13 +59,14 @@ hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_cycles.cpp
   ${CMAKE_SOURCE_DIR}/model/cycles/udds.csv)
 
 # Vehicles, cycles and the p2 driveability problem.
-file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp)
+file(GLOB MODEL_SOURCES CONFIGURE_DEPENDS model/*.cpp model/shev/*.cpp)
 # The built-in vehicles and their study factors travel inside the binary.
 hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_vehicles.cpp
   ${CMAKE_SOURCE_DIR}/model/vehicles/p2-table1-em4hev.json
   ${CMAKE_SOURCE_DIR}/model/vehicles/p2-table1-parametric.json
   ${CMAKE_SOURCE_DIR}/model/vehicles/study_factors.json)
 add_library(hevdp_model STATIC ${MODEL_SOURCES} ${CMAKE_BINARY_DIR}/embedded_p2_headers.cpp
+  ${CMAKE_BINARY_DIR}/embedded_shev.cpp
   ${CMAKE_BINARY_DIR}/embedded_cycles.cpp ${CMAKE_BINARY_DIR}/embedded_vehicles.cpp)
 # The vectorized stage loops (fallback/line_lanes.hpp) need GCC to turn the
 # shared headers' selects into vector blends: no errno from sqrt, no
@@ -71,7 +77,8 @@ set(HEVDP_LINE_LANES_FLAGS -fno-math-errno -fno-trapping-math)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # clang (the sanitizer and fuzz builds) has no such flag
   list(APPEND HEVDP_LINE_LANES_FLAGS -fno-thread-jumps)
 endif()
-set_source_files_properties(model/p2_line_lanes.cpp PROPERTIES COMPILE_OPTIONS "${HEVDP_LINE_LANES_FLAGS}")
+set_source_files_properties(model/p2_line_lanes.cpp model/shev/shev_line_lanes.cpp
+                            PROPERTIES COMPILE_OPTIONS "${HEVDP_LINE_LANES_FLAGS}")
 target_include_directories(hevdp_model PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/model>
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hevdp/model>)
 target_link_libraries(hevdp_model PUBLIC hevdp_dp Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
@@ -153,6 +160,9 @@ target_link_libraries(hevdp PRIVATE hevdp_cli)
 # Writes model/vehicles/*.json from the generators and ../shared/data.
 add_executable(hevdp-make-vehicles tools/make_vehicles.cpp)
 target_link_libraries(hevdp-make-vehicles PRIVATE hevdp_model)
+# Writes model/shev/shev-wltp3.json from ../shared/data/shev.
+add_executable(hevdp-make-shev-data tools/make_shev_data.cpp)
+target_link_libraries(hevdp-make-shev-data PRIVATE hevdp_model)
 message(STATUS "hevdp ${PROJECT_VERSION} (revision ${hevdp_revision}): MPI ${HEVDP_WITH_MPI}, plot interpreter ${plot_python}")
 
 include(cmake/install.cmake)

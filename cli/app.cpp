@@ -30,6 +30,7 @@ int run(int argc, char** argv, ProcessGroup& group) {
     // Commands that are not spread over ranks run on the root only.
     const bool root = group.is_root();
     if (*cl.devices) return root ? cmd_devices() : 0;
+    if (*cl.solve && cl.model == "shev") return cmd_solve_shev(cl.solve_options, cl.shev_request, cl.name, group);
     if (*cl.solve) return cmd_solve(cl.solve_options, cl.penalties, cl.name, group);
     if (*cl.study) return cmd_study(cl.study_options, cl.study_request, group);
     if (*cl.sweep) return cmd_sweep(cl.sweep_options, cl.sweep_gear, cl.sweep_start, cl.sweep_reserve, group);

@@ -33,6 +33,44 @@ void add_penalty_list(CLI::App* cmd, const std::string& name, std::vector<double
       ->check(list);
 }
 
+// solve --model shev and its options; the options of the other model are refused.
+void add_shev_options(CLI::App* solve, std::string& model, ShevRequest& r) {
+  solve->add_option("--model", model, "p2 (the paper's parallel hybrid) or shev (the series-hybrid benchmark, "
+                                      "docs/shev.md)")
+      ->check(CLI::IsMember({"p2", "shev"}))
+      ->capture_default_str();
+  const std::vector<CLI::Option*> shev_only = {
+      solve->add_option("--experiment", r.experiment, "shev: base, small-battery or two-state")
+          ->check(CLI::IsMember({"base", "small-battery", "two-state"}))
+          ->capture_default_str(),
+      solve->add_option("--shev-data", r.data_dir,
+                        "shev: folder laid out as ../shared/data/shev (default: the built-in copy)")
+          ->check(CLI::ExistingDirectory),
+      solve->add_option("--temperature-grid", r.temperature_grid,
+                        "shev two-state: battery temperature grid LO:STEP:HI in degC (default -10:0.1:20)"),
+      solve->add_option("--u-grid", r.u_grid, "shev: gen-set power share grid LO:STEP:HI (default 0:0.0125:1)"),
+      solve->add_flag("--battery-current-limits", r.current_limits,
+                      "shev: enforce the data's +-108 A battery current limits (the published set-up does not)"),
+      solve->add_flag("--published-ocv-quirk", r.published_ocv_quirk,
+                      "shev one-state: the published code's backward pass, open-circuit voltage at the soc grid's "
+                      "first node (docs/shev.md)")};
+  solve->callback([solve, &model, &r, shev_only] {
+    r.soc_grid_given = solve->get_option("--soc-grid")->count() > 0;
+    if (model == "shev") {
+      for (const char* p2_only : {"--vehicle", "--cycle", "--mission", "--alpha-grid", "--soc-init", "--soc-final-min",
+                                  "--soc-final-max", "--initial-gear", "--final-soc-penalty", "--no-brake-blending",
+                                  "--clip-infeasible", "--stored-policy", "--gear-penalty", "--start-penalty",
+                                  "--reserve-penalty"})
+        if (solve->get_option(p2_only)->count() > 0)
+          throw CLI::ValidationError(p2_only, "a p2 option; --model shev takes --experiment, --soc-grid, "
+                                              "--temperature-grid, --u-grid, --shev-data, --battery-current-limits");
+    } else {
+      for (const CLI::Option* o : shev_only)
+        if (o->count() > 0) throw CLI::ValidationError(o->get_name(), "an option of --model shev");
+    }
+  });
+}
+
 }  // namespace
 
 CommandLine::CommandLine() {
@@ -45,6 +83,7 @@ CommandLine::CommandLine() {
   add_penalty(solve, "--start-penalty", penalties.start_g, "phi_start: g per engine start");
   add_penalty(solve, "--reserve-penalty", penalties.reserve_g, "phi_reserve: g per step at full torque use");
   solve->add_option("--name", name, "Name recorded in the summary")->capture_default_str();
+  add_shev_options(solve, model, shev_request);
 
   StudyFactors& factors = study_request.factors;
   StudyTargets& targets_bcd = study_request.targets;

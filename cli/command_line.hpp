@@ -22,6 +22,8 @@ struct CommandLine {
   MissionOptions solve_options;
   Penalties penalties;
   std::string name = "solve";
+  std::string model = "p2";  // solve --model: p2 (the paper's) or shev (docs/shev.md)
+  ShevRequest shev_request;
   CLI::App* solve = nullptr;
 
   MissionOptions study_options;

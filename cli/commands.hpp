@@ -18,6 +18,21 @@ int cmd_solve(const MissionOptions& options, const Penalties& penalties, const s
 ResultFiles solve_files(const MissionOptions& options, const Setup& setup, const Penalties& penalties,
                         const std::string& name, ProcessGroup& group);
 
+// hevdp solve --model shev (cli/shev_solve_command.cpp): the series-hybrid
+// benchmark's experiments; the grids unset are the published ones.
+struct ShevRequest {
+  std::string experiment = "base";
+  std::string data_dir;  // empty: the built-in data
+  bool soc_grid_given = false;  // MissionOptions::soc_grid holds it
+  std::optional<std::string> temperature_grid, u_grid;
+  bool current_limits = false;
+  bool published_ocv_quirk = false;
+};
+int cmd_solve_shev(const MissionOptions& options, const ShevRequest& request, const std::string& name,
+                   ProcessGroup& group);
+ResultFiles shev_solve_files(const MissionOptions& options, const ShevRequest& request, const std::string& name,
+                             ProcessGroup& group);
+
 struct StudyRequest {
   StudyFactors factors;                  // those given on the command line; the others are the vehicle's
   struct Given {

@@ -108,13 +108,19 @@ std::string DpExportFiles::file_name(const std::string& path, const std::string&
 }
 
 DpExportFiles::DpExportFiles(const MissionOptions& o, const Setup& setup, int files, const ProcessGroup& group)
-    : options_(o), setup_(setup), path_(o.export_dp.value_or("")), talk_(!o.quiet && group.is_root()) {
+    : DpExportFiles(o, p2_problem_shape(setup.vehicle, setup.cycle, setup.options),
+                    p2_memory_estimate(setup.vehicle, setup.cycle, setup.options, o.backend), files, group) {
+  setup_ = &setup;
+}
+
+DpExportFiles::DpExportFiles(const MissionOptions& o, const dp::ProblemShape& shape, const dp::MemoryEstimate& solve,
+                             int files, const ProcessGroup& group)
+    : options_(o), path_(o.export_dp.value_or("")), talk_(!o.quiet && group.is_root()) {
   if (!o.export_dp) return;
   check_location(path_);
-  const DpExportSize size = estimate_dp_export(p2_problem_shape(setup.vehicle, setup.cycle, setup.options));
+  const DpExportSize size = estimate_dp_export(shape);
   const std::size_t limit = o.memory_limit_mib ? static_cast<std::size_t>(*o.memory_limit_mib * 1048576.0)
                                                : dp::available_memory_bytes();
-  const dp::MemoryEstimate solve = p2_memory_estimate(setup.vehicle, setup.cycle, setup.options, o.backend);
   check_dp_export_room(path_, kOption, size, files, solve.total(), limit);
 }
 
@@ -126,20 +132,25 @@ DpExportFiles::~DpExportFiles() {
 SolutionSink DpExportFiles::sink(const std::string& suffix) {
   if (!options_.export_dp) return {};
   return [this, suffix](const dp::Problem& problem, const dp::Solution& solution, const P2Run& run) {
-    const std::string target = file_name(path_, suffix);
-    const fs::path t(target);
-    const std::string temporary =
-        (t.parent_path() / fmt::format(".{}.partial-{}", t.filename().string(), ::getpid())).string();
-    written_.emplace_back(temporary, target);  // removed by the destructor unless committed
-    const auto start = std::chrono::steady_clock::now();
-    write_dp_export(temporary, problem, solution, p2_labels(), p2_attributes(options_, setup_, run));
-    if (!talk_) return;
-    std::error_code ec;
-    const double mib = static_cast<double>(fs::file_size(temporary, ec)) / 1048576.0;
-    end_progress_line();
-    fmt::print(stderr, "hevdp: {}: {:.1f} MiB written in {:.2f} s (named so once the command succeeds)\n", target, mib,
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    write(suffix, problem, solution, p2_labels(), p2_attributes(options_, *setup_, run));
   };
+}
+
+void DpExportFiles::write(const std::string& suffix, const dp::Problem& problem, const dp::Solution& solution,
+                          const DpExportLabels& labels, const DpExportAttributes& attributes) {
+  const std::string target = file_name(path_, suffix);
+  const fs::path t(target);
+  const std::string temporary =
+      (t.parent_path() / fmt::format(".{}.partial-{}", t.filename().string(), ::getpid())).string();
+  written_.emplace_back(temporary, target);  // removed by the destructor unless committed
+  const auto start = std::chrono::steady_clock::now();
+  write_dp_export(temporary, problem, solution, labels, attributes);
+  if (!talk_) return;
+  std::error_code ec;
+  const double mib = static_cast<double>(fs::file_size(temporary, ec)) / 1048576.0;
+  end_progress_line();
+  fmt::print(stderr, "hevdp: {}: {:.1f} MiB written in {:.2f} s (named so once the command succeeds)\n", target, mib,
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
 void DpExportFiles::commit() {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/dp_export_writer.hpp"
 #include "cli/mission_options.hpp"
 
 namespace hevdp::cli {
@@ -22,6 +23,9 @@ class DpExportFiles {
   // nothing is built for a run that would be refused.
   // The root says each file's size and writing time on stderr (unless -q).
   DpExportFiles(const MissionOptions& options, const Setup& setup, int files, const ProcessGroup& group);
+  // The same for a problem of another model, from its shape and its solve's memory estimate.
+  DpExportFiles(const MissionOptions& options, const dp::ProblemShape& shape, const dp::MemoryEstimate& solve,
+                int files, const ProcessGroup& group);
   DpExportFiles(const DpExportFiles&) = delete;
   DpExportFiles& operator=(const DpExportFiles&) = delete;
   ~DpExportFiles();  // removes the temporary files of a command that did not finish
@@ -29,6 +33,10 @@ class DpExportFiles {
   // What a solve's P2Solver::solve writes its export with; `suffix` names
   // the solve among the command's ("" for a lone solve).
   SolutionSink sink(const std::string& suffix);
+  // Writes one solve's file under a temporary name (the sinks' work, for any model).
+  void write(const std::string& suffix, const dp::Problem& problem, const dp::Solution& solution,
+             const DpExportLabels& labels, const DpExportAttributes& attributes);
+  bool enabled() const { return !path_.empty(); }
   // Renames every file written to its name.
   void commit();
 
@@ -37,7 +45,7 @@ class DpExportFiles {
 
  private:
   const MissionOptions& options_;
-  const Setup& setup_;
+  const Setup* setup_ = nullptr;  // the p2 setup its sinks describe
   std::string path_;
   bool talk_ = false;
   std::vector<std::pair<std::string, std::string>> written_;  // temporary name, final name

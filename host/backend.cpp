@@ -7,6 +7,12 @@
 
 namespace hevdp::dp {
 
+StageKind stage_kind_of(const BackendChoice& choice) {
+  if (choice.kind == "reference") return StageKind::reference;
+  if (choice.kind == "cpu") return StageKind::structure_aware;
+  return StageKind::opencl;
+}
+
 std::unique_ptr<BellmanStage> make_bellman_stage(const Problem& problem, const Model& model,
                                                  const BackendChoice& choice,
                                                  const std::function<void(const std::string& message, bool warning)>& notice) {

@@ -20,6 +20,11 @@ struct BackendChoice {
   OpenClOptions opencl;
 };
 
+// The stage kind a choice makes, for the memory estimate before the stage
+// exists: `auto` counts as OpenCL, whose buffers and runtime on a CPU device
+// are host memory, more than the cpu fallback needs.
+StageKind stage_kind_of(const BackendChoice& choice);
+
 // Throws InputError for an unknown kind, and for `opencl` when no usable
 // device is there. `notice` hears which backend runs and, as a warning, why
 // `auto` fell back to the CPU.

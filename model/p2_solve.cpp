@@ -18,14 +18,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// `auto` counts as OpenCL: on a CPU device its buffers and runtime are host
-// memory, which is more than the cpu fallback needs.
-dp::StageKind stage_kind_of(const dp::BackendChoice& choice) {
-  if (choice.kind == "reference") return dp::StageKind::reference;
-  if (choice.kind == "cpu") return dp::StageKind::structure_aware;
-  return dp::StageKind::opencl;
-}
-
 }  // namespace
 
 dp::ProblemShape p2_problem_shape(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options) {
@@ -44,7 +36,7 @@ dp::ProblemShape p2_problem_shape(const Vehicle& vehicle, const Cycle& cycle, co
 
 dp::MemoryEstimate p2_memory_estimate(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options,
                                       const dp::BackendChoice& backend) {
-  return dp::estimate_memory(p2_problem_shape(vehicle, cycle, options), P2Model(), stage_kind_of(backend),
+  return dp::estimate_memory(p2_problem_shape(vehicle, cycle, options), P2Model(), dp::stage_kind_of(backend),
                              backend.opencl.batch_stages);
 }
 
@@ -53,7 +45,7 @@ P2Solver::P2Solver(Vehicle vehicle, Cycle cycle, P2Options options, SolveSetting
       settings_(std::move(settings)) {
   const auto start = std::chrono::steady_clock::now();
   const dp::ProblemShape shape = p2_problem_shape(vehicle_, cycle_, options_);
-  const dp::StageKind kind = stage_kind_of(settings_.backend);
+  const dp::StageKind kind = dp::stage_kind_of(settings_.backend);
   const int batch = settings_.backend.opencl.batch_stages;
   dp::check_index_range(shape, model_, kind, batch);
   estimate_ = p2_memory_estimate(vehicle_, cycle_, options_, settings_.backend);

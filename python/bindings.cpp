@@ -68,6 +68,11 @@ Files run_command(const std::string& command, std::vector<std::string> args, con
       [&](const python::ProgressHook& hook) {
         options->progress = hook;
         auto group = cli::single_process();
+        if (command == "solve" && cl.model == "shev") {
+          if (vehicle || cycles) throw InputError("model='shev': its vehicle and cycle are the benchmark's");
+          files = cli::shev_solve_files(*options, cl.shev_request, cl.name, *group);
+          return;
+        }
         const cli::Setup setup = cli::make_setup(*options, vehicle ? *vehicle : cli::load_vehicle(*options),
                                                  cycles ? cli::join_mission(*cycles) : cli::load_mission(*options),
                                                  *group);

@@ -476,11 +476,34 @@ def fig_rules(res, out_dir):
 # ---------------------------------------------------------------- all
 
 
+def fig_shev(res, out_dir):
+    """The series hybrid's soc and battery temperature along each solve (the
+    state after the last step included)."""
+    if not res.shev_runs:
+        return []
+    two_state = any("temperature_max_C" in s for _, s, _ in res.shev_runs)
+    fig, axes = plt.subplots(2 if two_state else 1, 1, figsize=(11, 7.2 if two_state else 4.8), sharex=True,
+                             squeeze=False)
+    for label, _s, t in res.shev_runs:
+        time = np.append(t["time_s"], t["time_s"][-1] + 1)
+        axes[0][0].plot(time, np.append(t["soc"], t["soc_next"][-1]), lw=1.2, label=label)
+        if two_state:
+            axes[1][0].plot(time, np.append(t["temperature_C"], t["temperature_next_C"][-1]), lw=1.2, label=label)
+    axes[0][0].set_ylabel("Battery state of charge (-)")
+    if two_state:
+        axes[1][0].set_ylabel("Battery temperature (°C)")
+        axes[1][0].axhline(20, color="#999999", lw=1.0, ls=":")
+    axes[-1][0].set_xlabel("Time (s)")
+    axes[0][0].legend(loc="best", frameon=False)
+    return _save(fig, out_dir, "fig_shev")
+
+
 def make_all(res, out_dir):
     """Writes every figure the data allows; returns (paths, notes about skipped ones)."""
     paths, notes = [], []
     for name, fn in (("fig_cycle", fig_cycle), ("fig_engine_map", fig_engine_map), ("fig_soc", fig_soc),
-                     ("fig_gears", fig_gears), ("fig_tradeoff", fig_tradeoff), ("fig_rules", fig_rules)):
+                     ("fig_gears", fig_gears), ("fig_tradeoff", fig_tradeoff), ("fig_rules", fig_rules),
+                     ("fig_shev", fig_shev)):
         p = fn(res, out_dir)
         if p:
             paths.extend(p)
@@ -490,6 +513,8 @@ def make_all(res, out_dir):
 
 
 def skip_reason(res, name):
+    if name == "fig_shev":
+        return "no series-hybrid solve folder (hevdp solve --model shev) given"
     if name == "fig_rules":
         return "no rules folder (hevdp controller fit) given"
     if name == "fig_tradeoff":

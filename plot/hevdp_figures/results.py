@@ -100,6 +100,8 @@ class Results:
     # A controller rules folder (`hevdp controller fit`): its rules.json.
     rules: Optional[dict] = None
     rules_path: str = ""
+    # Series-hybrid solves (`hevdp solve --model shev`): (label, summary, trajectory columns).
+    shev_runs: List[tuple] = field(default_factory=list)
 
     def paper_entry(self, name):
         for p in self.paper:
@@ -369,8 +371,24 @@ def _read_study(res, folder, path):
         res.notes.append(f"note: several study folders given; the report describes {res.study_path}")
 
 
+SHEV_TRAJECTORY_COLUMNS = ("time_s", "u", "battery_current_A", "soc", "temperature_C", "soc_next",
+                           "temperature_next_C")
+
+
+def _read_shev_solve(res, folder, path, s):
+    for key in ("experiment", "fuel_g", "soc_final"):
+        get_field(s, key, "", path)
+    tpath = os.path.join(folder, "trajectory.csv")
+    if not os.path.isfile(tpath):
+        raise InputError(f"{tpath}: missing (summary.json needs its trajectory)")
+    label = f"{s['experiment']}: {s['fuel_g']:.1f} g ({os.path.basename(os.path.normpath(folder))})"
+    res.shev_runs.append((label, s, read_csv_columns(tpath, SHEV_TRAJECTORY_COLUMNS)))
+
+
 def _read_solve(res, folder, path):
     s = load_json(path)
+    if isinstance(s, dict) and s.get("model") == "shev":
+        return _read_shev_solve(res, folder, path, s)
     check_summary(s, "", path)
     if "mission" in s:
         _set_mission(res, s["mission"], "mission.", path)

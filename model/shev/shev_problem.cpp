@@ -1,0 +1,130 @@
+#include "model/shev/shev_problem.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "model/errors.hpp"
+#include "model/shev/shev_driveline.hpp"
+#include "model/shev/shev_physics.h"
+
+namespace hevdp::shev {
+
+Experiment parse_experiment(const std::string& name, const std::string& field) {
+  if (name == "base") return Experiment::base;
+  if (name == "small-battery") return Experiment::small_battery;
+  if (name == "two-state") return Experiment::two_state;
+  throw InputError(fmt::format("{} '{}': expected base, small-battery or two-state", field, name));
+}
+
+std::string experiment_name(Experiment e) {
+  switch (e) {
+    case Experiment::small_battery: return "small-battery";
+    case Experiment::two_state: return "two-state";
+    default: return "base";
+  }
+}
+
+bool has_temperature_state(const ShevOptions& o) { return o.experiment == Experiment::two_state; }
+
+namespace {
+
+dp::StateGrid state_grid(const ShevOptions& o) {
+  dp::StateGrid g;
+  g.add_continuous("soc", o.soc_grid);
+  if (has_temperature_state(o)) g.add_continuous("battery_temperature_C", o.temperature_grid);
+  return g;
+}
+
+}  // namespace
+
+void check_shev_options(const ShevData& d, const ShevOptions& o) {
+  const double soc_hi = o.soc_grid.values().back();
+  if (o.soc_grid.lo < 0 || soc_hi > 1)
+    throw InputError(fmt::format("--soc-grid {}: soc must lie within [0, 1]", o.soc_grid.to_string()));
+  if (!(d.soc_init >= o.soc_grid.lo && d.soc_init <= soc_hi))
+    throw InputError(fmt::format("--soc-grid {}: must hold the initial soc {}", o.soc_grid.to_string(), d.soc_init));
+  const std::vector<double> u = o.u_grid.values();
+  if (o.u_grid.lo < 0 || u.back() > 1 + 1e-12)
+    throw InputError(fmt::format("--u-grid {}: u must lie within [0, 1]", o.u_grid.to_string()));
+  if (has_temperature_state(o)) {
+    const double t_hi = o.temperature_grid.values().back();
+    const double t0 = d.temperature_init_two_state_C;
+    if (!(t0 >= o.temperature_grid.lo && t0 <= t_hi))
+      throw InputError(fmt::format("--temperature-grid {}: must hold the initial temperature {} C",
+                                   o.temperature_grid.to_string(), t0));
+  }
+}
+
+dp::ProblemShape shev_problem_shape(const ShevData& d, const ShevOptions& o) {
+  dp::ProblemShape s;
+  s.state_grid = state_grid(o);
+  s.control_sizes = {o.u_grid.count()};
+  s.n_stages = static_cast<int>(d.cycle_time_s.size()) - 1;
+  s.n_exo = SHEV_N_EXO;
+  s.n_params = SHEV_OCV_TABLE + 2 * d.ocv_soc.size();
+  s.result_bytes_per_stage = 12 * sizeof(double) + 512;  // a ShevStep and its trajectory.csv row
+  return s;
+}
+
+std::vector<dp_real> pack_shev_params(const ShevData& d, const ShevOptions& o) {
+  const double dt_s = 1.0;  // the data's cycle: validate_shev_data
+  const double capacity_Ah = o.experiment == Experiment::small_battery ? d.capacity_small_battery_Ah : d.capacity_Ah;
+  std::vector<dp_real> p(SHEV_OCV_TABLE + 2 * d.ocv_soc.size());
+  p[SHEV_DT_S] = dt_s;
+  p[SHEV_GEN_POWER_MAX_W] = d.gen_power_max_W;
+  p[SHEV_FUEL_C2_G_PER_S] = d.fuel_coefs_g_per_s[0];
+  p[SHEV_FUEL_C1_G_PER_S] = d.fuel_coefs_g_per_s[1];
+  p[SHEV_FUEL_C0_G_PER_S] = d.fuel_coefs_g_per_s[2];
+  p[SHEV_SOC_PER_AMPERE_STEP] = dt_s / (3600.0 * capacity_Ah);
+  p[SHEV_R_REF_OHM] = d.resistance_ref_ohm;
+  p[SHEV_R_A2] = d.resistance_poly[0];
+  p[SHEV_R_A1] = d.resistance_poly[1];
+  p[SHEV_R_A0] = d.resistance_poly[2];
+  p[SHEV_HEAT_TRANSFER_W_PER_K] = d.heat_transfer_W_per_K;
+  p[SHEV_STEP_PER_HEAT_CAPACITY] = dt_s / d.heat_capacity_J_per_K;
+  p[SHEV_AMBIENT_C] = d.ambient_C;
+  p[SHEV_TEMPERATURE_STATE] = has_temperature_state(o) ? 1.0 : 0.0;
+  p[SHEV_FIXED_TEMPERATURE_C] = d.temperature_base_C;
+  p[SHEV_CURRENT_MAX_A] = o.current_limits ? d.current_limit_A : INFINITY;
+  p[SHEV_OCV_AT_FIXED_SOC] = o.published_ocv_quirk && !has_temperature_state(o) ? 1.0 : 0.0;
+  p[SHEV_OCV_FIXED_SOC] = o.soc_grid.lo;
+  p[SHEV_OCV_N] = static_cast<double>(d.ocv_soc.size());
+  std::copy(d.ocv_soc.begin(), d.ocv_soc.end(), p.begin() + SHEV_OCV_TABLE);
+  std::copy(d.ocv_V.begin(), d.ocv_V.end(), p.begin() + SHEV_OCV_TABLE + static_cast<std::ptrdiff_t>(d.ocv_soc.size()));
+  return p;
+}
+
+dp::Problem build_shev_problem(const ShevData& d, const ShevOptions& o) {
+  check_shev_options(d, o);
+  dp::Problem p;
+  p.states = state_grid(o);
+  p.controls.add("u", o.u_grid.values());
+  const std::vector<double> motor_W = motor_power_profile_W(d);
+  p.n_stages = static_cast<int>(motor_W.size()) - 1;
+  p.n_exo = SHEV_N_EXO;
+  p.exo.assign(motor_W.begin(), motor_W.end() - 1);  // stage k: its left node (DynaProg)
+  p.params = pack_shev_params(d, o);
+  // The final soc window as the level-set function: its signed distance in
+  // soc (<= 0 inside); a window edge within a billionth of a step of a node
+  // keeps that node.
+  const dp_state_grid g = p.states.to_shared();
+  const double tol = 1e-9 * o.soc_grid.step;
+  const double lo = d.soc_final_window[0] - tol, hi = d.soc_final_window[1] + tol;
+  p.terminal_cost.assign(static_cast<std::size_t>(g.n_states), 0.0);
+  p.terminal_violation.resize(static_cast<std::size_t>(g.n_states));
+  for (int s = 0; s < g.n_states; ++s) {
+    const double soc = dp_state_value(&g, SHEV_X_SOC, dp_state_index(&g, s, SHEV_X_SOC));
+    p.terminal_violation[s] = std::max(lo - soc, soc - hi);
+  }
+  p.check();
+  return p;
+}
+
+std::vector<dp_real> shev_initial_state(const ShevData& d, const ShevOptions& o) {
+  if (has_temperature_state(o)) return {d.soc_init, d.temperature_init_two_state_C};
+  return {d.soc_init};
+}
+
+}  // namespace hevdp::shev

@@ -1,0 +1,252 @@
+// The series-hybrid benchmark (model/shev/, docs/shev.md): its data against
+// the shared files it came from, its physics against the README's equations
+// computed here independently, every backend's bits on all three
+// experiments, and the published numbers.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "host/opencl_device.hpp"
+#include "host/opencl_stage.hpp"
+#include "model/numeric_csv.hpp"
+#include "model/shev/shev_driveline.hpp"
+#include "model/shev/shev_problem.hpp"
+#include "model/shev/shev_solve.hpp"
+#include "solution_bits.hpp"
+#include "test_support.hpp"
+
+namespace hevdp::shev {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kData = fs::path(HEVDP_SHARED_DATA) / "shev";
+
+const ShevData& shared_data() {
+  static const ShevData d = load_shev_data_dir(kData.string());
+  return d;
+}
+
+TEST(ShevData, BuiltInCopyIsTheGeneratorsOutputForTheSharedFolder) {
+  const std::string committed = hevdp::testing::file_text(fs::path(HEVDP_SOURCE_DIR) / "model/shev/shev-wltp3.json");
+  EXPECT_EQ(shev_data_json_text(shared_data()), committed)
+      << "run build/hevdp-make-shev-data ../shared/data/shev model/shev/shev-wltp3.json";
+  EXPECT_EQ(shev_data_json_text(builtin_shev_data()), committed);
+}
+
+TEST(ShevData, ScalarsAreThoseOfTheReadme) {
+  const ShevData& d = shared_data();
+  EXPECT_EQ(d.mass_kg, 1200.0);
+  EXPECT_EQ(d.capacity_Ah, 21.6);
+  EXPECT_EQ(d.capacity_small_battery_Ah, 10.8);
+  EXPECT_EQ(d.cycle_time_s.size(), 1801u);
+  EXPECT_EQ(d.eff_speed_rad_per_s.size(), 14u);
+  EXPECT_EQ(d.eff_torque_Nm.size(), 21u);
+  EXPECT_EQ(d.ocv_soc.size(), 17u);
+}
+
+TEST(ShevData, BadFolderNamesTheFileAndField) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("hevdp_shev_bad_{}", ::getpid());
+  fs::create_directories(dir);
+  for (const char* f : {"cycle_wltp3.csv", "mot_eff_map.csv", "batt_ocv.csv"}) fs::copy_file(kData / f, dir / f);
+  std::string scalars = hevdp::testing::file_text(kData / "scalars.json");
+  scalars.replace(scalars.find("\"mass_kg\": 1200.0"), 17, "\"mass_kg\": -5.0");
+  std::ofstream(dir / "scalars.json") << scalars;
+  try {
+    load_shev_data_dir(dir.string());
+    ADD_FAILURE() << "a negative mass was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("veh.mass_kg"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+// The shared folder's tabulations of the function handles and of the
+// driveline loop (computed in Python by the data's extractor) against ours.
+TEST(ShevPhysics, ResistanceFuelAndMotorPowerMatchTheSharedTabulations) {
+  const ShevData& d = shared_data();
+  const std::vector<dp_real> p = pack_shev_params(d, ShevOptions{});
+  for (const auto& row : read_numeric_csv((kData / "batt_eqres_vs_temp.csv").string(), {"temp_degC", "eqres_ohm"}))
+    EXPECT_NEAR(shev_resistance_ohm(p.data(), row[0]), row[1], 1e-15) << row[0];
+  for (const auto& row : read_numeric_csv((kData / "gen_fuel_vs_u.csv").string(),
+                                          {"u_frac", "gen_elec_power_W", "fuel_rate_g_per_s"})) {
+    EXPECT_NEAR(shev_fuel_rate_g_per_s(p.data(), row[0]), row[2], 1e-14) << row[0];
+    EXPECT_NEAR(row[0] * p[SHEV_GEN_POWER_MAX_W], row[1], 1e-9) << row[0];
+  }
+  const auto profile = read_numeric_csv(
+      (kData / "motor_power_profile.csv").string(),
+      {"time_s", "speed_m_per_s", "accel_m_per_s2", "wheel_torque_Nm", "motor_speed_rad_per_s", "motor_torque_Nm",
+       "motor_eff_frac", "motor_elec_power_W"});
+  const std::vector<double> ours = motor_power_profile_W(d);
+  ASSERT_EQ(ours.size(), profile.size());
+  double sum_Wh = 0;
+  for (std::size_t k = 0; k < ours.size(); ++k) {
+    EXPECT_NEAR(ours[k], profile[k][7], 1e-9 * (1 + std::fabs(profile[k][7]))) << "t = " << k;
+    if (k + 1 < ours.size()) sum_Wh += ours[k] / 3600.0;
+  }
+  EXPECT_NEAR(sum_Wh / 1000, 1.925, 0.0005);  // the README's sum over stages 0..1799
+}
+
+// One transition against the README's equations, written out here.
+TEST(ShevPhysics, TransitionFollowsTheReadmesEquations) {
+  const ShevData& d = shared_data();
+  ShevOptions o;
+  o.experiment = Experiment::two_state;
+  const std::vector<dp_real> p = pack_shev_params(d, o);
+  const double soc = 0.55, T = 3.7, u = 0.3125, motor_W = 18000;
+  // Linear interpolation of batt_ocv.csv on the segment that holds soc.
+  double ocv = 0;
+  for (std::size_t i = 0; i + 1 < d.ocv_soc.size(); ++i)
+    if (soc >= d.ocv_soc[i] && soc <= d.ocv_soc[i + 1])
+      ocv = d.ocv_V[i] + (soc - d.ocv_soc[i]) * (d.ocv_V[i + 1] - d.ocv_V[i]) / (d.ocv_soc[i + 1] - d.ocv_soc[i]);
+  const double R = 0.07877443420743539 * (0.0010 * T * T - 0.0903 * T + 2.4520);
+  const double P_b = motor_W - u * 54743.58974358974;
+  const double i_b = (ocv - std::sqrt(ocv * ocv - 4 * R * P_b)) / (2 * R);
+  const double soc_next = soc - i_b / (3600 * 21.6);
+  const double T_next = T + (4.343 * (20 - T) + R * i_b * i_b) / 18483.7464;
+  const double fuel = 3.174992087647047 * u * u + 1.6854909995193628 * u + 0.17999602284006988;
+
+  const dp_real x[2] = {soc, T}, uu[1] = {u}, exo[1] = {motor_W};
+  dp_real inter[SHEV_N_INTERMEDIATE], sinter[SHEV_N_STATE_INTERMEDIATE], x_next[2];
+  shev_prepare_control(p.data(), exo, uu, inter);
+  shev_prepare_state(p.data(), x, sinter);
+  const dp_real cost = shev_transition(p.data(), exo, inter, sinter, x, uu, x_next);
+  EXPECT_NEAR(cost, fuel, 1e-14);
+  EXPECT_NEAR(x_next[0], soc_next, 1e-14);
+  EXPECT_NEAR(x_next[1], T_next, 1e-12);
+  // A battery power past the discriminant's limit is infeasible; with the current limits on, so is 109 A.
+  const dp_real hot[1] = {1e6};
+  shev_prepare_control(p.data(), hot, uu, inter);
+  EXPECT_EQ(shev_transition(p.data(), hot, inter, sinter, x, uu, x_next), INFINITY);
+  o.current_limits = true;
+  const std::vector<dp_real> limited = pack_shev_params(d, o);
+  const double P_109A = (ocv - R * 109) * 109;  // P = (v_oc - R i) i
+  const dp_real at_109A[1] = {P_109A};
+  const dp_real zero[1] = {0};
+  shev_prepare_control(limited.data(), at_109A, zero, inter);
+  shev_prepare_state(limited.data(), x, sinter);
+  EXPECT_EQ(shev_transition(limited.data(), at_109A, inter, sinter, x, zero, x_next), INFINITY);
+  const dp_real at_107A[1] = {(ocv - R * 107) * 107};
+  shev_prepare_control(limited.data(), at_107A, zero, inter);
+  EXPECT_LT(shev_transition(limited.data(), at_107A, inter, sinter, x, zero, x_next), INFINITY);
+}
+
+ShevOptions coarse(Experiment e) {
+  ShevOptions o;
+  o.experiment = e;
+  o.soc_grid = {0.4, 0.01, 0.8};
+  o.temperature_grid = {-10, 2.5, 20};
+  o.u_grid = {0, 0.1, 1};
+  return o;
+}
+
+dp::Solution solve_on(const dp::Problem& p, const ShevModel& model, dp::BellmanStage& stage) {
+  return dp::solve_backward(p, model, stage, std::size_t(1) << 34);
+}
+
+// Reference, cpu and OpenCL (PoCL here) at a coarse grid: every stage's
+// cost-to-go and violation and the policy, byte for byte.
+void expect_every_backend_same_bits(const ShevOptions& o) {
+  const dp::Problem problem = build_shev_problem(shared_data(), o);
+  const ShevModel model;
+  auto reference_stage = model.make_reference_stage(problem);
+  const dp::Solution reference = solve_on(problem, model, *reference_stage);
+  auto cpu_stage = model.make_structure_aware_stage(problem);
+  EXPECT_TRUE(hevdp::testing::same_solution_bits(reference, solve_on(problem, model, *cpu_stage))) << "cpu";
+  for (int lanes : {1, 8}) {
+    dp::OpenClOptions options;
+    options.lanes = lanes;
+    dp::OpenClStage opencl(problem, model, dp::select_opencl_device(-1), options);
+    EXPECT_TRUE(hevdp::testing::same_solution_bits(reference, solve_on(problem, model, opencl)))
+        << "opencl, " << lanes << " lanes";
+  }
+}
+
+TEST(ShevBits, BaseOnEveryBackend) { expect_every_backend_same_bits(coarse(Experiment::base)); }
+TEST(ShevBits, SmallBatteryWithCurrentLimitsOnEveryBackend) {
+  ShevOptions o = coarse(Experiment::small_battery);
+  o.current_limits = true;
+  expect_every_backend_same_bits(o);
+}
+TEST(ShevBits, PublishedQuirkOnEveryBackend) {
+  ShevOptions o = coarse(Experiment::base);
+  o.published_ocv_quirk = true;
+  expect_every_backend_same_bits(o);
+}
+TEST(ShevBits, TwoStateOnEveryBackend) {
+  ShevOptions o = coarse(Experiment::two_state);
+  o.soc_grid = {0.4, 0.02, 0.8};
+  expect_every_backend_same_bits(o);
+}
+
+ShevRun solve_cpu(const ShevOptions& o) {
+  ShevSettings settings;
+  settings.backend.kind = "cpu";
+  ShevSolver solver(shared_data(), o, settings);
+  return solver.solve("test");
+}
+
+// The published grids (801 soc x 81 u): the thesis's DynaProg numbers
+// (its README: 575.8 g and 580.3 g, final soc 0.6001 and 0.6002) from its own
+// evaluation, within 0.1 %; the DP's own final soc in the window.
+TEST(ShevPublished, BaseAndSmallBatteryWithinAPermilleOfTheThesis) {
+  for (const auto& [experiment, fuel_g] : {std::pair{Experiment::base, 575.8}, std::pair{Experiment::small_battery, 580.3}}) {
+    ShevOptions o;
+    o.experiment = experiment;
+    const ShevRun run = solve_cpu(o);
+    const ShevSummary& s = run.summary;
+    EXPECT_TRUE(s.feasible);
+    EXPECT_NEAR(s.published_evaluation.fuel_g, fuel_g, 0.001 * fuel_g) << experiment_name(experiment);
+    EXPECT_GE(s.soc_final, 0.6);
+    EXPECT_LE(s.soc_final, 0.601);
+    EXPECT_GE(s.published_evaluation.soc_final, 0.6 - 0.001);
+    EXPECT_LE(s.published_evaluation.soc_final, 0.601 + 0.001);
+    // Invariants of the description: fuel is the sum of the steps', and each
+    // step's is the fuel rate at its u (the state does not enter).
+    double sum = 0;
+    for (const ShevStep& step : run.steps) {
+      sum += step.fuel_g;
+      EXPECT_EQ(step.fuel_g, (3.174992087647047 * (step.u * step.u) + 1.6854909995193628 * step.u) + 0.17999602284006988);
+    }
+    EXPECT_EQ(sum, s.fuel_g);
+    // The trapezoidal evaluation differs from the sum by half the first and last nodes' rates.
+    const double first = run.steps.front().fuel_g;
+    EXPECT_NEAR(s.published_evaluation.fuel_g, s.fuel_g - first / 2 + 0.17999602284006988 / 2, 1e-9);
+  }
+}
+
+TEST(ShevCli, SolvesAndRefusesTheOtherModelsOptions) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("hevdp_shev_cli_{}", ::getpid());
+  fs::create_directories(dir);
+  const auto run = hevdp::testing::run_hevdp("", "solve --model shev --experiment base --soc-grid 0.4:0.002:0.8 "
+                                                 "--backend cpu -q --out " + (dir / "o").string(), dir);
+  ASSERT_EQ(run.exit_code, 0) << run.stderr_text;
+  const auto summary = nlohmann::json::parse(hevdp::testing::file_text(dir / "o/summary.json"));
+  EXPECT_EQ(summary["model"], "shev");
+  EXPECT_GT(summary["fuel_g"].get<double>(), 500);
+  EXPECT_LT(summary["fuel_g"].get<double>(), 650);
+  const auto columns = hevdp::testing::read_trajectory(dir / "o/trajectory.csv");
+  EXPECT_EQ(columns["soc"].size(), 1800u);
+  EXPECT_EQ(columns["soc_next"].back(), summary["soc_final"].get<double>());
+  for (const std::string& bad : {std::string("--alpha-grid 0:0.1:1"), std::string("--vehicle p2-table1-em4hev"),
+                                 std::string("--gear-penalty 1")}) {
+    const auto refused = hevdp::testing::run_hevdp("", "solve --model shev " + bad + " --out " + (dir / "x").string(), dir);
+    EXPECT_EQ(refused.exit_code, 2) << bad << ": " << refused.stderr_text;
+    EXPECT_FALSE(fs::exists(dir / "x"));
+  }
+  const auto no_temperature = hevdp::testing::run_hevdp(
+      "", "solve --model shev --experiment base --temperature-grid -10:1:20 --out " + (dir / "x").string(), dir);
+  EXPECT_EQ(no_temperature.exit_code, 2) << no_temperature.stderr_text;
+  EXPECT_NE(no_temperature.stderr_text.find("--temperature-grid"), std::string::npos) << no_temperature.stderr_text;
+  const auto p2_with_shev_option =
+      hevdp::testing::run_hevdp("", "solve --experiment two-state --out " + (dir / "x").string(), dir);
+  EXPECT_EQ(p2_with_shev_option.exit_code, 2) << p2_with_shev_option.stderr_text;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hevdp::shev
