@@ -1,0 +1,40 @@
+"""The series-hybrid model from Python (model='shev'): the CLI process's
+files for the same request, read independently of the module, and the
+module's errors for options of the other model."""
+import csv
+import json
+
+import numpy as np
+import pytest
+
+import hevdp
+from conftest import run_cli, without_timings
+
+COARSE_SHEV = {"soc_grid": "0.4:0.004:0.8", "u_grid": "0:0.05:1", "backend": "cpu"}
+
+
+def _csv_columns(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {name: np.array([float(r[name]) for r in rows]) for name in rows[0]}
+
+
+@pytest.mark.parametrize("experiment,extra", [("base", {}), ("two-state", {"temperature_grid": "-10:2:20"})])
+def test_solve_equals_the_cli_process(tmp_path, experiment, extra):
+    options = dict(COARSE_SHEV, **extra)
+    args = [a for k, v in options.items() for a in ("--" + k.replace("_", "-"), v)]
+    code, _, err = run_cli("solve", "-q", "--model", "shev", "--experiment", experiment, *args, "--out", tmp_path)
+    assert code == 0, err
+    result = hevdp.solve(model="shev", experiment=experiment, **options)
+    cli = _csv_columns(tmp_path / "trajectory.csv")
+    for name, column in cli.items():
+        assert np.array_equal(result.trajectory[name], column), name  # bit for bit: shortest round-trip text
+    assert without_timings(result.summary) == without_timings(json.loads((tmp_path / "summary.json").read_text()))
+    assert result.summary["model"] == "shev" and result.summary["experiment"] == experiment
+    # The fuel is the sum of the steps' (the summary does not carry another number).
+    assert result.summary["fuel_g"] == pytest.approx(float(np.sum(cli["fuel_g"])), rel=1e-12)
+
+
+def test_p2_options_are_refused_for_shev():
+    with pytest.raises(ValueError, match="alpha"):
+        hevdp.solve(model="shev", alpha_grid="0:0.5:2")
