@@ -9,7 +9,7 @@ set_target_properties(hevdp_model PROPERTIES EXPORT_NAME p2 OUTPUT_NAME hevdp_p2
 add_library(hevdp::engine ALIAS hevdp_dp)
 add_library(hevdp::p2 ALIAS hevdp_model)
 
-# The public headers are include/hevdp/engine.hpp and include/hevdp/p2.hpp;
+# The public headers are include/hevdp/engine.hpp, p2.hpp and shev.hpp;
 # the others are what those include, installed so that they compile.
 set(HEVDP_ENGINE_HEADERS
   host/backend.hpp host/dp_grid.hpp host/dp_memory_estimate.hpp host/dp_memory_layout.hpp host/dp_model.hpp
@@ -21,12 +21,14 @@ set(HEVDP_ENGINE_HEADERS
 set(HEVDP_P2_HEADERS
   model/builtin_cycles.hpp model/builtin_vehicles.hpp model/cycle.hpp model/errors.hpp model/p2_lanes.h
   model/p2_model.hpp model/p2_params.hpp model/p2_physics.h model/p2_problem.hpp model/p2_results.hpp model/p2_solve.hpp
-  model/p2_study.hpp model/p2_tuning.hpp model/vehicle.hpp model/vehicle_io.hpp)
+  model/p2_study.hpp model/p2_tuning.hpp model/vehicle.hpp model/vehicle_io.hpp
+  model/shev/shev_data.hpp model/shev/shev_lanes.h model/shev/shev_model.hpp model/shev/shev_physics.h
+  model/shev/shev_problem.hpp model/shev/shev_solve.hpp)
 foreach(header ${HEVDP_ENGINE_HEADERS} ${HEVDP_P2_HEADERS})
   get_filename_component(dir ${header} DIRECTORY)
   install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hevdp/${dir} COMPONENT devel)
 endforeach()
-install(FILES include/hevdp/engine.hpp include/hevdp/p2.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hevdp
+install(FILES include/hevdp/engine.hpp include/hevdp/p2.hpp include/hevdp/shev.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hevdp
         COMPONENT devel)
 
 install(TARGETS hevdp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
