@@ -16,7 +16,7 @@ set(HEVDP_ENGINE_HEADERS
   host/dp_policy_store.hpp host/dp_problem.hpp host/dp_solver.hpp host/dp_value_array.hpp host/input_error.hpp
   host/opencl_stage.hpp host/opencl_stage_kernels.hpp host/opencl_device.hpp host/opencl_device_info.hpp host/opencl_options.hpp host/progress_relay.hpp
   fallback/reference_stage.hpp fallback/shared_header_model.hpp fallback/line_lanes.hpp fallback/line_stage.hpp fallback/prepared_controls.hpp
-  fallback/stage_counters.hpp fallback/structure_aware_stage.hpp
+  fallback/stage_counters.hpp fallback/structure_aware_stage.hpp fallback/plane_lanes.hpp fallback/plane_stage.hpp
   kernels/dp_common.h kernels/dp_lanes.h)
 set(HEVDP_P2_HEADERS
   model/builtin_cycles.hpp model/builtin_vehicles.hpp model/cycle.hpp model/errors.hpp model/p2_lanes.h

@@ -17,8 +17,8 @@ namespace hevdp::dp {
 // whose shared header names its four functions PREFIX_prepare_control,
 // PREFIX_prepare_state, PREFIX_transition and PREFIX_memory_penalty, with
 // `header` the header's file name and `embedded` a function returning its
-// text (hevdp_embed_sources). A model with the line form writes its struct
-// by hand (model/p2_model.hpp).
+// text (hevdp_embed_sources). A model with the line or plane form writes its
+// struct by hand (model/p2_model.hpp, tests/plane_problem.hpp).
 #define HEVDP_SHARED_HEADER_FUNCTIONS(Struct, PREFIX, n_intermediate, n_state_intermediate, header, embedded)        \
   struct Struct {                                                                                                   \
     static ::hevdp::dp::KernelSource kernel_source() { return {header, embedded()}; }                              \
@@ -49,6 +49,11 @@ class SharedHeaderModel : public Model {
   bool has_line_form() const override { return HasLineForm<Functions>::value; }
   KernelSource line_lanes_source() const override {
     if constexpr (HasLineForm<Functions>::value) return Functions::line_lanes_source();
+    return {};
+  }
+  bool has_plane_form() const override { return HasPlaneForm<Functions>::value; }
+  KernelSource plane_lanes_source() const override {
+    if constexpr (HasPlaneForm<Functions>::value) return Functions::plane_lanes_source();
     return {};
   }
   int n_intermediate() const override { return Functions::kIntermediate; }

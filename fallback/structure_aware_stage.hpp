@@ -1,6 +1,7 @@
 // The stage that exploits the memory dimensions (dp_common.h); its OpenCL
 // twin is kernels/structure_aware_stage.cl, and with the line form
-// fallback/line_stage.hpp (kernels/line_stage.cl) runs it. Each
+// fallback/line_stage.hpp (kernels/line_stage.cl) runs it, with the plane
+// form fallback/plane_stage.hpp (kernels/plane_stage.cl). Each
 // (non-memory state, control) pair is evaluated once, the best pair is kept
 // per next memory value, and the memory penalties are added per state. With
 // the candidate order of dp_is_better this gives the full-grid reference's
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "fallback/line_stage.hpp"
+#include "fallback/plane_stage.hpp"
 #include "fallback/prepared_controls.hpp"
 #include "host/dp_memory_layout.hpp"
 #include "host/dp_problem.hpp"
@@ -24,11 +26,15 @@ template <class F, class = void>
 struct HasLineForm : std::false_type {};
 template <class F>
 struct HasLineForm<F, std::enable_if_t<F::kLineForm>> : std::true_type {};
+template <class F, class = void>
+struct HasPlaneForm : std::false_type {};
+template <class F>
+struct HasPlaneForm<F, std::enable_if_t<F::kPlaneForm>> : std::true_type {};
 
 template <class Functions>
 class StructureAwareStage : public BellmanStage {
  public:
-  // isa: the instruction set of the line-form loops (the widest the CPU has
+  // isa: the instruction set of the line- and plane-form loops (the widest the CPU has
   // by default); every choice gives the same bits.
   explicit StructureAwareStage(const Problem&& problem, line::Isa isa = line::best_isa()) = delete;  // would dangle
   explicit StructureAwareStage(const Problem& problem, line::Isa isa = line::best_isa())
@@ -58,17 +64,30 @@ class StructureAwareStage : public BellmanStage {
       if (line_dim >= 0)
         line_ = std::make_unique<LineStage<Functions>>(problem_, layout_, sinter_, penalty_, line_dim, isa_);
     }
+    if constexpr (HasPlaneForm<Functions>::value) {
+      if (PlaneStage<Functions>::applies(problem_))
+        plane_ = std::make_unique<PlaneStage<Functions>>(problem_, sinter_, penalty_[0], isa_);
+    }
   }
 
   void run_backward(Solution& solution, const Progress& progress) override {
     if constexpr (HasLineForm<Functions>::value) {
       if (line_) return line_->run_backward(controls_, solution, progress);
     }
+    if constexpr (HasPlaneForm<Functions>::value) {
+      if (plane_) return plane_->run_backward(controls_, solution, progress);
+    }
     BellmanStage::run_backward(solution, progress);
   }
 
   std::string backend_name() const override { return "cpu"; }
   std::string device_name() const override { return "structure-aware CPU"; }
+  // Which loops run: "line", "plane" (the forms of dp_common.h) or "general".
+  const char* form() const {
+    if (line_) return "line";
+    if (plane_) return "plane";
+    return "general";
+  }
 
   void run(int stage, const StageRows& rows) override {
     const dp_real* params = problem_.params.data();
@@ -77,6 +96,9 @@ class StructureAwareStage : public BellmanStage {
     controls_.prepare(params, exo);
     if constexpr (HasLineForm<Functions>::value) {
       if (line_) return line_->run(controls_, rows);
+    }
+    if constexpr (HasPlaneForm<Functions>::value) {
+      if (plane_) return plane_->run(controls_, rows);
     }
     const int nc = controls_.size();
     const int n_groups = layout_.n_groups;
@@ -134,6 +156,7 @@ class StructureAwareStage : public BellmanStage {
   std::vector<int> same_penalties_as_;  // first_equal_penalty_rows of penalty_
   line::Isa isa_;
   std::unique_ptr<LineStage<Functions>> line_;  // when the model and the grid have the line form
+  std::unique_ptr<PlaneStage<Functions>> plane_;  // when they have the plane form
 };
 
 }  // namespace hevdp::dp

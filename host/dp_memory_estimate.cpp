@@ -79,7 +79,7 @@ std::size_t estimate_device_bytes(const ProblemShape& shape, const Model& model,
                   c * model.n_intermediate() + s * (DP_MAX_DIMS + model.n_state_intermediate()) +
                   2 * rows * s  // the cost-to-go ring and the violation ring
                   + 2 * c + g * g) +
-         sizeof(uint32_t) * (static_cast<std::size_t>(batch) * s + z(shape.n_base()) + 4 * g + 16) +
+         sizeof(uint32_t) * (static_cast<std::size_t>(batch) * s + z(shape.n_base()) + 4 * g + rows + 16) +
          sizeof(dp_state_grid);
 }
 
@@ -112,6 +112,16 @@ MemoryEstimate estimate_memory(const ProblemShape& shape, const Model& model, St
                          + 2 * control_table                                // the two stages in flight
                          + 5 * c * kLineControlBytes                         // selected controls
                          + 2 * sizeof(uint32_t) * s + stages * kStageCounterBytes;
+      }
+      if (model.has_plane_form() && is_plane_grid(shape.state_grid)) {
+        // fallback/plane_stage.hpp: rows along dimension 1 padded to whole blocks.
+        const std::size_t n0 = z(shape.state_grid.dims()[0].size), n1 = z(shape.state_grid.dims()[1].size);
+        const std::size_t blocks_per_row = (n1 + kLineLanes - 1) / kLineLanes;
+        const std::size_t padded = n0 * blocks_per_row * kLineLanes;
+        m.stage_bytes += kReal * (padded * nsi + 4 * (padded + kLineLanes + 1)  // intermediates, rows
+                                  + 2 * n0 * blocks_per_row + n0 + blocks_per_row * kLineLanes)
+                         + 2 * control_table + 3 * c * kPlaneControlBytes + 2 * sizeof(uint32_t) * s +
+                         stages * kStageCounterBytes;
       }
       break;
     }

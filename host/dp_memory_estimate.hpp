@@ -49,10 +49,11 @@ struct MemoryEstimate {
   std::string breakdown() const;  // "cost-to-go 12.0 MiB, ..."
 };
 
-// sizeof(line::Control) and sizeof(StageCounters) of fallback/ and line::kLanes
-// (tests/memory_estimate_test.cpp checks them), so that the engine need not
-// include its backends.
+// sizeof(line::Control), sizeof(plane::Control) and sizeof(StageCounters) of
+// fallback/ and line::kLanes (tests/memory_estimate_test.cpp checks them), so
+// that the engine need not include its backends.
 constexpr std::size_t kLineControlBytes = 40;
+constexpr std::size_t kPlaneControlBytes = 24;
 constexpr std::size_t kStageCounterBytes = 64;
 constexpr std::size_t kLineLanes = 32;
 

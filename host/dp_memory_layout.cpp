@@ -64,4 +64,11 @@ int line_dimension(const StateGrid& grid) {
   return line_dim;
 }
 
+bool is_plane_grid(const StateGrid& grid) {
+  if (grid.n_dims() != 2) return false;
+  for (const StateDim& dim : grid.dims())
+    if (dim.memory || dim.kind != DP_CONTINUOUS || dim.size < 2) return false;
+  return true;
+}
+
 }  // namespace hevdp::dp

@@ -61,4 +61,8 @@ std::vector<int> first_equal_penalty_rows(const std::vector<dp_real>& table, int
 // dimension when it is continuous with two nodes or more, else -1.
 int line_dimension(const StateGrid& grid);
 
+// Whether a grid has the plane form's shape (kernels/dp_common.h): exactly
+// two dimensions, both continuous with two nodes or more, none a memory one.
+bool is_plane_grid(const StateGrid& grid);
+
 }  // namespace hevdp::dp

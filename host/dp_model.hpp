@@ -44,6 +44,10 @@ class Model {
   // The line form's per-lane header that the model's header includes
   // (stamped per lane width, like kernels/dp_lanes.h); empty without one.
   virtual KernelSource line_lanes_source() const { return {}; }
+  // Whether the header also has the plane form (kernels/dp_common.h), and
+  // its per-lane header, as for the line form.
+  virtual bool has_plane_form() const { return false; }
+  virtual KernelSource plane_lanes_source() const { return {}; }
   // The scalar reference Bellman stage for this model (fallback/).
   virtual std::unique_ptr<BellmanStage> make_reference_stage(const Problem& problem) const = 0;
   // The CPU stage that evaluates each pair once per non-memory state (fallback/).
@@ -54,7 +58,9 @@ class Model {
 // Functions must provide: kName (the function prefix), kIntermediate,
 // kStateIntermediate, prepare_control, prepare_state, transition, memory_penalty and
 // kernel_source() (the embedded header's KernelSource); with kLineForm also
-// line_cost, line_next, line_memory and line_lanes_source(). Defined in
+// line_cost, line_next, line_memory and line_lanes_source(); with kPlaneForm
+// plane_cost, plane_next, plane_lanes_source() and plane_blocks (the
+// per-instruction-set loops of fallback/plane_lanes.hpp). Defined in
 // fallback/shared_header_model.hpp, with the CPU stages it makes.
 template <class Functions>
 class SharedHeaderModel;

@@ -13,6 +13,8 @@ const char* hevdp_embedded_prepared_controls_cl();
 const char* hevdp_embedded_reference_stage_cl();
 const char* hevdp_embedded_structure_aware_stage_cl();
 const char* hevdp_embedded_line_stage_cl();
+const char* hevdp_embedded_plane_stage_cl();
+const char* hevdp_embedded_uniform_violation_cl();
 
 namespace hevdp::dp {
 namespace {
@@ -46,7 +48,8 @@ void expand(const std::string& text, const std::vector<KernelSource>& files, int
 
 std::string opencl_program_source(const Model& model, int n_groups, int lanes) {
   const KernelSource model_source = model.kernel_source();
-  const KernelSource model_lanes = model.line_lanes_source();
+  // A model's per-lane header, of its line or its plane form.
+  const KernelSource model_lanes = model.has_line_form() ? model.line_lanes_source() : model.plane_lanes_source();
   std::vector<KernelSource> files = {{"dp_common.h", hevdp_embedded_dp_common_h()},
                                      {"dp_lanes.h", hevdp_embedded_dp_lanes_h()},
                                      {"dp_vector_lanes.h", hevdp_embedded_dp_vector_lanes_h()},
@@ -54,6 +57,8 @@ std::string opencl_program_source(const Model& model, int n_groups, int lanes) {
                                      {"reference_stage.cl", hevdp_embedded_reference_stage_cl()},
                                      {"structure_aware_stage.cl", hevdp_embedded_structure_aware_stage_cl()},
                                      {"line_stage.cl", hevdp_embedded_line_stage_cl()},
+                                     {"plane_stage.cl", hevdp_embedded_plane_stage_cl()},
+                                     {"uniform_violation.cl", hevdp_embedded_uniform_violation_cl()},
                                      model_source};
   if (!model_lanes.name.empty()) files.push_back(model_lanes);
   const std::string prefix = model.name();
@@ -76,16 +81,25 @@ std::string opencl_program_source(const Model& model, int n_groups, int lanes) {
         "#define DP_MODEL_LINE_NEXT {0}_line_next\n"
         "#define DP_MODEL_LINE_MEMORY {0}_line_memory\n",
         prefix);
-    if (lanes > 1 && model_lanes.name.empty())
-      throw std::logic_error("model '" + prefix + "' has the line form but no line_lanes_source()");
-    if (lanes > 1)  // the per-lane functions once more, on vectors (same names, overloaded)
-      top += fmt::format("#include \"dp_vector_lanes.h\"\n#include \"dp_lanes.h\"\n#include \"{}\"\n", model_lanes.name);
+  }
+  if (model.has_plane_form())
+    top += fmt::format(
+        "#define DP_MODEL_PLANE_COST {0}_plane_cost\n"
+        "#define DP_MODEL_PLANE_NEXT {0}_plane_next\n",
+        prefix);
+  if (lanes > 1 && (model.has_line_form() || model.has_plane_form())) {
+    if (model_lanes.name.empty())
+      throw std::logic_error("model '" + prefix + "' has the line or plane form but no lanes header");
+    // the per-lane functions once more, on vectors (same names, overloaded)
+    top += fmt::format("#include \"dp_vector_lanes.h\"\n#include \"dp_lanes.h\"\n#include \"{}\"\n", model_lanes.name);
   }
   top +=
       "#include \"prepared_controls.cl\"\n"
       "#include \"reference_stage.cl\"\n"
       "#include \"structure_aware_stage.cl\"\n"
-      "#include \"line_stage.cl\"\n";
+      "#include \"line_stage.cl\"\n"
+      "#include \"plane_stage.cl\"\n"
+      "#include \"uniform_violation.cl\"\n";
   std::string out;
   expand(top, files, 0, out);
   return out;

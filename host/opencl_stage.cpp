@@ -67,7 +67,8 @@ OpenClStage::OpenClStage(const Problem& problem, const Model& model, const OpenC
     const MemoryLayout& layout = layout_;
     const int line_dim = options.structure_aware && model.has_line_form() ? line_dimension(problem.states) : -1;
     line_form_ = line_dim >= 0;
-    lanes_ = line_form_ ? options_.lanes : 1;
+    plane_form_ = options.structure_aware && model.has_plane_form() && is_plane_grid(problem.states);
+    lanes_ = line_form_ || plane_form_ ? options_.lanes : 1;
     try {
       // No -cl-mad-enable or fast-math: bits must match the reference.
       program_ = build_opencl_program(context_, device, opencl_program_source(model, layout.n_groups, lanes_), "",
@@ -94,6 +95,7 @@ OpenClStage::OpenClStage(const Problem& problem, const Model& model, const OpenC
     b.n_exo = static_cast<cl_int>(problem.n_exo);
     b.n_u = static_cast<cl_int>(problem.controls.n_dims());
     b.n_controls = static_cast<cl_int>(n_controls_);
+    b.n_states = static_cast<cl_int>(n_states_);
 
     prepare_states_ = prepare_states_kernel(program_, b);
     queue_.enqueueNDRangeKernel(prepare_states_, cl::NullRange, global_range(n_states_), cl::NullRange);
@@ -115,6 +117,11 @@ OpenClStage::OpenClStage(const Problem& problem, const Model& model, const OpenC
       b.block_violation_ring =
           cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(dp_real) * (batch_ + 1) * std::max(1LL, work_items_));
       kernels_ = line_stage_kernels(program_, b);
+    } else if (plane_form_) {
+      b.plane_costs = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(dp_real) * std::max(1LL, n_controls_));
+      b.uniform_mismatch = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(cl_int) * (batch_ + 1));
+      kernels_ = plane_stage_kernels(program_, b);
+      uniform_violation_ = uniform_violation_kernel(program_, b);
     } else {
       kernels_ = options.structure_aware ? structure_aware_stage_kernels(program_, b) : reference_stage_kernels(program_, b);
     }
@@ -139,6 +146,36 @@ void OpenClStage::enqueue_stage(int stage, int next_row, int out_row, int policy
   const auto n = static_cast<int>(n_states_);
   kernels_.stage.setArg(0, dp_ring_rows{next_row * n, out_row * n, policy_row * n});
   queue_.enqueueNDRangeKernel(kernels_.stage, cl::NullRange, global_range(work_items_), local);
+  if (plane_form_) check_uniform_violation(out_row);
+}
+
+// dp_check_uniform_violation on a ring row whose flag is 0.
+void OpenClStage::check_uniform_violation(int ring_row) {
+  uniform_violation_.setArg(0, static_cast<cl_int>(ring_row));
+  queue_.enqueueNDRangeKernel(uniform_violation_, cl::NullRange, global_range(n_states_),
+                              options_.local_size > 0 ? cl::NDRange(options_.local_size) : cl::NullRange);
+}
+
+// What the kernels of the stage before need to know of a violation row the
+// host uploads: the line form's block values, the plane form's flag.
+void OpenClStage::uploaded_violation(const dp_real* violation, int ring_row) {
+  upload_block_violation(violation, ring_row);
+  if (!plane_form_) return;
+  const cl_int zero = 0;
+  queue_.enqueueWriteBuffer(buffers_.uniform_mismatch, CL_TRUE, sizeof(cl_int) * ring_row, sizeof(cl_int), &zero);
+  check_uniform_violation(ring_row);
+}
+
+// The per-row values beside a ring row copied to another row.
+void OpenClStage::copy_ring_row_flags(int from_row, int to_row) {
+  if (line_form_) {
+    const std::size_t blocks = sizeof(dp_real) * work_items_;
+    queue_.enqueueCopyBuffer(buffers_.block_violation_ring, buffers_.block_violation_ring, from_row * blocks,
+                             to_row * blocks, blocks);
+  }
+  if (plane_form_)
+    queue_.enqueueCopyBuffer(buffers_.uniform_mismatch, buffers_.uniform_mismatch, sizeof(cl_int) * from_row,
+                             sizeof(cl_int) * to_row, sizeof(cl_int));
 }
 
 void OpenClStage::params_changed() {
@@ -174,7 +211,7 @@ void OpenClStage::run(int stage, const StageRows& rows) {
     const std::size_t row = sizeof(dp_real) * n_states_;
     queue_.enqueueWriteBuffer(buffers_.cost_to_go_ring, CL_FALSE, row, row, rows.cost_to_go_next);
     queue_.enqueueWriteBuffer(buffers_.violation_ring, CL_FALSE, row, row, rows.violation_next);
-    upload_block_violation(rows.violation_next, 1);
+    uploaded_violation(rows.violation_next, 1);
     enqueue_stage(stage, 1, 0, 0);
     queue_.enqueueReadBuffer(buffers_.cost_to_go_ring, CL_FALSE, 0, row, rows.cost_to_go);
     queue_.enqueueReadBuffer(buffers_.violation_ring, CL_FALSE, 0, row, rows.violation);
@@ -194,7 +231,7 @@ void OpenClStage::run_backward(Solution& sol, const Progress& progress) {
     int n = std::min(batch_, top + 1);
     queue_.enqueueWriteBuffer(buffers_.cost_to_go_ring, CL_FALSE, n * row, row, sol.cost_to_go_at(sol.n_stages));
     queue_.enqueueWriteBuffer(buffers_.violation_ring, CL_FALSE, n * row, row, sol.violation_at(sol.n_stages));
-    upload_block_violation(sol.violation_at(sol.n_stages), n);
+    uploaded_violation(sol.violation_at(sol.n_stages), n);
     while (top >= 0) {
       const int low = top - n + 1;
       for (int k = top; k >= low; --k) enqueue_stage(k, k - low + 1, k - low, k - low);
@@ -208,10 +245,7 @@ void OpenClStage::run_backward(Solution& sol, const Progress& progress) {
       if (next_n > 0) {
         queue_.enqueueCopyBuffer(buffers_.cost_to_go_ring, buffers_.cost_to_go_ring, 0, next_n * row, row);
         queue_.enqueueCopyBuffer(buffers_.violation_ring, buffers_.violation_ring, 0, next_n * row, row);
-        if (line_form_) {
-          const std::size_t blocks = sizeof(dp_real) * work_items_;
-          queue_.enqueueCopyBuffer(buffers_.block_violation_ring, buffers_.block_violation_ring, 0, next_n * blocks, blocks);
-        }
+        copy_ring_row_flags(0, next_n);
       }
       n = next_n;
     }

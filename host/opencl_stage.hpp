@@ -30,6 +30,9 @@ class OpenClStage : public BellmanStage {
 
   std::string backend_name() const override { return "opencl"; }
   std::string device_name() const override { return device_.name; }
+  // Which kernels run: "line", "plane" (the forms of dp_common.h), or
+  // "general" (dp_structure_aware_stage, dp_reference_stage).
+  const char* form() const { return line_form_ ? "line" : plane_form_ ? "plane" : "general"; }
   void run(int stage, const StageRows& rows) override;
   void run_backward(Solution& solution, const Progress& progress) override;
   void params_changed() override;  // uploads the params (and the memory penalty table) and prepares the states again
@@ -40,13 +43,17 @@ class OpenClStage : public BellmanStage {
  private:
   void enqueue_stage(int stage, int next_row, int out_row, int policy_row);
   void upload_block_violation(const dp_real* violation, int ring_row);
+  void check_uniform_violation(int ring_row);
+  void uploaded_violation(const dp_real* violation, int ring_row);
+  void copy_ring_row_flags(int from_row, int to_row);
   cl::NDRange global_range(long long items) const;
 
   const Problem& problem_;
   const Model& model_;
   MemoryLayout layout_;
-  bool line_form_ = false;  // the line-form kernels
-  int lanes_ = 1;           // states per work item of the line-form kernel
+  bool line_form_ = false;   // the line-form kernels
+  bool plane_form_ = false;  // the plane-form kernels
+  int lanes_ = 1;            // states per work item of the line- and plane-form kernels
   OpenClDevice device_;
   OpenClOptions options_;
   int batch_ = 1;
@@ -56,6 +63,7 @@ class OpenClStage : public BellmanStage {
   cl::CommandQueue queue_;
   cl::Program program_;
   cl::Kernel prepare_states_;
+  cl::Kernel uniform_violation_;  // plane form: after each stage kernel
   OpenClStageKernels kernels_;
   long long work_items_ = 0;  // states, or base states when structure-aware
   OpenClStageBuffers buffers_;

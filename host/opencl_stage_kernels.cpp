@@ -50,4 +50,17 @@ OpenClStageKernels line_stage_kernels(const cl::Program& program, const OpenClSt
                        b.block_violation_ring)};
 }
 
+OpenClStageKernels plane_stage_kernels(const cl::Program& program, const OpenClStageBuffers& b) {
+  return {bound_kernel(program, "dp_prepare_plane_controls", kStageSetLater, b.params, b.exo, b.n_exo, b.controls,
+                       b.n_u, b.n_controls, b.inter, b.plane_costs),
+          bound_kernel(program, "dp_plane_stage", kRowsSetLater, b.params, b.grid, b.n_controls, b.inter, b.states,
+                       b.sinter, b.memory_penalty, b.cost_to_go_ring, b.violation_ring, b.policy_ring, b.plane_costs,
+                       b.uniform_mismatch)};
+}
+
+cl::Kernel uniform_violation_kernel(const cl::Program& program, const OpenClStageBuffers& b) {
+  return bound_kernel(program, "dp_check_uniform_violation", kStageSetLater, b.violation_ring, b.n_states,
+                      b.uniform_mismatch);
+}
+
 }  // namespace hevdp::dp

@@ -4,6 +4,7 @@
 //   reference_stage_kernels        dp_prepare_controls, dp_reference_stage        (kernels/reference_stage.cl)
 //   structure_aware_stage_kernels  dp_prepare_controls, dp_structure_aware_stage  (kernels/structure_aware_stage.cl)
 //   line_stage_kernels             dp_prepare_line_controls, dp_line_stage        (kernels/line_stage.cl)
+//   plane_stage_kernels            dp_prepare_plane_controls, dp_plane_stage      (kernels/plane_stage.cl)
 // Argument 0 is what changes per stage: the stage for the prepare kernel,
 // the ring rows (dp_ring_rows) for the stage kernel; OpenClStage sets it.
 #pragma once
@@ -24,7 +25,10 @@ struct OpenClStageBuffers {
   // Line stage: per control its line cost and group; per ring row and work
   // item its states' violation if one value, else NaN.
   cl::Buffer line_controls, block_violation_ring;
-  cl_int n_exo = 0, n_u = 0, n_controls = 0, n_base = 0, line_dim = -1;
+  // Plane stage: per control its plane cost; per ring row whether its
+  // violation is not one value (kernels/uniform_violation.cl).
+  cl::Buffer plane_costs, uniform_mismatch;
+  cl_int n_exo = 0, n_u = 0, n_controls = 0, n_base = 0, line_dim = -1, n_states = 0;
 };
 
 struct OpenClStageKernels {
@@ -39,5 +43,11 @@ cl::Kernel prepare_states_kernel(const cl::Program& program, const OpenClStageBu
 OpenClStageKernels reference_stage_kernels(const cl::Program& program, const OpenClStageBuffers& b);
 OpenClStageKernels structure_aware_stage_kernels(const cl::Program& program, const OpenClStageBuffers& b);
 OpenClStageKernels line_stage_kernels(const cl::Program& program, const OpenClStageBuffers& b);
+OpenClStageKernels plane_stage_kernels(const cl::Program& program, const OpenClStageBuffers& b);
+
+// dp_check_uniform_violation (kernels/uniform_violation.cl): after each
+// stage kernel of the plane form, on the row it wrote (argument 0, set
+// later), and on each violation row the host uploads.
+cl::Kernel uniform_violation_kernel(const cl::Program& program, const OpenClStageBuffers& b);
 
 }  // namespace hevdp::dp

@@ -58,6 +58,26 @@
  *   void    <model>_line_memory(params, inter, u, x_next)
  *             the next memory values.
  * Its transition must be exactly these three put together (p2_transition).
+ *
+ * Plane form (optional, used by the vectorized CPU plane stage and the
+ * plane-form OpenCL kernel). A model on a grid of exactly two state
+ * dimensions, both continuous, no memory dimensions, whose stage cost does
+ * not depend on the state, may also provide
+ *   dp_real <model>_plane_cost(params, inter)
+ *             the stage cost (there is no memory penalty to leave out);
+ *             INFINITY only for a control infeasible at this stage for
+ *             every state (never needed, but allowed).
+ *   dp_lane_real <model>_plane_next(params, inter, sinter, sinter_stride, x0, x1, x1_next)
+ *             the next value of dimension 0, INFINITY when the pair is
+ *             infeasible, and dimension 1's in *x1_next (dp_lane_real*);
+ *             state intermediate i is sinter[i * sinter_stride]. Selects,
+ *             not branches, in lane types, in the model's lanes header, as
+ *             the line form's line_next (tests/plane_lanes.h).
+ * Its transition must be exactly these two put together
+ * (tests/plane_model.h), and its memory penalty a constant (it reads no
+ * dimension). The stages lay lanes along dimension 1 (stride 1) and
+ * interpolate with dp_plane_node and dp_plane_value (dp_lanes.h), which are
+ * dp_locate and dp_blend's arithmetic for two continuous dimensions.
  */
 #ifndef HEVDP_DP_COMMON_H
 #define HEVDP_DP_COMMON_H
@@ -208,7 +228,13 @@ DP_INLINE dp_real dp_blend(const dp_location* loc, DP_GLOBAL const dp_real* valu
   /* Shortcuts with the same arithmetic as the general reduction below. */
   if (n_cont == 0) return values[base];
   if (n_cont == 1) return dp_lerp(values[base], values[base + loc->cont_stride[0]], loc->cont_weight[0]);
-  dp_real corner[DP_MAX_CORNERS];
+  if (n_cont == 2) {
+    int s0 = loc->cont_stride[0];
+    int s1 = loc->cont_stride[1];
+    return dp_bilerp(values[base], values[base + s0], values[base + s1], values[base + s0 + s1], loc->cont_weight[0],
+                     loc->cont_weight[1]);
+  }
+  dp_real corner[DP_MAX_CORNERS] = {0}; /* all set below; GCC cannot tell */
   int n_corners = 1 << n_cont;
   for (int c = 0; c < n_corners; ++c) {
     int offset = base;

@@ -1,6 +1,6 @@
 /*
- * The arithmetic of the line form (dp_common.h) that runs once per state:
- * locating a value on the line, blending the cost-to-go, adding the memory
+ * The arithmetic of the line and plane forms (dp_common.h) that runs once per
+ * state: locating a next state, blending the cost-to-go, adding the memory
  * penalty and the argmin's order. Written once, generic in the lane type, and
  * stamped once per lane width (no include guard on purpose):
  *   - dp_common.h includes it with one state per lane (dp_lane_real is
@@ -111,6 +111,55 @@ DP_LANE_FN dp_lane_real dp_line_value_uniform(dp_lane_real at_node, dp_lane_real
   dp_lane_real h = dp_past_edge((dp_lane_real)uniform, outside);
   *violation = value < INFINITY ? h : (dp_lane_real)INFINITY;
   return value;
+}
+
+/* The plane form's interpolation (dp_common.h), two continuous dimensions:
+ * where a next state (x0, x1) lies, as dp_locate finds it on a grid whose
+ * only dimensions these are. Returns the flat index of its lowest corner,
+ * node0 * row_stride + node1 (row_stride: dimension 0's stride in the rows
+ * read, the grid's or a padded copy's); *outside is the larger of the two
+ * dimensions' distances past an edge (dp_locate's maximum, from -INFINITY);
+ * *valid is false when either value is not a number. */
+DP_LANE_FN dp_lane_int dp_plane_node(const dp_state_grid* g, int row_stride, dp_lane_real x0, dp_lane_real x1,
+                                     dp_lane_real* weight0, dp_lane_real* weight1, dp_lane_real* outside,
+                                     dp_lane_int* valid) {
+  dp_lane_real outside0;
+  dp_lane_real outside1;
+  dp_lane_int valid0;
+  dp_lane_int valid1;
+  dp_lane_int node0 = dp_line_node(g->lo[0], g->step[0], g->inv_step[0], g->size[0], x0, weight0, &outside0, &valid0);
+  dp_lane_int node1 = dp_line_node(g->lo[1], g->step[1], g->inv_step[1], g->size[1], x1, weight1, &outside1, &valid1);
+  *outside = outside1 > outside0 ? outside1 : outside0;
+  *valid = valid0 & valid1;
+  return node0 * row_stride + node1;
+}
+
+/* The bilinear blend of dp_blend with two continuous dimensions: corners
+ * c<i0><i1> (c10 one step along dimension 0), along dimension 0 first. */
+DP_LANE_FN dp_lane_real dp_bilerp(dp_lane_real c00, dp_lane_real c10, dp_lane_real c01, dp_lane_real c11,
+                                  dp_lane_real weight0, dp_lane_real weight1) {
+  return dp_lerp(dp_lerp(c00, c10, weight0), dp_lerp(c01, c11, weight0), weight1);
+}
+
+/* dp_line_value for the plane form, after the loads of both value functions
+ * at the four corners dp_plane_node found: the blends along dimension 0,
+ * then dp_line_value's along dimension 1 (dp_bilerp's order). */
+DP_LANE_FN dp_lane_real dp_plane_value(dp_lane_real c00, dp_lane_real c10, dp_lane_real c01, dp_lane_real c11,
+                                       dp_lane_real v00, dp_lane_real v10, dp_lane_real v01, dp_lane_real v11,
+                                       dp_lane_real weight0, dp_lane_real weight1, dp_lane_real outside,
+                                       dp_lane_int valid, dp_lane_real* violation) {
+  return dp_line_value(dp_lerp(c00, c10, weight0), dp_lerp(c01, c11, weight0), dp_lerp(v00, v10, weight0),
+                       dp_lerp(v01, v11, weight0), weight1, outside, valid, violation);
+}
+
+/* dp_plane_value where the next stage's violation is one value everywhere
+ * (dp_line_value_uniform): its bilinear blend is that value. */
+DP_LANE_FN dp_lane_real dp_plane_value_uniform(dp_lane_real c00, dp_lane_real c10, dp_lane_real c01,
+                                               dp_lane_real c11, dp_lane_real weight0, dp_lane_real weight1,
+                                               dp_real uniform, dp_lane_real outside, dp_lane_int valid,
+                                               dp_lane_real* violation) {
+  return dp_line_value_uniform(dp_lerp(c00, c10, weight0), dp_lerp(c01, c11, weight0), weight1, uniform, outside,
+                               valid, violation);
 }
 
 /* Total of a pair from the part before the memory penalty. */

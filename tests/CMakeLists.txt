@@ -7,8 +7,15 @@ set(HEVDP_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Folder wi
 # The tests' own model, embedded for the OpenCL build like the real ones.
 hevdp_embed_sources(${CMAKE_CURRENT_BINARY_DIR}/embedded_test_models.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/integrator_model.h
-  ${CMAKE_CURRENT_SOURCE_DIR}/min_energy_model.h)
-add_library(hevdp_test_models STATIC ${CMAKE_CURRENT_BINARY_DIR}/embedded_test_models.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/min_energy_model.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/plane_model.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/plane_lanes.h)
+# The plane-form test model's vector loops, built as a model's (CMakeLists.txt).
+add_library(hevdp_test_models STATIC ${CMAKE_CURRENT_BINARY_DIR}/embedded_test_models.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/plane_model_lanes.cpp)
+target_link_libraries(hevdp_test_models PUBLIC hevdp_dp)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/plane_model_lanes.cpp PROPERTIES
+  COMPILE_OPTIONS "${HEVDP_LINE_LANES_FLAGS}")
 
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${TEST_SOURCES})

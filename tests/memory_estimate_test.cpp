@@ -29,6 +29,7 @@ using namespace hevdp;
 namespace {
 
 static_assert(sizeof(dp::line::Control) == dp::kLineControlBytes);
+static_assert(sizeof(dp::plane::Control) == dp::kPlaneControlBytes);
 static_assert(sizeof(dp::StageCounters) == dp::kStageCounterBytes);
 static_assert(dp::line::kLanes == static_cast<int>(dp::kLineLanes));
 

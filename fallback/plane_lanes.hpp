@@ -1,0 +1,238 @@
+// The inner loops of the CPU stage for models in plane form
+// (kernels/dp_common.h): a block of kLanes neighbouring states along
+// dimension 1, in one row of dimension 0, shares each control's prepared
+// data, and every lane runs the reference's IEEE operations in the
+// reference's order (dp_plane_node, dp_plane_value), so vector lanes give
+// the scalar bits. Compiled once per instruction set, as line_lanes.hpp;
+// the stage picks the widest the CPU has.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "dp_common.h"
+#include "fallback/line_lanes.hpp"
+
+namespace hevdp::dp::plane {
+
+using line::Isa;
+
+// A control that can be feasible at this stage (finite plane cost).
+struct Control {
+  int index;  // flat control index
+  dp_real cost;
+  const dp_real* inter;
+};
+
+// Rows along dimension 1 are padded to whole blocks of lanes: row i0 starts
+// at i0 * row_length in the padded arrays (x1, sinter, rows_*), so that no
+// block straddles two rows.
+struct Stage {
+  const dp_real* params;
+  const Control* controls;
+  int n_controls;
+  dp_state_grid grid;
+  int row_length;      // dimension 1's size padded to whole blocks
+  int blocks_per_row;
+  const dp_real* x0;     // dimension 0's value of row i0
+  const dp_real* x1;     // dimension 1's value of padded column j, padded with the last one
+  const dp_real* sinter;  // intermediate i of padded state p at [i * sinter_stride + p], padded the same way
+  int sinter_stride;
+  dp_real memory_penalty;  // the one entry of the penalty table (no memory dimension)
+  // The next stage's cost-to-go and violation, padded rows ([i0 * row_length
+  // + i1]; loads past the last row's end stay inside their slack).
+  const dp_real* rows_next;
+  const dp_real* violation_rows_next;
+  dp_real* cost_to_go;  // this stage's outputs, the grid's flat order
+  dp_real* violation;
+  uint32_t* policy;
+  dp_real* rows_out;  // cost-to-go and violation again, padded, for the stage before
+  dp_real* violation_rows_out;
+  // Whether the next stage's violation is one value at every state, and
+  // which (dp_plane_value_uniform).
+  bool violation_next_is_uniform;
+  dp_real violation_next_uniform;
+  // Per block of this stage: its states' violation where they all have the
+  // same, NaN otherwise; the stage before reduces them (one_value).
+  dp_real* block_violation;
+};
+
+// Slack after the last padded row of rows_next: a block's contiguous loads
+// run to lanes values past its lowest corner.
+inline int row_slack(int lanes) { return lanes + 1; }
+
+// Per thread: the best pair per lane (one group: no memory dimension) and
+// the lane buffers.
+struct Scratch {
+  dp_real* violation_key;
+  dp_real* before;
+  int* control;
+  // 2 x 3 x lanes: weights along dimensions 0 and 1, distance past the
+  // edge; then 8 x lanes: cost-to-go and violation at the four corners
+  dp_real* lane_real;
+  int* lane_int;  // 2 x 2 x lanes: lowest corner, valid
+  int lanes;      // kLanes, read at run time (line::Scratch::lanes says why)
+};
+
+template <class F, int kLanes>
+__attribute__((always_inline)) inline void run_block(const Stage& s, int block, const Scratch& w) {
+  const int i0 = block / s.blocks_per_row;
+  const int j0 = (block % s.blocks_per_row) * kLanes;
+  const int first = i0 * s.row_length + j0;  // padded index of lane 0
+  const int n1 = s.grid.size[1];
+  const int n_valid = n1 - j0 < kLanes ? n1 - j0 : kLanes;
+  const int lanes = w.lanes;
+  const int r = s.row_length;
+  const dp_real x0 = s.x0[i0];
+  const dp_real* x1 = s.x1 + j0;
+  const dp_real* sinter = s.sinter + first;
+  const dp_state_grid* g = &s.grid;
+  dp_clear_candidates(kLanes, w.violation_key, w.before, w.control);
+  dp_real least_violation[kLanes];
+  for (int l = 0; l < kLanes; ++l) least_violation[l] = INFINITY;
+  dp_real* c00 = w.lane_real + 6 * lanes;
+  dp_real* c10 = c00 + lanes;
+  dp_real* c01 = c00 + 2 * lanes;
+  dp_real* c11 = c00 + 3 * lanes;
+  dp_real* v00 = c00 + 4 * lanes;
+  dp_real* v10 = c00 + 5 * lanes;
+  dp_real* v01 = c00 + 6 * lanes;
+  dp_real* v11 = c00 + 7 * lanes;
+  // The first half of the next control (its next state and corner) runs
+  // before the second half of this one, so that the model's square roots
+  // and divisions overlap the loads (line_lanes.hpp); buffers alternate.
+  auto locate = [&](int a) {
+    const Control& c = s.controls[a];
+    dp_real* weight0 = w.lane_real + (a & 1) * 3 * lanes;
+    dp_real* weight1 = weight0 + lanes;
+    dp_real* outside = weight0 + 2 * lanes;
+    int* corner = w.lane_int + (a & 1) * 2 * lanes;
+    int* valid = corner + lanes;
+#pragma omp simd
+    for (int l = 0; l < lanes; ++l) {
+      dp_real x1_next;
+      const dp_real x0_next = F::plane_next(s.params, c.inter, sinter + l, s.sinter_stride, x0, x1[l], &x1_next);
+      corner[l] = dp_plane_node(g, r, x0_next, x1_next, &weight0[l], &weight1[l], &outside[l], &valid[l]);
+    }
+  };
+  if (s.n_controls > 0) locate(0);
+  for (int a = 0; a < s.n_controls; ++a) {
+    const Control& c = s.controls[a];
+    const dp_real* weight0 = w.lane_real + (a & 1) * 3 * lanes;
+    const dp_real* weight1 = weight0 + lanes;
+    const dp_real* outside = weight0 + 2 * lanes;
+    const int* corner = w.lane_int + (a & 1) * 2 * lanes;
+    const int* valid = corner + lanes;
+    const bool uniform = s.violation_next_is_uniform;
+    // Neighbouring states along dimension 1 mostly land on neighbouring
+    // nodes: then each corner's loads are one contiguous run, which
+    // vectorizes; otherwise one load at a time. Padding lanes do not count
+    // (their loads stay inside the padded rows and their results are dropped).
+    int scattered = 0;
+    for (int l = 0; l < n_valid; ++l) scattered |= corner[l] - l - corner[0];
+    auto load = [&](const dp_real* rows, dp_real* at00, dp_real* at10, dp_real* at01, dp_real* at11) {
+      if (scattered == 0) {
+        const dp_real* row = rows + corner[0];
+#pragma omp simd  // the rows are read-only here, the lane buffers other memory
+        for (int l = 0; l < lanes; ++l) {
+          at00[l] = row[l];
+          at01[l] = row[l + 1];
+          at10[l] = row[l + r];
+          at11[l] = row[l + r + 1];
+        }
+      } else {
+        for (int l = 0; l < lanes; ++l) {
+          const dp_real* row = rows + corner[l];
+          at00[l] = row[0];
+          at01[l] = row[1];
+          at10[l] = row[r];
+          at11[l] = row[r + 1];
+        }
+      }
+    };
+    load(s.rows_next, c00, c10, c01, c11);
+    if (!uniform) load(s.violation_rows_next, v00, v10, v01, v11);
+    if (a + 1 < s.n_controls) locate(a + 1);
+    // Controls come in index order (dp_offer_to_group).
+    auto offer = [&](int l, dp_real before, dp_real violation) {
+      least_violation[l] = dp_least(least_violation[l], violation);
+      dp_offer_to_group(dp_violation_key(violation), before, c.index, &w.violation_key[l], &w.before[l],
+                        &w.control[l]);
+    };
+    if (uniform) {
+      const dp_real u = s.violation_next_uniform;
+#pragma omp simd
+      for (int l = 0; l < lanes; ++l) {
+        dp_real violation;
+        const dp_real before = c.cost + dp_plane_value_uniform(c00[l], c10[l], c01[l], c11[l], weight0[l], weight1[l],
+                                                               u, outside[l], valid[l], &violation);
+        offer(l, before, violation);
+      }
+    } else {
+#pragma omp simd
+      for (int l = 0; l < lanes; ++l) {
+        dp_real violation;
+        const dp_real before =
+            c.cost + dp_plane_value(c00[l], c10[l], c01[l], c11[l], v00[l], v10[l], v01[l], v11[l], weight0[l],
+                                    weight1[l], outside[l], valid[l], &violation);
+        offer(l, before, violation);
+      }
+    }
+  }
+  bool same_violation = true;
+  for (int l = 1; l < n_valid; ++l) same_violation = same_violation && least_violation[l] == least_violation[0];
+  s.block_violation[block] = same_violation ? least_violation[0] : NAN;
+  // The one group's best with the memory penalty into it, in the full order.
+  const int group = 0;
+  dp_real best_violation_key[kLanes];
+  dp_real best_total[kLanes];
+  dp_real best_before[kLanes];
+  int best_control[kLanes];
+  dp_best_over_groups(lanes, &group, 1, &s.memory_penalty, w.violation_key, w.before, w.control, best_violation_key,
+                      best_total, best_before, best_control);
+  const int state = i0 * n1 + j0;
+  for (int l = 0; l < n_valid; ++l) {
+    s.cost_to_go[state + l] = best_total[l];
+    s.violation[state + l] = least_violation[l];
+    s.policy[state + l] = static_cast<uint32_t>(best_control[l]);
+    s.rows_out[first + l] = best_total[l];
+    s.violation_rows_out[first + l] = least_violation[l];
+  }
+}
+
+// Lanes per block, as line::kLanes (the same trade-off between hiding each
+// control's latency and having blocks enough for the threads).
+constexpr int kLanes = line::kLanes;
+
+// Blocks [begin, end), one build per instruction set; a model instantiates
+// them in a source file of its own compiled with HEVDP_LINE_LANES_FLAGS
+// (CMakeLists.txt), as for the line form.
+template <class F>
+void run_blocks_baseline(const Stage& s, int begin, int end, const Scratch& w) {
+  for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b, w);
+}
+
+#ifdef HEVDP_LINE_WIDE_BUILDS
+template <class F>
+__attribute__((target("avx2"))) void run_blocks_avx2(const Stage& s, int begin, int end, const Scratch& w) {
+  for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b, w);
+}
+template <class F>
+__attribute__((target("avx512f,prefer-vector-width=512"))) void run_blocks_avx512(const Stage& s, int begin, int end,
+                                                                                   const Scratch& w) {
+  for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b, w);
+}
+#endif
+
+template <class F>
+void run_blocks(Isa isa, const Stage& s, int begin, int end, const Scratch& w) {
+  switch (isa) {
+#ifdef HEVDP_LINE_WIDE_BUILDS
+    case Isa::kAvx512: run_blocks_avx512<F>(s, begin, end, w); break;
+    case Isa::kAvx2: run_blocks_avx2<F>(s, begin, end, w); break;
+#endif
+    default: run_blocks_baseline<F>(s, begin, end, w); break;
+  }
+}
+
+}  // namespace hevdp::dp::plane
