@@ -77,7 +77,7 @@ set(HEVDP_LINE_LANES_FLAGS -fno-math-errno -fno-trapping-math)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # clang (the sanitizer and fuzz builds) has no such flag
   list(APPEND HEVDP_LINE_LANES_FLAGS -fno-thread-jumps)
 endif()
-set_source_files_properties(model/p2_line_lanes.cpp model/shev/shev_line_lanes.cpp
+set_source_files_properties(model/p2_line_lanes.cpp model/shev/shev_lanes.cpp
                             PROPERTIES COMPILE_OPTIONS "${HEVDP_LINE_LANES_FLAGS}")
 target_include_directories(hevdp_model PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/model>
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hevdp/model>)

@@ -37,8 +37,19 @@ struct ShevFunctions {
     shev_line_memory(p, inter, u, x_next);
   }
   static dp::KernelSource line_lanes_source() { return {"shev_lanes.h", hevdp_embedded_shev_lanes_h()}; }
-  // dp::line::run_blocks for the series hybrid, in model/shev/shev_line_lanes.cpp.
+  // The plane form (soc and temperature: the two-state experiment).
+  static constexpr bool kPlaneForm = true;
+  static dp_real plane_cost(const dp_real* p, const dp_real* inter) { return shev_plane_cost(p, inter); }
+  static dp_real plane_next(const dp_real* p, const dp_real* inter, const dp_real* sinter, int sinter_stride,
+                            dp_real soc, dp_real temperature, dp_real* temperature_next) {
+    return shev_plane_next(p, inter, sinter, sinter_stride, soc, temperature, temperature_next);
+  }
+  static dp::KernelSource plane_lanes_source() { return line_lanes_source(); }
+  // dp::line::run_blocks and dp::plane::run_blocks for the series hybrid, in
+  // model/shev/shev_lanes.cpp.
   static void line_blocks(dp::line::Isa isa, const dp::line::Stage& s, int begin, int end, const dp::line::Scratch& w);
+  static void plane_blocks(dp::line::Isa isa, const dp::plane::Stage& s, int begin, int end,
+                           const dp::plane::Scratch& w);
 };
 
 using ShevModel = dp::SharedHeaderModel<ShevFunctions>;
