@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "cli/option_checks.hpp"
@@ -154,6 +155,7 @@ SolveSettings solve_settings(const MissionOptions& o, const ProcessGroup& group)
   if (o.memory_limit_mib) s.memory_limit_bytes = static_cast<std::size_t>(*o.memory_limit_mib * 1024 * 1024);
   s.stored_policy = o.stored_policy;
   s.backend = o.backend;
+  s.stop = o.stop;
   const bool talk = talks(o, group);
   const std::string prefix = group.size() > 1 ? fmt::format("rank {}: ", group.rank()) : "";
   s.notice = [talk, prefix](const std::string& message, bool warning) {
@@ -199,6 +201,14 @@ P2Run run_one(P2Solver& solver, const Penalties& penalties, const MissionOptions
         "from the initial soc {}: {}; lower --soc-final-min, raise --soc-init or widen --soc-grid",
         name, opt.soc_grid.lo, opt.soc_grid.values().back(), window, opt.soc_init, closest));
   }
+  // The level-set value is infinite where the cost-to-go is: no strategy at
+  // all from here, which a finer grid does not cure.
+  if (!sum.feasible && !(sum.initial_violation < INFINITY))
+    throw std::runtime_error(fmt::format(
+        "{}: no strategy from the initial soc {} has a finite cost (the backward pass's cost-to-go is infinite "
+        "there), so the forward pass finds no feasible control from step {} of {} (soc {:.6f}): some step ahead can "
+        "be driven from too few socs of the grid for any strategy to reach them",
+        name, opt.soc_init, sum.first_infeasible_step, run.steps.size(), run.steps.at(sum.first_infeasible_step).soc));
   if (!sum.feasible)
     throw std::runtime_error(fmt::format(
         "{}: the forward pass reaches a state with no feasible control at step {} of {} (soc {:.6f}) although the "

@@ -39,6 +39,9 @@ struct MissionOptions {
   // backward stages (the Python module's progress callback). It may throw to
   // stop the run, but only where omp_in_parallel() is false.
   std::function<void(const std::string& solve, int stages_done, int stages_total)> progress;
+  // Not an option: once set, every solve of the run throws dp::Stopped within a
+  // stage or so (the Python module's Ctrl-C); null: never.
+  const dp::StopFlag* stop = nullptr;
 };
 
 void add_mission_options(CLI::App* command, MissionOptions& options);

@@ -13,7 +13,7 @@ add_library(hevdp::p2 ALIAS hevdp_model)
 # the others are what those include, installed so that they compile.
 set(HEVDP_ENGINE_HEADERS
   host/backend.hpp host/dp_grid.hpp host/dp_memory_estimate.hpp host/dp_memory_layout.hpp host/dp_model.hpp
-  host/dp_policy_store.hpp host/dp_problem.hpp host/dp_solver.hpp host/dp_value_array.hpp host/input_error.hpp
+  host/dp_policy_store.hpp host/dp_problem.hpp host/dp_solver.hpp host/dp_stop.hpp host/dp_value_array.hpp host/input_error.hpp
   host/opencl_stage.hpp host/opencl_stage_kernels.hpp host/opencl_device.hpp host/opencl_device_info.hpp host/opencl_options.hpp host/progress_relay.hpp
   fallback/reference_stage.hpp fallback/shared_header_model.hpp fallback/line_lanes.hpp fallback/line_stage.hpp fallback/prepared_controls.hpp
   fallback/stage_counters.hpp fallback/structure_aware_stage.hpp

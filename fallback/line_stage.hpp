@@ -73,7 +73,10 @@ class LineStage {
   // blocks of the stage after) and a block of kLanes base states (after
   // every block of the stage after). Buffers alternate between even and odd
   // stages: stage k reuses those of stage k + 2, which is complete by then.
-  void run_backward(const PreparedControls<Functions>& control_table, Solution& sol, const Progress& progress) {
+  // Once `stop` is set every thread leaves the region at its next stage or
+  // wait, and it throws Stopped.
+  void run_backward(const PreparedControls<Functions>& control_table, Solution& sol, const Progress& progress,
+                    const StopFlag* stop) {
     const int n_stages = sol.n_stages;
     const int nc = control_table.size();
     const int n_chunks = (nc + kPrepareChunk - 1) / kPrepareChunk;
@@ -95,7 +98,7 @@ class LineStage {
 #pragma omp parallel
     {
       Workspace w(layout_.n_groups);
-      for (int k = n_stages - 1; k >= 0; --k) {
+      for (int k = n_stages - 1; k >= 0 && !stop_requested(stop); --k) {
         StageCounters& sc = counters[k];
         const int p = k & 1;
         for (int j; (j = sc.prepare_claimed.fetch_add(1, std::memory_order_relaxed)) < n_chunks;) {
@@ -111,8 +114,8 @@ class LineStage {
             sc.ready.store(1, std::memory_order_release);
           }
         }
-        wait_for_flag(sc.ready);
-        if (k + 1 < n_stages) wait_for_flag(counters[k + 1].done);
+        if (!wait_for_flag(sc.ready, stop)) break;
+        if (k + 1 < n_stages && !wait_for_flag(counters[k + 1].done, stop)) break;
         const line::Stage s = view(selected[p], sol.cost_to_go.data() + k * sol.n_states,
                                    sol.violation.data() + k * sol.n_states, policy_rows[p].data(), p, uniform[k + 1]);
         for (int b; (b = sc.blocks_claimed.fetch_add(1, std::memory_order_relaxed)) < n_blocks_;) {
@@ -126,6 +129,7 @@ class LineStage {
         }
       }
     }
+    throw_if_stopped(stop);
     relay.finish();
   }
 

@@ -49,8 +49,11 @@ class ReferenceStage : public BellmanStage {
     const int nc = controls_.size();
     constexpr int nsi = Functions::kStateIntermediate;
     // States are independent, so threads change nothing in the result bits.
+    // A stage on a fine grid can take seconds here: a stop skips the states
+    // left, whose rows the caller then drops (BellmanStage::run_backward).
 #pragma omp parallel for schedule(static)
     for (int s = 0; s < grid_.n_states; ++s) {
+      if (stop_requested(stop_)) continue;
       dp_real x_next[DP_MAX_DIMS] = {0, 0, 0, 0};
       const dp_real* x = &states_[static_cast<std::size_t>(s) * DP_MAX_DIMS];
       const dp_real* sinter = &sinter_[static_cast<std::size_t>(s) * nsi];

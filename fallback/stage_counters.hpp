@@ -9,6 +9,8 @@
 #include <atomic>
 #include <thread>
 
+#include "host/dp_stop.hpp"
+
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #endif
@@ -25,9 +27,12 @@ struct alignas(64) StageCounters {
 };
 
 // Spins briefly (the other thread usually finishes its item within
-// microseconds), then yields the core to whoever holds the work.
-inline void wait_for_flag(const std::atomic<int>& flag) {
+// microseconds), then yields the core to whoever holds the work. Returns
+// false, without waiting longer, once `stop` is set: the thread that was to
+// set the flag may have stopped before it.
+inline bool wait_for_flag(const std::atomic<int>& flag, const StopFlag* stop) {
   for (int spin = 0; flag.load(std::memory_order_acquire) == 0; ++spin) {
+    if (stop_requested(stop)) return false;
     if (spin < 4000) {
 #if defined(__x86_64__) || defined(__i386__)
       _mm_pause();
@@ -36,6 +41,7 @@ inline void wait_for_flag(const std::atomic<int>& flag) {
       std::this_thread::yield();
     }
   }
+  return true;
 }
 
 }  // namespace hevdp::dp

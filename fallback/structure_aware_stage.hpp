@@ -62,7 +62,7 @@ class StructureAwareStage : public BellmanStage {
 
   void run_backward(Solution& solution, const Progress& progress) override {
     if constexpr (HasLineForm<Functions>::value) {
-      if (line_) return line_->run_backward(controls_, solution, progress);
+      if (line_) return line_->run_backward(controls_, solution, progress, stop_);
     }
     BellmanStage::run_backward(solution, progress);
   }

@@ -41,8 +41,10 @@ Solution solve_backward(const Problem& problem, const Model& model, BellmanStage
 
 void BellmanStage::run_backward(Solution& sol, const Progress& progress) {
   std::vector<uint32_t> policy_row(static_cast<std::size_t>(sol.n_states));
+  throw_if_stopped(stop_);
   for (int k = sol.n_stages - 1; k >= 0; --k) {
     run(k, sol.rows(k, policy_row.data()));
+    throw_if_stopped(stop_);  // before a stage that saw the flag, and may have left its rows unfinished, is kept
     sol.policy.set_stage(k, policy_row.data());
     if (progress) progress(sol.n_stages - k, sol.n_stages);
   }
@@ -202,6 +204,25 @@ bool FeasibilityCheck::stage_has_feasible_control(int k) const {
         return true;
   }
   return false;
+}
+
+bool FeasibilityCheck::stage_feasible_from_every_state(int k) const {
+  const int nu = problem_.controls.n_dims();
+  const long long nc = problem_.controls.n_controls();
+  const int nsi = model_.n_state_intermediate();
+  const std::size_t n_base = base_values_.size() / DP_MAX_DIMS;
+  std::vector<dp_real> inter(static_cast<std::size_t>(nc) * model_.n_intermediate());
+  for (long long c = 0; c < nc; ++c)
+    model_.prepare_control(problem_.params.data(), problem_.exo_at(k), &u_[c * nu], &inter[c * model_.n_intermediate()]);
+  dp_real x_next[DP_MAX_DIMS];
+  for (std::size_t b = 0; b < n_base; ++b) {
+    bool feasible = false;
+    for (long long c = 0; c < nc && !feasible; ++c)
+      feasible = model_.transition(problem_.params.data(), problem_.exo_at(k), &inter[c * model_.n_intermediate()],
+                                   &sinter_[b * nsi], &base_values_[b * DP_MAX_DIMS], &u_[c * nu], x_next) < INFINITY;
+    if (!feasible) return false;
+  }
+  return true;
 }
 
 std::vector<int> FeasibilityCheck::stages_without_feasible_control() const {

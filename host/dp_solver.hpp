@@ -11,6 +11,7 @@
 #include "host/dp_model.hpp"
 #include "host/dp_policy_store.hpp"
 #include "host/dp_problem.hpp"
+#include "host/dp_stop.hpp"
 #include "host/dp_value_array.hpp"
 
 namespace hevdp::dp {
@@ -42,6 +43,12 @@ class BellmanStage {
   // All stages, last to first, into a solution whose terminal row is set.
   // The default runs one stage at a time; a device backend batches transfers.
   virtual void run_backward(Solution& solution, const Progress& progress);
+  // Once the flag is set, run_backward throws Stopped at its next check: between
+  // stages, and within a stage or a batch where one lasts long. Null: never.
+  void set_stop_flag(const StopFlag* flag) { stop_ = flag; }
+
+ protected:
+  const StopFlag* stop_ = nullptr;
 };
 
 // The stage's kind for the memory estimate (host/dp_memory_estimate.hpp), from its backend_name().
@@ -106,6 +113,11 @@ class FeasibilityCheck {
   FeasibilityCheck(const Problem& problem, const Model&& model) = delete;
   FeasibilityCheck(const Problem&& problem, const Model&& model) = delete;
   bool stage_has_feasible_control(int stage) const;
+  // Whether every grid state has one: a stage where only some have constrains
+  // the states before it to reach those, and one where a single state has
+  // none it reaches between grid points (dp_interpolate is INFINITY beside an
+  // infinite value).
+  bool stage_feasible_from_every_state(int stage) const;
   std::vector<int> stages_without_feasible_control() const;  // on all cores
 
  private:

@@ -132,13 +132,13 @@ cl::NDRange OpenClStage::global_range(long long items) const {
   return cl::NDRange(static_cast<std::size_t>((items + l - 1) / l * l));
 }
 
-void OpenClStage::enqueue_stage(int stage, int next_row, int out_row, int policy_row) {
+void OpenClStage::enqueue_stage(int stage, int next_row, int out_row, int policy_row, cl::Event* done) {
   const cl::NDRange local = options_.local_size > 0 ? cl::NDRange(options_.local_size) : cl::NullRange;
   kernels_.prepare_controls.setArg(0, static_cast<cl_int>(stage));
   queue_.enqueueNDRangeKernel(kernels_.prepare_controls, cl::NullRange, cl::NDRange(n_controls_), cl::NullRange);
   const auto n = static_cast<int>(n_states_);
   kernels_.stage.setArg(0, dp_ring_rows{next_row * n, out_row * n, policy_row * n});
-  queue_.enqueueNDRangeKernel(kernels_.stage, cl::NullRange, global_range(work_items_), local);
+  queue_.enqueueNDRangeKernel(kernels_.stage, cl::NullRange, global_range(work_items_), local, nullptr, done);
 }
 
 void OpenClStage::params_changed() {
@@ -197,7 +197,7 @@ void OpenClStage::run_backward(Solution& sol, const Progress& progress) {
     upload_block_violation(sol.violation_at(sol.n_stages), n);
     while (top >= 0) {
       const int low = top - n + 1;
-      for (int k = top; k >= low; --k) enqueue_stage(k, k - low + 1, k - low, k - low);
+      enqueue_batch(top, low);
       queue_.enqueueReadBuffer(buffers_.cost_to_go_ring, CL_FALSE, 0, n * row, sol.cost_to_go.data() + low * n_states_);
       queue_.enqueueReadBuffer(buffers_.violation_ring, CL_FALSE, 0, n * row, sol.violation.data() + low * n_states_);
       queue_.enqueueReadBuffer(buffers_.policy_ring, CL_TRUE, 0, sizeof(cl_uint) * n * n_states_, policy.data());
@@ -218,6 +218,28 @@ void OpenClStage::run_backward(Solution& sol, const Progress& progress) {
   } catch (const cl::Error& e) {
     drain(queue_);
     throw std::runtime_error(describe_cl_error(e));
+  } catch (const Stopped&) {
+    drain(queue_);
+    throw;
+  }
+}
+
+// Stages top down to low into the ring. A batch of long stages (a fine grid)
+// lasts seconds, so that a stop is not left waiting for it: every
+// kStopCheckStages stages it waits for the kernel that many stages back,
+// which keeps that many queued (the device never idles for it), and then
+// looks at the stop flag.
+void OpenClStage::enqueue_batch(int top, int low) {
+  constexpr int kStopCheckStages = 8;
+  throw_if_stopped(stop_);
+  cl::Event checkpoint;
+  for (int k = top; k >= low; --k) {
+    const bool mark = stop_ && (top - k) % kStopCheckStages == kStopCheckStages - 1;
+    if (mark && checkpoint()) {
+      checkpoint.wait();
+      throw_if_stopped(stop_);
+    }
+    enqueue_stage(k, k - low + 1, k - low, k - low, mark ? &checkpoint : nullptr);
   }
 }
 

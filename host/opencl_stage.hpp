@@ -38,7 +38,9 @@ class OpenClStage : public BellmanStage {
   static std::size_t device_bytes(const Problem& problem, const Model& model, int batch_stages);
 
  private:
-  void enqueue_stage(int stage, int next_row, int out_row, int policy_row);
+  // `done`, when given, gets the event of the stage's kernel.
+  void enqueue_stage(int stage, int next_row, int out_row, int policy_row, cl::Event* done = nullptr);
+  void enqueue_batch(int top, int low);
   void upload_block_violation(const dp_real* violation, int ring_row);
   cl::NDRange global_range(long long items) const;
 

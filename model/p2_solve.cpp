@@ -74,6 +74,7 @@ P2Solver::P2Solver(Vehicle vehicle, Cycle cycle, P2Options options, SolveSetting
   wheel_energy_missed_J_ = clipped.wheel_energy_missed_J;
   clipped_stages_ = clipped.count;
   stage_ = dp::make_bellman_stage(problem_, model_, settings_.backend, settings_.notice);
+  stage_->set_stop_flag(settings_.stop);
   setup_seconds_ = seconds_since(start);
 }
 

@@ -17,6 +17,7 @@ struct SolveSettings {
   dp::Progress progress;               // called as backward stages complete
   dp::BackendChoice backend;
   std::function<void(const std::string& message, bool warning)> notice;  // which backend runs, fallbacks
+  const dp::StopFlag* stop = nullptr;  // once set, a backward pass throws dp::Stopped (host/dp_stop.hpp); null: never
 };
 
 // Sees a solve's problem and whole solution (cost-to-go, violation and policy

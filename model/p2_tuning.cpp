@@ -43,11 +43,40 @@ std::vector<int> pareto_front(const std::vector<P2Summary>& points, const std::s
   return front;
 }
 
+namespace {
+
+// Why no strategy can meet a target whatever the penalty, by the metric's
+// definition alone, or "" when some strategy may: shifts and starts per
+// minute are counts over time, never negative; the mean torque reserve is a
+// mean of shares of full-load torque left, in [0, 1]. A relative target's
+// offset is bounded alike, as the fuel-optimal run's value lies in the same
+// range: reserve >= fuel_optimal + 1.5 is beyond 1 whatever that run's is.
+std::string unreachable_by_definition(const Target& t) {
+  const bool strict = t.op.size() == 1;
+  if (t.metric == "torque_reserve_mean") {
+    if (t.value > 1 || (strict && t.value >= 1))
+      return fmt::format("the mean torque reserve is a share of full-load torque, at most 1 (100 %), so it is never "
+                         "{} {}{}",
+                         t.op, t.relative ? "fuel_optimal + " : "", t.value);
+    return "";
+  }
+  if (t.relative) return "";  // fuel_optimal - 0.5 is negative only where the fuel-optimal run has less
+  if (t.value < 0 || (strict && t.value <= 0))
+    return fmt::format("{} is a count per minute, never negative, so it is never {} {}", t.metric, t.op, t.value);
+  return "";
+}
+
+}  // namespace
+
 Target Target::resolved(const P2Summary& fuel_optimal) const {
   Target t = *this;
   if (relative) {
     t.value = summary_metric(fuel_optimal, metric) + value;
     t.relative = false;
+    // Known only now: shifts below fuel_optimal - 2 where the fuel-optimal run shifts once a minute.
+    if (const std::string why = unreachable_by_definition(t); !why.empty())
+      throw InputError(fmt::format("--target '{}': with the fuel-optimal run's {} = {}: {}", text, metric,
+                                   summary_metric(fuel_optimal, metric), why));
   }
   return t;
 }
@@ -89,6 +118,8 @@ Target parse_target(const std::string& text) {
   if (reserve != (t.op[0] == '>'))
     throw InputError(fmt::format("--target '{}': {} should be {} (its penalty pushes it that way)", text, t.metric,
                                  reserve ? "bounded below (> or >=)" : "bounded above (< or <=)"));
+  if (const std::string why = unreachable_by_definition(t); !why.empty())
+    throw InputError(fmt::format("--target '{}': {}", text, why));
   return t;
 }
 

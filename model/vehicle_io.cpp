@@ -88,9 +88,12 @@ void walk_schema(Io& io, V& v) {
   io.object("body", [&] {
     auto& b = v.body;
     io.number("mass_kg", b.mass_kg, kPositive);
-    io.number("road_load_f0_N", b.road_load_f0_N, kAny);
+    // The road load resists motion: f0 and f2 >= 0; f1 may be negative (a
+    // coast-down fit's often is) as long as f0 + f1 v + f2 v^2 stays >= 0
+    // (Validator::check_consistency).
+    io.number("road_load_f0_N", b.road_load_f0_N, kNonNegative);
     io.number("road_load_f1_N_per_mps", b.road_load_f1_N_per_mps, kAny);
-    io.number("road_load_f2_N_per_mps2", b.road_load_f2_N_per_mps2, kAny);
+    io.number("road_load_f2_N_per_mps2", b.road_load_f2_N_per_mps2, kNonNegative);
     io.number("wheel_radius_m", b.wheel_radius_m, kPositive);
   });
   io.object("transmission", [&] {
@@ -101,11 +104,11 @@ void walk_schema(Io& io, V& v) {
   });
   io.object("engine", [&] {
     auto& e = v.engine;
-    io.number("displacement_l", e.displacement_l, kAny);  // informative only
+    io.number("displacement_l", e.displacement_l, kPositive);  // informative only, yet no engine has none
     io.number("speed_min_rad_s", e.speed_min_rad_s, kPositive);
     io.number("speed_max_rad_s", e.speed_max_rad_s, kPositive);
     io.number("fuel_density_kg_per_l", e.fuel_density_kg_per_l, kPositive);  // divides grams into litres
-    io.number("fuel_lower_heating_value_MJ_per_kg", e.fuel_lower_heating_value_MJ_per_kg, kAny);  // informative only
+    io.number("fuel_lower_heating_value_MJ_per_kg", e.fuel_lower_heating_value_MJ_per_kg, kPositive);  // informative only
     io.curve("torque_max", kTorqueCurve, e.torque_max_Nm, kNonNegative);
     io.map("fuel_rate", kFuelMap, e.fuel_rate_g_s, kNonNegative);
   });
@@ -120,10 +123,11 @@ void walk_schema(Io& io, V& v) {
   io.object("battery", [&] {
     auto& b = v.battery;
     io.number("capacity_Ah", b.capacity_Ah, kPositive);
-    io.number("nominal_voltage_V", b.nominal_voltage_V, kAny);  // informative only
+    io.number("nominal_voltage_V", b.nominal_voltage_V, kPositive);  // the ECMS's soc-to-energy factor
     io.number("current_max_A", b.current_max_A, kPositive);
     io.number("current_min_A", b.current_min_A, kNegative);
-    io.number("accessory_power_W", b.accessory_power_W, kAny, Presence::kOptional);
+    // A load: a negative one would be free charge.
+    io.number("accessory_power_W", b.accessory_power_W, kNonNegative, Presence::kOptional);
     io.curve("open_circuit_voltage", kOcvCurve, b.open_circuit_voltage_V, kPositive);
     io.curve("internal_resistance", kResistanceCurve, b.internal_resistance_ohm, kPositive);
   });
@@ -414,6 +418,7 @@ class Validator : PathWalker {
   // Runs after the walk, which has checked that every curve has as many
   // values as its grid has points (at least 2), so min and max are defined.
   void check_consistency(const Vehicle& v) const {
+    check_road_load(v.body);
     const Transmission& t = v.transmission;
     const auto n_gears = static_cast<Eigen::Index>(t.gear_ratios.size());
     if (n_gears < 1 || n_gears > kP2MaxGears)
@@ -446,6 +451,20 @@ class Validator : PathWalker {
   }
 
  private:
+  // f0 + f1 v + f2 v^2 >= 0 at every v >= 0 (f0, f2 >= 0 are checked): with
+  // f1 < 0 its minimum, f0 - f1^2 / (4 f2) at v = -f1 / (2 f2), must not be
+  // negative, i.e. f1^2 <= 4 f0 f2.
+  void check_road_load(const Body& b) const {
+    const double f0 = b.road_load_f0_N, f1 = b.road_load_f1_N_per_mps, f2 = b.road_load_f2_N_per_mps2;
+    if (f1 >= 0 || f1 * f1 <= 4 * f0 * f2) return;
+    const std::string where =
+        f2 > 0 ? fmt::format("{} N at {:.4g} m/s", f0 - f1 * f1 / (4 * f2), -f1 / (2 * f2)) : "without bound";
+    fail(source_, "body.road_load_f1_N_per_mps",
+         fmt::format("{} makes the road load f0 + f1 v + f2 v^2 negative (down to {}): it would push the car; "
+                     "a negative f1 needs f1^2 <= 4 f0 f2 (here f0 = {}, f2 = {})",
+                     f1, where, f0, f2));
+  }
+
   void check_value(const std::string& path, double value, Requirement r) const {
     if (!std::isfinite(value)) fail(source_, path, fmt::format("expected a finite number, got {}", value));
     if (!r.holds(value)) fail(source_, path, fmt::format("must be {}, got {}", r.text, value));

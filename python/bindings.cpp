@@ -65,8 +65,9 @@ Files run_command(const std::string& command, std::vector<std::string> args, con
     throw InputError("--report: not from Python; save() the study and run `hevdp plot` on its folder");
   cli::ResultFiles files;
   python::call_released(
-      [&](const python::ProgressHook& hook) {
+      [&](const python::ProgressHook& hook, const dp::StopFlag& stop) {
         options->progress = hook;
+        options->stop = &stop;
         auto group = cli::single_process();
         const cli::Setup setup = cli::make_setup(*options, vehicle ? *vehicle : cli::load_vehicle(*options),
                                                  cycles ? cli::join_mission(*cycles) : cli::load_mission(*options),

@@ -35,7 +35,7 @@ struct SharedState {
   // runs are skipped).
   std::deque<Progress> fresh;
   std::exception_ptr error;
-  std::atomic<bool> stop{false};
+  dp::StopFlag stop{false};
 };
 
 class Stopped : public std::exception {
@@ -45,7 +45,8 @@ class Stopped : public std::exception {
 
 }  // namespace
 
-void call_released(const std::function<void(const ProgressHook& hook)>& work, const py::object& callback) {
+void call_released(const std::function<void(const ProgressHook& hook, const dp::StopFlag& stop)>& work,
+                   const py::object& callback) {
   auto state = std::make_shared<SharedState>();
   const ProgressHook hook = [state](const std::string& solve, int done, int total) {
     {
@@ -61,7 +62,7 @@ void call_released(const std::function<void(const ProgressHook& hook)>& work, co
   };
   std::thread worker([state, &work, &hook] {
     try {
-      work(hook);
+      work(hook, state->stop);
     } catch (...) {
       state->error = std::current_exception();
     }

@@ -48,6 +48,33 @@ TEST(Tuning, TargetsParseAndCheck) {
   EXPECT_THROW(parse_target("gear_shifts_per_min>1"), InputError);  // the penalty lowers it
 }
 
+// Shifts and starts per minute are never negative and the mean torque
+// reserve is a share in [0, 1]: a target beyond those is no target at all,
+// refused before any solve, while the bounds themselves are targets.
+TEST(Tuning, TargetsNoStrategyMeetsByDefinitionAreBadInput) {
+  for (const char* text : {"gear_shifts_per_min<-1", "gear_shifts_per_min<0", "engine_starts_per_min<=-0.01",
+                           "torque_reserve_mean>=1.2", "torque_reserve_mean>1", "torque_reserve_mean>=fuel_optimal+1.5",
+                           "torque_reserve_mean>fuel_optimal+1"})
+    EXPECT_THROW(parse_target(text), InputError) << text;
+  for (const char* text : {"gear_shifts_per_min<=0", "engine_starts_per_min<0.01", "torque_reserve_mean>=1",
+                           "torque_reserve_mean>0.999", "torque_reserve_mean>=-1", "gear_shifts_per_min<fuel_optimal-0.5",
+                           "torque_reserve_mean>=fuel_optimal+1"})
+    EXPECT_NO_THROW(parse_target(text)) << text;
+}
+
+// A relative target is known only once the fuel-optimal run is: below zero
+// there, it is refused without a second solve.
+TEST(Tuning, ARelativeTargetBeyondTheMetricsRangeIsRefusedAfterTheFuelOptimalRun) {
+  int calls = 0;
+  auto solve = [&](const Penalties&) {
+    ++calls;
+    return point(100, 0.4, 0.7);
+  };
+  EXPECT_THROW(tune_penalties({parse_target("gear_shifts_per_min<fuel_optimal-0.5")}, solve), InputError);
+  EXPECT_THROW(tune_penalties({parse_target("torque_reserve_mean>=fuel_optimal+0.4")}, solve), InputError);
+  EXPECT_EQ(calls, 2);
+}
+
 TEST(Tuning, BracketsAndBisectsToTheSmallestFactor) {
   // shifts/min = 20 / (1 + 4 phi): below 1 exactly when phi > 4.75.
   int calls = 0;

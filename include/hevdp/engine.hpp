@@ -10,5 +10,6 @@
 #include "host/dp_grid.hpp"                  // dp::StateGrid, dp::ControlGrid, dp::UniformRange
 #include "host/dp_problem.hpp"               // dp::Problem
 #include "host/dp_solver.hpp"                // dp::solve_backward, dp::forward_value_based, dp::forward_stored_policy
+#include "host/dp_stop.hpp"                  // dp::StopFlag, dp::Stopped: stopping a backward pass from another thread
 #include "host/input_error.hpp"              // InputError: what a user can fix
 #include "host/opencl_device_info.hpp"       // dp::list_opencl_devices
