@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -225,21 +226,23 @@ void OpenClStage::run_backward(Solution& sol, const Progress& progress) {
 }
 
 // Stages top down to low into the ring. A batch of long stages (a fine grid)
-// lasts seconds, so that a stop is not left waiting for it: every
-// kStopCheckStages stages it waits for the kernel that many stages back,
-// which keeps that many queued (the device never idles for it), and then
-// looks at the stop flag.
+// lasts seconds, so that a stop is not left waiting for it: with a stop flag,
+// before it queues a stage it waits for the kernel of the stage before last
+// and looks at the flag. One stage stays queued meanwhile, so the device does
+// not idle for it, and a stop waits for two stages' work at most. The stages'
+// time varies too much along a cycle (a standstill's few controls against
+// driving's thousands) for a deeper queue chosen from the last ones to bound
+// that wait. Without a stop flag nothing waits.
 void OpenClStage::enqueue_batch(int top, int low) {
-  constexpr int kStopCheckStages = 8;
   throw_if_stopped(stop_);
-  cl::Event checkpoint;
+  cl::Event before_last, last;
   for (int k = top; k >= low; --k) {
-    const bool mark = stop_ && (top - k) % kStopCheckStages == kStopCheckStages - 1;
-    if (mark && checkpoint()) {
-      checkpoint.wait();
+    if (stop_ && before_last()) {
+      before_last.wait();
       throw_if_stopped(stop_);
     }
-    enqueue_stage(k, k - low + 1, k - low, k - low, mark ? &checkpoint : nullptr);
+    before_last = last;
+    enqueue_stage(k, k - low + 1, k - low, k - low, stop_ ? &last : nullptr);
   }
 }
 

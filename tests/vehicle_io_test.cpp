@@ -1,5 +1,6 @@
 #include "model/vehicle_io.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -415,6 +416,33 @@ TEST_F(VehicleIoTest, EachBadFieldIsReportedByItsPath) {
     Json json = valid;
     bad.mutate(json);
     expect_contains(load_error(json), bad.expected);
+  }
+}
+
+// The road load resists motion at every speed: f0 + f1 v + f2 v^2 >= 0 for
+// v >= 0. A negative f1 (coast-down fits give one) passes while
+// f1^2 <= 4 f0 f2; past that the load turns negative, here with f0 = 150 N,
+// f2 = 0.5 N/(m/s)^2 and f1 = -20 N/(m/s): 150 - 400 / 2 = -50 N at 20 m/s.
+TEST_F(VehicleIoTest, ARoadLoadThatPushesTheCarIsRefused) {
+  Json json = vehicle_to_json(small_vehicle());
+  json["body"]["road_load_f0_N"] = 150.0;
+  json["body"]["road_load_f2_N_per_mps2"] = 0.5;
+  for (double f1 : {0.0, -1.0, -17.32}) {  // 17.32^2 = 299.98 <= 4 x 150 x 0.5 = 300
+    json["body"]["road_load_f1_N_per_mps"] = f1;
+    EXPECT_NO_THROW(vehicle_from_json(json, "memory")) << f1;
+  }
+  json["body"]["road_load_f1_N_per_mps"] = -20.0;
+  expect_contains(input_error_of([&] { vehicle_from_json(json, "memory"); }),
+                  "memory: field 'body.road_load_f1_N_per_mps': -20 makes the road load f0 + f1 v + f2 v^2 negative "
+                  "(down to -50 N at 20 m/s)");
+  json["body"]["road_load_f2_N_per_mps2"] = 0.0;  // no quadratic term: any f1 < 0 wins at speed
+  json["body"]["road_load_f1_N_per_mps"] = -1e-9;
+  expect_contains(input_error_of([&] { vehicle_from_json(json, "memory"); }), "(down to without bound)");
+  for (const char* field : {"road_load_f0_N", "road_load_f2_N_per_mps2"}) {
+    Json negative = vehicle_to_json(small_vehicle());
+    negative["body"][field] = -1e308;
+    expect_contains(input_error_of([&] { vehicle_from_json(negative, "memory"); }),
+                    fmt::format("memory: field 'body.{}': must be >= 0, got -1e+308", field));
   }
 }
 
