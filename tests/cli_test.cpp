@@ -336,8 +336,8 @@ TEST_F(Cli, AnImpossibleSecondIsNamedAndCanBeClipped) {
   std::string csv = header + "\n";
   for (const auto& [t, v] : samples) csv += fmt::format("{},{}\n", t, v);
   const std::string cycle = write("raised.csv", csv);
-  // The vehicle it was written for, the default before the EM4HEV one (whose
-  // clipped solve at this grid ends just below the final window).
+  // The vehicle it was written for, the default before the EM4HEV one
+  // (impossible_stages_test.cpp clips and solves with that one).
   const std::string grid = " --vehicle p2-table1-parametric --soc-grid 0.4:0.01:0.8 --alpha-grid 0:0.1:2 -q ";
 
   const fs::path out = dir / "out";

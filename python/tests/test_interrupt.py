@@ -15,11 +15,13 @@ import time
 
 import pytest
 
-# Long stages on a short cycle: 801 soc nodes x 10 memory states, 10005
-# controls (alpha step 0.001), 80 million pairs a stage: tens of ms a stage on
-# cpu and PoCL (each of Artemis Urban's 993 stages), a good part of a second on
-# the reference backend; the value arrays need about 160 MB.
-FINE = {"soc_grid": "0.4:0.0005:0.8", "alpha_grid": "0:0.001:2"}
+# Long stages on a short cycle: 801 soc nodes x 10 memory states, 5005
+# controls (alpha step 0.002), 40 million pairs a stage: 20-30 ms a stage on
+# cpu and PoCL on two idle cores (each of Artemis Urban's 993 stages), a fifth
+# of a second on the reference backend; the value arrays need about 160 MB.
+# OpenCL stops within two stages (host/opencl_stage.cpp), so a machine loaded
+# many times over still has room within the second.
+FINE = {"soc_grid": "0.4:0.0005:0.8", "alpha_grid": "0:0.002:2"}
 
 CHILD = textwrap.dedent("""
     import json, os, sys, time, hevdp
@@ -70,3 +72,24 @@ def test_ctrl_c_stops_a_fine_grid_solve_within_a_second(backend, full_urban, tmp
     assert report["done"] < report["total"] or report["total"] == 0  # mid-way, not at the end
     assert not report["out_exists"] and report["left"] == [], report
     assert child.returncode == 0
+
+
+def test_ctrl_c_ends_the_cli_at_once_leaving_nothing(full_urban, tmp_path):
+    # The CLI does not catch SIGINT: the default action ends it, before any file is written.
+    from conftest import BINARY
+
+    out = tmp_path / "result"
+    child = subprocess.Popen([BINARY, "solve", "--backend", "cpu", "--cycle", str(full_urban), "--soc-grid",
+                              FINE["soc_grid"], "--alpha-grid", FINE["alpha_grid"], "--out", str(out)],
+                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        time.sleep(3.0)
+        assert child.poll() is None, "the solve ended before it could be interrupted"
+        child.send_signal(signal.SIGINT)
+        child.wait(timeout=10)
+    finally:
+        if child.poll() is None:
+            child.kill()
+            child.wait()
+    assert child.returncode == -signal.SIGINT
+    assert sorted(os.listdir(tmp_path)) == []
