@@ -120,6 +120,7 @@ ResultFiles shev_solve_files(const MissionOptions& o, const ShevRequest& r, cons
   settings.memory_limit_bytes = p2_settings.memory_limit_bytes;
   settings.backend = p2_settings.backend;
   settings.notice = p2_settings.notice;
+  settings.stop = p2_settings.stop;
   const bool talk = !o.quiet;
   ProgressBar bar(name, talk);
   if (bar.enabled() || o.progress)

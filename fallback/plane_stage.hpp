@@ -79,8 +79,11 @@ class PlaneStage {
   // Every stage, last to first, as LineStage::run_backward: per stage,
   // chunks of controls to prepare (overlapping the blocks of the stage
   // after) and blocks of kLanes states (after every block of the stage
-  // after); buffers alternate between even and odd stages.
-  void run_backward(const PreparedControls<Functions>& control_table, Solution& sol, const Progress& progress) {
+  // after); buffers alternate between even and odd stages. Once `stop` is
+  // set every thread leaves the region at its next stage or wait, and it
+  // throws Stopped.
+  void run_backward(const PreparedControls<Functions>& control_table, Solution& sol, const Progress& progress,
+                    const StopFlag* stop) {
     const int n_stages = sol.n_stages;
     const int nc = control_table.size();
     const int n_chunks = (nc + kPrepareChunk - 1) / kPrepareChunk;
@@ -102,7 +105,7 @@ class PlaneStage {
 #pragma omp parallel
     {
       Workspace w;
-      for (int k = n_stages - 1; k >= 0; --k) {
+      for (int k = n_stages - 1; k >= 0 && !stop_requested(stop); --k) {
         StageCounters& sc = counters[k];
         const int p = k & 1;
         for (int j; (j = sc.prepare_claimed.fetch_add(1, std::memory_order_relaxed)) < n_chunks;) {
@@ -117,8 +120,8 @@ class PlaneStage {
             sc.ready.store(1, std::memory_order_release);
           }
         }
-        wait_for_flag(sc.ready);
-        if (k + 1 < n_stages) wait_for_flag(counters[k + 1].done);
+        if (!wait_for_flag(sc.ready, stop)) break;
+        if (k + 1 < n_stages && !wait_for_flag(counters[k + 1].done, stop)) break;
         const plane::Stage s = view(selected[p], sol.cost_to_go.data() + k * sol.n_states,
                                     sol.violation.data() + k * sol.n_states, policy_rows[p].data(), p, uniform[k + 1]);
         for (int b; (b = sc.blocks_claimed.fetch_add(1, std::memory_order_relaxed)) < n_blocks_;) {
@@ -132,6 +135,7 @@ class PlaneStage {
         }
       }
     }
+    throw_if_stopped(stop);
     relay.finish();
   }
 

@@ -72,10 +72,10 @@ class StructureAwareStage : public BellmanStage {
 
   void run_backward(Solution& solution, const Progress& progress) override {
     if constexpr (HasLineForm<Functions>::value) {
-      if (line_) return line_->run_backward(controls_, solution, progress);
+      if (line_) return line_->run_backward(controls_, solution, progress, stop_);
     }
     if constexpr (HasPlaneForm<Functions>::value) {
-      if (plane_) return plane_->run_backward(controls_, solution, progress);
+      if (plane_) return plane_->run_backward(controls_, solution, progress, stop_);
     }
     BellmanStage::run_backward(solution, progress);
   }

@@ -44,6 +44,7 @@ ShevSolver::ShevSolver(ShevData data, ShevOptions options, ShevSettings settings
   }
   problem_ = build_shev_problem(data_, options_);
   stage_ = dp::make_bellman_stage(problem_, model_, settings_.backend, settings_.notice);
+  stage_->set_stop_flag(settings_.stop);
   setup_seconds_ = seconds_since(start);
 }
 

@@ -21,6 +21,7 @@ struct ShevSettings {
   dp::Progress progress;
   dp::BackendChoice backend;
   std::function<void(const std::string& message, bool warning)> notice;
+  const dp::StopFlag* stop = nullptr;  // once set, a backward pass throws dp::Stopped (host/dp_stop.hpp)
 };
 
 // One DP step: the state at its start, the control and what it did.
