@@ -115,6 +115,12 @@ DpExportFiles::DpExportFiles(const MissionOptions& o, const Setup& setup, int fi
   const std::size_t limit = o.memory_limit_mib ? static_cast<std::size_t>(*o.memory_limit_mib * 1048576.0)
                                                : dp::available_memory_bytes();
   const dp::MemoryEstimate solve = p2_memory_estimate(setup.vehicle, setup.cycle, setup.options, o.backend);
+  if (solve.total() > limit)  // without the export the solve would run checkpointed, in bounded memory
+    throw InputError(fmt::format("{} {}: the export writes every stage's value rows, so the solve must keep them all: "
+                                 "an estimated {:.1f} MiB ({}), beyond the {:.1f} MiB limit; raise "
+                                 "--memory-limit-mib, coarsen --soc-grid or --alpha-grid, or solve without {}",
+                                 kOption, path_, solve.total() / 1048576.0, solve.breakdown(), limit / 1048576.0,
+                                 kOption));
   check_dp_export_room(path_, kOption, size, files, solve.total(), limit);
 }
 

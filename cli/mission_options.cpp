@@ -153,6 +153,7 @@ SolveSettings solve_settings(const MissionOptions& o, const ProcessGroup& group)
   SolveSettings s;
   if (o.memory_limit_mib) s.memory_limit_bytes = static_cast<std::size_t>(*o.memory_limit_mib * 1024 * 1024);
   s.stored_policy = o.stored_policy;
+  s.full_store = o.export_dp.has_value();  // the export reads every stage's rows
   s.backend = o.backend;
   const bool talk = talks(o, group);
   const std::string prefix = group.size() > 1 ? fmt::format("rank {}: ", group.rank()) : "";

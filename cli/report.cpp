@@ -48,6 +48,11 @@ nlohmann::ordered_json summary_json(const P2Summary& s) {
   j["backend"] = s.backend;
   j["device"] = s.device;
   j["precision"] = s.precision;
+  if (s.checkpoint_spacing > 0) {  // absent for the full store, so that those summaries stay as they were
+    j["memory_mode"] = "checkpointed";
+    j["checkpoints"] = s.checkpoints;
+    j["checkpoint_spacing"] = s.checkpoint_spacing;
+  }
   return j;
 }
 
@@ -89,6 +94,10 @@ P2Summary summary_from_json(const nlohmann::ordered_json& j) {
   s.backend = j.at("backend").get<std::string>();
   s.device = j.at("device").get<std::string>();
   s.precision = j.at("precision").get<std::string>();
+  if (j.contains("memory_mode")) {
+    s.checkpoints = j.at("checkpoints").get<int>();
+    s.checkpoint_spacing = j.at("checkpoint_spacing").get<int>();
+  }
   return s;
 }
 

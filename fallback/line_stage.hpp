@@ -68,35 +68,40 @@ class LineStage {
     }
   }
 
-  // Every stage, last to first. Per stage two kinds of work items: preparing
+  // The stages of a range, last to first. Per stage two kinds of work items: preparing
   // a chunk of controls (independent of the cost-to-go, so it overlaps the
   // blocks of the stage after) and a block of kLanes base states (after
   // every block of the stage after). Buffers alternate between even and odd
   // stages: stage k reuses those of stage k + 2, which is complete by then.
-  void run_backward(const PreparedControls<Functions>& control_table, Solution& sol, const Progress& progress) {
-    const int n_stages = sol.n_stages;
+  void run_backward(const PreparedControls<Functions>& control_table, const StageRange& range,
+                    const Progress& progress) {
+    const int n_stages = range.n_stages();
+    const int first = range.first;
     const int nc = control_table.size();
     const int n_chunks = (nc + kPrepareChunk - 1) / kPrepareChunk;
-    std::vector<StageCounters> counters(static_cast<std::size_t>(n_stages));
+    std::vector<StageCounters> counters(static_cast<std::size_t>(n_stages));  // stage k at k - first
     std::vector<PreparedControls<Functions>> prepared(2, control_table);
     std::vector<std::vector<std::vector<line::Control>>> chunk_selected(
         2, std::vector<std::vector<line::Control>>(static_cast<std::size_t>(n_chunks)));
     std::vector<std::vector<line::Control>> selected(2);
-    std::vector<std::vector<uint32_t>> policy_rows(2, std::vector<uint32_t>(static_cast<std::size_t>(sol.n_states)));
+    std::vector<std::vector<uint32_t>> policy_rows(2, std::vector<uint32_t>(static_cast<std::size_t>(range.n_states)));
     // Per stage, whether its violation is one value (dp_line_value_uniform):
     // written by the thread that finishes the stage, read by those of the
-    // stage before once it is done.
+    // stage before once it is done. The next row's from its values, which
+    // says what its blocks would (one value, the first state's, or not).
     std::vector<Uniform> uniform(static_cast<std::size_t>(n_stages) + 1);
-    uniform[n_stages].is = one_value(sol.violation_at(n_stages), sol.n_states, &uniform[n_stages].value);
+    uniform[n_stages].is = one_value(range.violation_next, range.n_states, &uniform[n_stages].value);
     const dp_real* params = problem_.params.data();
-    to_rows(sol.cost_to_go_at(n_stages), rows_[n_stages & 1]);
-    to_rows(sol.violation_at(n_stages), violation_rows_[n_stages & 1]);
+    const int next_parity = (range.last + 1) & 1;
+    to_rows(range.cost_to_go_next, rows_[next_parity]);
+    to_rows(range.violation_next, violation_rows_[next_parity]);
     ProgressRelay relay(progress, n_stages);  // the callback runs outside the region
 #pragma omp parallel
     {
       Workspace w(layout_.n_groups);
-      for (int k = n_stages - 1; k >= 0; --k) {
-        StageCounters& sc = counters[k];
+      for (int k = range.last; k >= first; --k) {
+        const int i = k - first;
+        StageCounters& sc = counters[i];
         const int p = k & 1;
         for (int j; (j = sc.prepare_claimed.fetch_add(1, std::memory_order_relaxed)) < n_chunks;) {
           const int begin = j * kPrepareChunk;
@@ -112,15 +117,16 @@ class LineStage {
           }
         }
         wait_for_flag(sc.ready);
-        if (k + 1 < n_stages) wait_for_flag(counters[k + 1].done);
-        const line::Stage s = view(selected[p], sol.cost_to_go.data() + k * sol.n_states,
-                                   sol.violation.data() + k * sol.n_states, policy_rows[p].data(), p, uniform[k + 1]);
+        if (k < range.last) wait_for_flag(counters[i + 1].done);
+        const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(i) * range.n_states;
+        const line::Stage s = view(selected[p], range.cost_to_go + at, range.violation + at, policy_rows[p].data(), p,
+                                   uniform[i + 1]);
         for (int b; (b = sc.blocks_claimed.fetch_add(1, std::memory_order_relaxed)) < n_blocks_;) {
           Functions::line_blocks(isa_, s, b, b + 1, w.scratch());
           if (sc.blocks_finished.fetch_add(1, std::memory_order_acq_rel) == n_blocks_ - 1) {
-            uniform[k].is = one_value(block_violation_[p].data(), n_blocks_, &uniform[k].value);
-            sol.policy.set_stage(k, policy_rows[p].data());
-            relay.publish(n_stages - k);
+            uniform[i].is = one_value(block_violation_[p].data(), n_blocks_, &uniform[i].value);
+            if (range.policy) range.policy(k, policy_rows[p].data());
+            relay.publish(range.last - k + 1);
             sc.done.store(1, std::memory_order_release);
           }
         }

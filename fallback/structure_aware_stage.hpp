@@ -60,11 +60,11 @@ class StructureAwareStage : public BellmanStage {
     }
   }
 
-  void run_backward(Solution& solution, const Progress& progress) override {
+  void run_backward(const StageRange& range, const Progress& progress) override {
     if constexpr (HasLineForm<Functions>::value) {
-      if (line_) return line_->run_backward(controls_, solution, progress);
+      if (line_) return line_->run_backward(controls_, range, progress);
     }
-    BellmanStage::run_backward(solution, progress);
+    BellmanStage::run_backward(range, progress);
   }
 
   std::string backend_name() const override { return "cpu"; }

@@ -61,7 +61,11 @@ std::size_t MemoryEstimate::total() const {
 }
 
 std::string MemoryEstimate::breakdown() const {
-  return fmt::format(
+  const std::string mode =
+      checkpoint_spacing > 0
+          ? fmt::format("checkpointed, {} checkpoints every {} stages: ", checkpoints, checkpoint_spacing)
+          : std::string();
+  return mode + fmt::format(
       "cost-to-go {:.1f} MiB, constraint violation {:.1f} MiB, policy {:.1f} MiB, problem {:.1f} MiB, "
       "stage {:.1f} MiB, OpenCL buffers {:.1f} MiB, forward pass {:.1f} MiB, runtime {:.1f} MiB",
       cost_to_go_bytes / kMiB, violation_bytes / kMiB, policy_bytes / kMiB, problem_bytes / kMiB, stage_bytes / kMiB,
@@ -83,7 +87,8 @@ std::size_t estimate_device_bytes(const ProblemShape& shape, const Model& model,
          sizeof(dp_state_grid);
 }
 
-MemoryEstimate estimate_memory(const ProblemShape& shape, const Model& model, StageKind kind, int batch_stages) {
+MemoryEstimate estimate_memory(const ProblemShape& shape, const Model& model, StageKind kind, int batch_stages,
+                               int checkpoint_spacing) {
   const std::size_t s = z(shape.n_states()), c = z(shape.n_controls()), g = z(shape.n_groups());
   const std::size_t base = z(shape.n_base()), stages = z(shape.n_stages);
   const std::size_t nu = shape.control_sizes.size(), ni = model.n_intermediate(), nsi = model.n_state_intermediate();
@@ -94,9 +99,20 @@ MemoryEstimate estimate_memory(const ProblemShape& shape, const Model& model, St
 
   MemoryEstimate m;
   m.problem_bytes = kReal * (stages * shape.n_exo + s + control_values + shape.n_params + stages + 1);
-  m.cost_to_go_bytes = kReal * (stages + 1) * s;
-  m.violation_bytes = m.cost_to_go_bytes;
-  m.policy_bytes = stages * s * static_cast<std::size_t>(PolicyStore::bytes_per_entry(shape.n_controls()));
+  const std::size_t policy_entry = static_cast<std::size_t>(PolicyStore::bytes_per_entry(shape.n_controls()));
+  if (checkpoint_spacing > 0 && stages > 0) {
+    // host/dp_checkpoints.hpp: the checkpoints, one segment, and a terminal violation row of zeros.
+    const std::size_t spacing = std::min(static_cast<std::size_t>(checkpoint_spacing), stages);
+    m.checkpoint_spacing = static_cast<int>(spacing);
+    m.checkpoints = static_cast<int>((stages + spacing - 1) / spacing);
+    m.cost_to_go_bytes = kReal * (z(m.checkpoints) + spacing) * s;
+    m.violation_bytes = m.cost_to_go_bytes + kReal * s;
+    m.policy_bytes = spacing * s * policy_entry;
+  } else {
+    m.cost_to_go_bytes = kReal * (stages + 1) * s;
+    m.violation_bytes = m.cost_to_go_bytes;
+    m.policy_bytes = stages * s * policy_entry;
+  }
   m.forward_bytes = kReal * c * (nu + kForwardBlockStages * ni) +
                     stages * (kReal * (shape.state_grid.n_dims() + 1) + sizeof(long long) + shape.result_bytes_per_stage);
   m.runtime_bytes = kProcessBytes;
@@ -126,6 +142,22 @@ MemoryEstimate estimate_memory(const ProblemShape& shape, const Model& model, St
     }
   }
   return m;
+}
+
+int least_rows_checkpoint_spacing(int n_stages) {
+  int spacing = 1;
+  while (static_cast<long long>(spacing) * spacing < n_stages) ++spacing;
+  return spacing;
+}
+
+MemoryEstimate plan_memory(const ProblemShape& shape, const Model& model, StageKind kind, int batch_stages,
+                           std::size_t limit_bytes) {
+  const MemoryEstimate full = estimate_memory(shape, model, kind, batch_stages);
+  if (full.total() <= limit_bytes) return full;
+  const MemoryEstimate bounded =
+      estimate_memory(shape, model, kind, batch_stages, least_rows_checkpoint_spacing(shape.n_stages));
+  check_memory(bounded.total() < full.total() ? bounded : full, limit_bytes);  // a few stages: no gain
+  return bounded;
 }
 
 std::size_t available_memory_bytes() {

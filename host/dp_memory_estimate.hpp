@@ -35,18 +35,24 @@ ProblemShape shape_of(const Problem& problem);
 enum class StageKind { reference, structure_aware, opencl };
 
 struct MemoryEstimate {
+  // The memory mode (dp::Solution): 0, the full store of every stage's rows;
+  // else rows kept every checkpoint_spacing stages (host/dp_checkpoints.hpp).
+  int checkpoint_spacing = 0;
+  int checkpoints = 0;               // checkpoint rows when checkpointed
   std::size_t problem_bytes = 0;     // exogenous inputs, terminal cost, control values, parameters
-  std::size_t cost_to_go_bytes = 0;  // every stage, kept for the value-based forward pass
+  // Every stage's, kept for the forward pass; when checkpointed, the
+  // checkpoints' and one segment's.
+  std::size_t cost_to_go_bytes = 0;
   // The level-set method's constraint-violation value function, the same size
   // as the cost-to-go (counted ahead of its arrival in dp::Solution).
   std::size_t violation_bytes = 0;
-  std::size_t policy_bytes = 0;
+  std::size_t policy_bytes = 0;     // every stage's; one segment's when checkpointed
   std::size_t stage_bytes = 0;    // the backend's own host arrays: per-state tables, control tables, line rows
   std::size_t device_bytes = 0;   // OpenCL buffers, rings included; in host memory on a CPU device (PoCL)
   std::size_t forward_bytes = 0;  // forward pass (block of prepared controls) and the described trajectory
   std::size_t runtime_bytes = 0;  // what the process holds besides: libraries, threads, the OpenCL runtime
   std::size_t total() const;      // host memory, counting device buffers as host memory (exact on CPU devices)
-  std::string breakdown() const;  // "cost-to-go 12.0 MiB, ..."
+  std::string breakdown() const;  // "cost-to-go 12.0 MiB, ...", after the checkpoints when checkpointed
 };
 
 // sizeof(line::Control) and sizeof(StageCounters) of fallback/ and line::kLanes
@@ -60,7 +66,17 @@ constexpr std::size_t kLineLanes = 32;
 constexpr int kDefaultOpenClBatch = 64;
 // Stages per transfer of the OpenCL backend (OpenClOptions::batch_stages, capped by the stages).
 int opencl_batch(const ProblemShape& shape, int batch_stages);
-MemoryEstimate estimate_memory(const ProblemShape& shape, const Model& model, StageKind kind, int opencl_batch_stages);
+// checkpoint_spacing: 0 for the full store (MemoryEstimate::checkpoint_spacing).
+MemoryEstimate estimate_memory(const ProblemShape& shape, const Model& model, StageKind kind, int opencl_batch_stages,
+                               int checkpoint_spacing = 0);
+// The spacing that keeps the fewest rows: ceil(sqrt(n_stages)), for
+// checkpoints + spacing rows (their sum is least where the two are equal).
+int least_rows_checkpoint_spacing(int n_stages);
+// The memory mode a solve runs in: the full store where it fits the limit,
+// else checkpointed at least_rows_checkpoint_spacing; throws check_memory's
+// InputError (with the checkpointed breakdown) when neither fits.
+MemoryEstimate plan_memory(const ProblemShape& shape, const Model& model, StageKind kind, int opencl_batch_stages,
+                           std::size_t limit_bytes);
 // OpenCL buffers alone (what the device must hold).
 std::size_t estimate_device_bytes(const ProblemShape& shape, const Model& model, int batch);
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "host/dp_checkpoints.hpp"
 #include "host/dp_memory_layout.hpp"
 #include "host/input_error.hpp"
 
@@ -21,30 +22,68 @@ Solution solve_backward(const Problem& problem, const Model& model, BellmanStage
   problem.check();
   const ProblemShape shape = shape_of(problem);
   check_index_range(shape, model, stage_kind(stage), kDefaultOpenClBatch);
-  check_memory(estimate_memory(shape, model, stage_kind(stage), kDefaultOpenClBatch), memory_limit_bytes);
+  const MemoryEstimate plan = plan_memory(shape, model, stage_kind(stage), kDefaultOpenClBatch, memory_limit_bytes);
+  return solve_backward_with(problem, model, stage, plan.checkpoint_spacing, progress);
+}
+
+Solution solve_backward_with(const Problem& problem, const Model&, BellmanStage& stage, int checkpoint_spacing,
+                             const Progress& progress) {
+  problem.check();
   Solution sol;
   sol.n_stages = problem.n_stages;
   sol.n_states = problem.states.n_states();
+  std::vector<dp_real> zero_violation;
+  const dp_real* terminal_violation = problem.terminal_violation.data();
+  if (problem.terminal_violation.empty()) {
+    zero_violation.assign(static_cast<std::size_t>(sol.n_states), dp_real{0});
+    terminal_violation = zero_violation.data();
+  }
+  if (checkpoint_spacing > 0) {
+    sol.checkpoints = std::make_shared<Checkpoints>(stage, sol.n_stages, sol.n_states, problem.controls.n_controls(),
+                                                    checkpoint_spacing);
+    sol.checkpoints->run_backward(problem.terminal_cost.data(), terminal_violation, progress);
+    return sol;
+  }
   const std::size_t values = (static_cast<std::size_t>(sol.n_stages) + 1) * sol.n_states;
   const auto terminal_row = static_cast<std::ptrdiff_t>(sol.n_stages * sol.n_states);
   sol.cost_to_go.resize(values);
   sol.violation.resize(values);
   sol.policy = PolicyStore(sol.n_stages, sol.n_states, problem.controls.n_controls());
   std::copy(problem.terminal_cost.begin(), problem.terminal_cost.end(), sol.cost_to_go.begin() + terminal_row);
-  if (problem.terminal_violation.empty())
-    std::fill(sol.violation.begin() + terminal_row, sol.violation.end(), dp_real{0});
-  else
-    std::copy(problem.terminal_violation.begin(), problem.terminal_violation.end(), sol.violation.begin() + terminal_row);
-  stage.run_backward(sol, progress);
+  std::copy(terminal_violation, terminal_violation + sol.n_states, sol.violation.begin() + terminal_row);
+  stage.run_backward(sol.all_stages(0, sol.n_stages - 1), progress);
   return sol;
 }
 
-void BellmanStage::run_backward(Solution& sol, const Progress& progress) {
-  std::vector<uint32_t> policy_row(static_cast<std::size_t>(sol.n_states));
-  for (int k = sol.n_stages - 1; k >= 0; --k) {
-    run(k, sol.rows(k, policy_row.data()));
-    sol.policy.set_stage(k, policy_row.data());
-    if (progress) progress(sol.n_stages - k, sol.n_stages);
+StageRange Solution::all_stages(int first, int last) {
+  StageRange r;
+  r.first = first;
+  r.last = last;
+  r.n_states = n_states;
+  r.cost_to_go_next = cost_to_go_at(last + 1);
+  r.violation_next = violation_at(last + 1);
+  r.cost_to_go = cost_to_go.data() + static_cast<std::ptrdiff_t>(first) * n_states;
+  r.violation = violation.data() + static_cast<std::ptrdiff_t>(first) * n_states;
+  r.policy = [this](int k, const uint32_t* controls) { policy.set_stage(k, controls); };
+  return r;
+}
+
+Solution::ValueRows Solution::rows_at(int stage) const {
+  if (checkpoints) return checkpoints->rows_at(stage);
+  return {cost_to_go_at(stage), violation_at(stage)};
+}
+
+uint32_t Solution::policy_at(int stage, long long state) const {
+  if (checkpoints) return checkpoints->policy_at(stage, state);
+  return policy.get(stage, state);
+}
+
+void BellmanStage::run_backward(const StageRange& range, const Progress& progress) {
+  std::vector<uint32_t> policy_row(static_cast<std::size_t>(range.n_states));
+  for (int k = range.last; k >= range.first; --k) {
+    run(k, range.rows(k, policy_row.data()));
+    if (range.policy) range.policy(k, policy_row.data());
+    if (progress) progress(range.last - k + 1, range.n_stages());
   }
 }
 
@@ -71,7 +110,7 @@ void check_initial_state(const Problem& problem, const std::vector<dp_real>& x0)
 // max_outside_grid's and final_violation's to say.
 template <class Choose>
 ForwardResult simulate(const Problem& problem, const Model& model, const Solution& solution,
-                       const std::vector<dp_real>& x0, Choose choose) {
+                       const std::vector<dp_real>& x0, const StepObserver& after_step, Choose choose) {
   check_initial_state(problem, x0);
   const int nd = problem.states.n_dims();
   const int nu = problem.controls.n_dims();
@@ -89,7 +128,7 @@ ForwardResult simulate(const Problem& problem, const Model& model, const Solutio
   r.states.resize((static_cast<std::size_t>(problem.n_stages) + 1) * nd);
   std::vector<dp_real> x_next(nd);
   const dp_state_grid grid = problem.states.to_shared();
-  r.initial_violation = dp_interpolate(&grid, solution.violation_at(0), x0.data());
+  r.initial_violation = dp_interpolate(&grid, solution.rows_at(0).violation, x0.data());
   for (int k = 0; k < problem.n_stages; ++k) {
     const dp_real* exo = problem.exo_at(k);
     if (k % kBlockStages == 0) {
@@ -122,8 +161,10 @@ ForwardResult simulate(const Problem& problem, const Model& model, const Solutio
     r.controls.push_back(c);
     r.stage_costs.push_back(cost);
     std::copy(x_next.begin(), x_next.end(), r.states.begin() + static_cast<std::ptrdiff_t>((k + 1) * nd));
+    if (after_step) after_step(k, r);
   }
-  r.final_violation = dp_interpolate(&grid, solution.violation_at(problem.n_stages), r.state_at(problem.n_stages));
+  r.final_violation =
+      dp_interpolate(&grid, solution.rows_at(problem.n_stages).violation, r.state_at(problem.n_stages));
   double total = 0;
   for (dp_real c : r.stage_costs) total += c;
   r.total_cost = total;
@@ -133,21 +174,22 @@ ForwardResult simulate(const Problem& problem, const Model& model, const Solutio
 }  // namespace
 
 ForwardResult forward_value_based(const Problem& problem, const Model& model, const Solution& solution,
-                                  const std::vector<dp_real>& x0) {
+                                  const std::vector<dp_real>& x0, const StepObserver& after_step) {
   const dp_state_grid grid = problem.states.to_shared();
   const int nu = problem.controls.n_dims();
   const int nc = static_cast<int>(problem.controls.n_controls());
   const int ni = model.n_intermediate();
   std::vector<dp_real> x_next(problem.states.n_dims());
-  return simulate(problem, model, solution, x0, [&](int k, const dp_real* x, const dp_real* sinter, const dp_real* u,
-                                                    const dp_real* inter) {
+  return simulate(problem, model, solution, x0, after_step, [&](int k, const dp_real* x, const dp_real* sinter,
+                                                                const dp_real* u, const dp_real* inter) {
+    const Solution::ValueRows next = solution.rows_at(k + 1);
     dp_candidate best = dp_no_candidate();
     for (int c = 0; c < nc; ++c) {
       const dp_real cost =
           model.transition(problem.params.data(), problem.exo_at(k), inter + c * ni, sinter, x, u + c * nu, x_next.data());
       dp_real violation;
-      const dp_real before = dp_evaluate_pair(cost, &grid, solution.cost_to_go_at(k + 1), solution.violation_at(k + 1),
-                                              x_next.data(), &violation);
+      const dp_real before =
+          dp_evaluate_pair(cost, &grid, next.cost_to_go, next.violation, x_next.data(), &violation);
       if (!(before < INFINITY)) continue;  // an infinite total never wins (dp_better); most controls at most stages
       dp_offer_candidate(&best, violation, before, c, model.memory_penalty(problem.params.data(), x, x_next.data()));
     }
@@ -156,9 +198,9 @@ ForwardResult forward_value_based(const Problem& problem, const Model& model, co
 }
 
 ForwardResult forward_stored_policy(const Problem& problem, const Model& model, const Solution& solution,
-                                    const std::vector<dp_real>& x0) {
+                                    const std::vector<dp_real>& x0, const StepObserver& after_step) {
   const dp_state_grid grid = problem.states.to_shared();
-  return simulate(problem, model, solution, x0,
+  return simulate(problem, model, solution, x0, after_step,
                   [&](int k, const dp_real* x, const dp_real*, const dp_real*, const dp_real*) {
     long long flat = 0;
     for (int d = 0; d < grid.n_dims; ++d) {
@@ -169,7 +211,7 @@ ForwardResult forward_stored_policy(const Problem& problem, const Model& model, 
       }
       flat += i * grid.stride[d];
     }
-    return static_cast<long long>(solution.policy.get(k, flat));
+    return static_cast<long long>(solution.policy_at(k, flat));
   });
 }
 

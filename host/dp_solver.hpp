@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,31 @@ struct StageRows {
   uint32_t* policy;
 };
 
+// A run of the backward pass: stages last, last - 1, ..., first, from the
+// rows of stage last + 1. The rows of stage k go to row k - first of the
+// caller's arrays; its argmin controls to `policy` (once per stage, from any
+// thread, never two at once), when set. A whole backward pass is the range
+// [0, n_stages - 1] from the terminal rows; the checkpointed solve
+// (host/dp_checkpoints.hpp) runs one segment at a time.
+struct StageRange {
+  int first = 0;
+  int last = -1;
+  long long n_states = 0;
+  const dp_real* cost_to_go_next = nullptr;  // the rows of stage last + 1
+  const dp_real* violation_next = nullptr;
+  dp_real* cost_to_go = nullptr;  // (last - first + 1) x n_states each
+  dp_real* violation = nullptr;
+  std::function<void(int stage, const uint32_t* controls)> policy;
+  int n_stages() const { return last - first + 1; }
+  StageRows rows(int stage, uint32_t* policy_row) const {
+    const auto at = [&](int k) { return static_cast<std::ptrdiff_t>(k - first) * n_states; };
+    const bool last_stage = stage == last;
+    return {last_stage ? cost_to_go_next : cost_to_go + at(stage + 1),
+            last_stage ? violation_next : violation + at(stage + 1), cost_to_go + at(stage), violation + at(stage),
+            policy_row};
+  }
+};
+
 // One stage of the backward pass: cost-to-go and violation of `stage` from
 // those of stage+1, and the argmin control of every state (dp_better).
 class BellmanStage {
@@ -39,34 +65,59 @@ class BellmanStage {
   // The problem's params were changed in place (a sweep's next point): re-derive
   // everything prepared from them, so that a stage serves many solves.
   virtual void params_changed() = 0;
-  // All stages, last to first, into a solution whose terminal row is set.
+  // The stages of a range, last to first, with the bits of run() stage by
+  // stage whatever the range. `progress` hears the stages of the range done.
   // The default runs one stage at a time; a device backend batches transfers.
-  virtual void run_backward(Solution& solution, const Progress& progress);
+  virtual void run_backward(const StageRange& range, const Progress& progress);
 };
 
 // The stage's kind for the memory estimate (host/dp_memory_estimate.hpp), from its backend_name().
 StageKind stage_kind(const BellmanStage& stage);
 
+class Checkpoints;
+
+// The backward pass's result. Full store: the rows of every stage and the
+// policy. Checkpointed (bounded memory): the rows of every `spacing`-th
+// stage, each segment between two recomputed from the later one when the
+// forward pass reads it (host/dp_checkpoints.hpp), with the bits of the full
+// store. rows_at() and policy_at() serve both; the forward passes read stages
+// in increasing order, which recomputes each segment once.
 struct Solution {
   int n_stages = 0;
   long long n_states = 0;
-  ValueArray cost_to_go;  // (n_stages + 1) x n_states; the last row is the terminal cost
-  ValueArray violation;   // the same for the level-set value; the last row is the terminal violation
+  // Full store only: (n_stages + 1) x n_states; the last row is the terminal
+  // cost (violation).
+  ValueArray cost_to_go;
+  ValueArray violation;
   PolicyStore policy;
+  // Checkpointed only. It recomputes with the stage of the backward pass,
+  // which must outlive the solution with its params unchanged.
+  std::shared_ptr<Checkpoints> checkpoints;
+
+  bool full_store() const { return !checkpoints; }
+  // Full store only.
   const dp_real* cost_to_go_at(int stage) const { return cost_to_go.data() + stage * n_states; }
   const dp_real* violation_at(int stage) const { return violation.data() + stage * n_states; }
-  StageRows rows(int stage, uint32_t* policy_row) {
-    return {cost_to_go_at(stage + 1), violation_at(stage + 1), cost_to_go.data() + stage * n_states,
-            violation.data() + stage * n_states, policy_row};
-  }
+  StageRange all_stages(int first, int last);  // the full store's rows of [first, last], from stage last + 1's
+  // Either mode. The pointers stay valid until a stage of another segment is read.
+  struct ValueRows {
+    const dp_real* cost_to_go;
+    const dp_real* violation;
+  };
+  ValueRows rows_at(int stage) const;
+  uint32_t policy_at(int stage, long long state) const;
 };
 
 // Refuses what will not fit (the estimate of host/dp_memory_estimate.hpp, which
-// a caller should also check before building the problem), then runs the
-// stages from last to first.
+// a caller should also check before building the problem): the full store
+// where it fits, else checkpointed (plan_memory); then runs the stages from
+// last to first.
 Solution solve_backward(const Problem& problem, const Model& model, BellmanStage& stage,
                         std::size_t memory_limit_bytes, const Progress& progress = {});
-
+// With the memory mode chosen by the caller (MemoryEstimate::checkpoint_spacing;
+// 0: the full store), unchecked.
+Solution solve_backward_with(const Problem& problem, const Model& model, BellmanStage& stage, int checkpoint_spacing,
+                             const Progress& progress = {});
 
 struct ForwardResult {
   int n_dims = 0;
@@ -116,12 +167,19 @@ class FeasibilityCheck {
   std::vector<dp_real> sinter_;
 };
 
+// Hears each step k once its next state (the trajectory's k + 1) is known,
+// while the rows of stage k + 1 are at hand (Solution::rows_at reads them
+// without recomputing): what reads the value functions along the trajectory
+// (a costate) reads them here rather than in a second pass, which would
+// recompute every segment of a checkpointed solution again.
+using StepObserver = std::function<void(int step, const ForwardResult& so_far)>;
+
 // Re-evaluates every control at the true continuous state against the stored
 // cost-to-go (as DynaProg does). x0 gives the value of every state dimension.
 ForwardResult forward_value_based(const Problem& problem, const Model& model, const Solution& solution,
-                                  const std::vector<dp_real>& x0);
+                                  const std::vector<dp_real>& x0, const StepObserver& after_step = {});
 // Applies the stored policy of the nearest grid state.
 ForwardResult forward_stored_policy(const Problem& problem, const Model& model, const Solution& solution,
-                                    const std::vector<dp_real>& x0);
+                                    const std::vector<dp_real>& x0, const StepObserver& after_step = {});
 
 }  // namespace hevdp::dp

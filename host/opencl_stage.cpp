@@ -185,26 +185,28 @@ void OpenClStage::run(int stage, const StageRows& rows) {
   }
 }
 
-void OpenClStage::run_backward(Solution& sol, const Progress& progress) {
+void OpenClStage::run_backward(const StageRange& range, const Progress& progress) {
   static_assert(sizeof(cl_uint) == sizeof(uint32_t));
   const std::size_t row = sizeof(dp_real) * n_states_;
   std::vector<uint32_t> policy(static_cast<std::size_t>(batch_) * n_states_);
+  const auto at = [&](int k) { return static_cast<std::ptrdiff_t>(k - range.first) * n_states_; };
   try {
-    int top = sol.n_stages - 1;  // highest stage of the next batch
-    int n = std::min(batch_, top + 1);
-    queue_.enqueueWriteBuffer(buffers_.cost_to_go_ring, CL_FALSE, n * row, row, sol.cost_to_go_at(sol.n_stages));
-    queue_.enqueueWriteBuffer(buffers_.violation_ring, CL_FALSE, n * row, row, sol.violation_at(sol.n_stages));
-    upload_block_violation(sol.violation_at(sol.n_stages), n);
-    while (top >= 0) {
+    int top = range.last;  // highest stage of the next batch
+    int n = std::min(batch_, top - range.first + 1);
+    queue_.enqueueWriteBuffer(buffers_.cost_to_go_ring, CL_FALSE, n * row, row, range.cost_to_go_next);
+    queue_.enqueueWriteBuffer(buffers_.violation_ring, CL_FALSE, n * row, row, range.violation_next);
+    upload_block_violation(range.violation_next, n);
+    while (top >= range.first) {
       const int low = top - n + 1;
       for (int k = top; k >= low; --k) enqueue_stage(k, k - low + 1, k - low, k - low);
-      queue_.enqueueReadBuffer(buffers_.cost_to_go_ring, CL_FALSE, 0, n * row, sol.cost_to_go.data() + low * n_states_);
-      queue_.enqueueReadBuffer(buffers_.violation_ring, CL_FALSE, 0, n * row, sol.violation.data() + low * n_states_);
+      queue_.enqueueReadBuffer(buffers_.cost_to_go_ring, CL_FALSE, 0, n * row, range.cost_to_go + at(low));
+      queue_.enqueueReadBuffer(buffers_.violation_ring, CL_FALSE, 0, n * row, range.violation + at(low));
       queue_.enqueueReadBuffer(buffers_.policy_ring, CL_TRUE, 0, sizeof(cl_uint) * n * n_states_, policy.data());
-      for (int k = low; k <= top; ++k) sol.policy.set_stage(k, policy.data() + (k - low) * n_states_);
-      if (progress) progress(sol.n_stages - low, sol.n_stages);
+      if (range.policy)
+        for (int k = low; k <= top; ++k) range.policy(k, policy.data() + (k - low) * n_states_);
+      if (progress) progress(range.last - low + 1, range.n_stages());
       top = low - 1;
-      const int next_n = std::min(batch_, top + 1);
+      const int next_n = std::min(batch_, top - range.first + 1);
       if (next_n > 0) {
         queue_.enqueueCopyBuffer(buffers_.cost_to_go_ring, buffers_.cost_to_go_ring, 0, next_n * row, row);
         queue_.enqueueCopyBuffer(buffers_.violation_ring, buffers_.violation_ring, 0, next_n * row, row);

@@ -31,7 +31,7 @@ class OpenClStage : public BellmanStage {
   std::string backend_name() const override { return "opencl"; }
   std::string device_name() const override { return device_.name; }
   void run(int stage, const StageRows& rows) override;
-  void run_backward(Solution& solution, const Progress& progress) override;
+  void run_backward(const StageRange& range, const Progress& progress) override;
   void params_changed() override;  // uploads the params (and the memory penalty table) and prepares the states again
 
   // Device memory the solve needs with a given batch size.

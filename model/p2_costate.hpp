@@ -19,6 +19,11 @@ namespace hevdp {
 // is the slope of one cell; five steps either side average them out.
 constexpr int kCostateStencilSteps = 5;
 
+// The sample of step k, from the rows of stage k + 1 and the trajectory's
+// state k + 1 (so during the forward pass, from its dp::StepObserver).
+P2CostateSample p2_costate_at(const dp::Problem& problem, const dp::Solution& solution,
+                              const dp::ForwardResult& forward, int step, double dt_s);
+// Every step's, in order (a checkpointed solution recomputes its segments for it).
 std::vector<P2CostateSample> p2_costate_along(const dp::Problem& problem, const dp::Solution& solution,
                                               const dp::ForwardResult& forward, double dt_s);
 

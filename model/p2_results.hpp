@@ -74,6 +74,10 @@ struct P2Summary {
   dp::UniformRange soc_grid, alpha_grid;
   double solve_seconds = 0;
   std::string backend, device, precision = "double";
+  // The memory mode (dp::MemoryEstimate): 0 for the full store of every
+  // stage's value rows; else checkpointed. summary.json names it only then.
+  int checkpoint_spacing = 0;
+  int checkpoints = 0;
 };
 
 // The DP's costate along a trajectory, one sample per step (model/p2_costate.hpp).

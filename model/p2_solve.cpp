@@ -48,6 +48,17 @@ dp::MemoryEstimate p2_memory_estimate(const Vehicle& vehicle, const Cycle& cycle
                              backend.opencl.batch_stages);
 }
 
+dp::MemoryEstimate p2_memory_plan(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options,
+                                  const dp::BackendChoice& backend, std::size_t limit_bytes, bool full_store) {
+  if (full_store) {
+    const dp::MemoryEstimate full = p2_memory_estimate(vehicle, cycle, options, backend);
+    dp::check_memory(full, limit_bytes);
+    return full;
+  }
+  return dp::plan_memory(p2_problem_shape(vehicle, cycle, options), P2Model(), stage_kind_of(backend),
+                         backend.opencl.batch_stages, limit_bytes);
+}
+
 P2Solver::P2Solver(Vehicle vehicle, Cycle cycle, P2Options options, SolveSettings settings)
     : vehicle_(std::move(vehicle)), cycle_(std::move(cycle)), options_(std::move(options)),
       settings_(std::move(settings)) {
@@ -56,9 +67,8 @@ P2Solver::P2Solver(Vehicle vehicle, Cycle cycle, P2Options options, SolveSetting
   const dp::StageKind kind = stage_kind_of(settings_.backend);
   const int batch = settings_.backend.opencl.batch_stages;
   dp::check_index_range(shape, model_, kind, batch);
-  estimate_ = p2_memory_estimate(vehicle_, cycle_, options_, settings_.backend);
   memory_limit_ = settings_.memory_limit_bytes ? settings_.memory_limit_bytes : dp::available_memory_bytes();
-  dp::check_memory(estimate_, memory_limit_);
+  estimate_ = p2_memory_plan(vehicle_, cycle_, options_, settings_.backend, memory_limit_, settings_.full_store);
   if (settings_.notice) {
     const double evaluations = dp::backward_evaluations(shape, kind);
     const double seconds = dp::rough_backward_seconds(evaluations, kind, std::thread::hardware_concurrency());
@@ -83,17 +93,27 @@ P2Run P2Solver::solve(const Penalties& penalties, const std::string& name, const
   set_p2_penalties(problem_.params, penalties);
   options_.penalties = penalties;
   stage_->params_changed();
-  const dp::Solution solution =
-      dp::solve_backward(problem_, model_, *stage_, memory_limit_, progress ? progress : settings_.progress);
+  // The mode the estimate picked; its check came before the problem was built.
+  const dp::Solution solution = dp::solve_backward_with(problem_, model_, *stage_, estimate_.checkpoint_spacing,
+                                                        progress ? progress : settings_.progress);
   const std::vector<dp_real> x0 = p2_initial_state(options_);
-  const dp::ForwardResult forward = settings_.stored_policy ? dp::forward_stored_policy(problem_, model_, solution, x0)
-                                                            : dp::forward_value_based(problem_, model_, solution, x0);
+  // The costate as the forward pass goes, while each step's rows are at hand:
+  // a checkpointed solution would recompute every segment for a second pass.
+  std::vector<P2CostateSample> costate;
+  const dp::StepObserver costate_step = [&](int k, const dp::ForwardResult& so_far) {
+    costate.push_back(p2_costate_at(problem_, solution, so_far, k, cycle_.dt_s));
+  };
+  const dp::ForwardResult forward = settings_.stored_policy
+                                        ? dp::forward_stored_policy(problem_, model_, solution, x0, costate_step)
+                                        : dp::forward_value_based(problem_, model_, solution, x0, costate_step);
   P2Run run = describe_p2_run(vehicle_, cycle_, options_, problem_, forward);
-  run.costate = p2_costate_along(problem_, solution, forward, cycle_.dt_s);
+  run.costate = std::move(costate);
   run.summary.name = name;
   run.summary.backend = stage_->backend_name();
   run.summary.device = stage_->device_name();
   run.summary.clipped_steps = clipped_stages_;
+  run.summary.checkpoint_spacing = estimate_.checkpoint_spacing;
+  run.summary.checkpoints = estimate_.checkpoints;
   run.summary.wheel_energy_missed_kJ = wheel_energy_missed_J_ / 1000.0;
   run.summary.solve_seconds = seconds_since(start);
   if (sink) sink(problem_, solution, run);

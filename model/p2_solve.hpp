@@ -14,14 +14,18 @@ namespace hevdp {
 struct SolveSettings {
   std::size_t memory_limit_bytes = 0;  // 0: the memory available now
   bool stored_policy = false;          // forward pass with the stored policy instead of value-based
+  // Whatever reads every stage's value rows (an export) needs the full store:
+  // with it set, a solve whose full store does not fit the limit is refused
+  // rather than checkpointed.
+  bool full_store = false;
   dp::Progress progress;               // called as backward stages complete
   dp::BackendChoice backend;
   std::function<void(const std::string& message, bool warning)> notice;  // which backend runs, fallbacks
 };
 
 // Sees a solve's problem and whole solution (cost-to-go, violation and policy
-// of every stage) before the solution is released, so that an export reads
-// the solver's own arrays instead of a copy of them.
+// of every stage, with SolveSettings::full_store) before the solution is
+// released, so that an export reads the solver's own arrays instead of a copy of them.
 using SolutionSink = std::function<void(const dp::Problem& problem, const dp::Solution& solution, const P2Run& run)>;
 
 // One vehicle, mission and grid solved for any number of penalty settings
@@ -50,7 +54,8 @@ class P2Solver {
   P2Run solve(const Penalties& penalties, const std::string& name, const dp::Progress& progress = {},
               const SolutionSink& sink = {});
   double setup_seconds() const { return setup_seconds_; }
-  // Made from the sizes and checked against the limit before the problem was built.
+  // Made from the sizes and checked against the limit before the problem was
+  // built; it names the memory mode the solves run in.
   const dp::MemoryEstimate& memory_estimate() const { return estimate_; }
   const P2Options& options() const { return options_; }
   const Vehicle& vehicle() const { return vehicle_; }
@@ -76,10 +81,15 @@ class P2Solver {
 // that they agree), for the estimate made before anything is allocated.
 dp::ProblemShape p2_problem_shape(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options);
 
-// What P2Solver checks against the memory limit before building anything:
-// the estimate for this vehicle, mission, grid and backend choice.
+// The estimate of the full store for this vehicle, mission, grid and backend choice.
 dp::MemoryEstimate p2_memory_estimate(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options,
                                       const dp::BackendChoice& backend);
+// What P2Solver checks against the memory limit before building anything:
+// the full store's estimate where it fits, else the checkpointed one
+// (dp::plan_memory), refused with an InputError when neither fits (or, with
+// full_store, when the full store does not).
+dp::MemoryEstimate p2_memory_plan(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options,
+                                  const dp::BackendChoice& backend, std::size_t limit_bytes, bool full_store);
 
 // One solve at options.penalties; its solve_seconds include the setup.
 P2Run solve_p2(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options, const SolveSettings& settings,

@@ -107,6 +107,48 @@ TEST_F(MemoryEstimate, PeakRssOfTheReferenceBackendStaysWithinTheEstimate) {
   expect_within("reference", "--soc-grid 0.4:0.0008:0.8 --alpha-grid 0:1:2");  // 5010 states, 15 controls
 }
 
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Under a limit below the full store's estimate the solve runs checkpointed
+// (host/dp_checkpoints.hpp): its peak RSS within its own estimate and below
+// the full store's value rows alone, its trajectory byte for byte the full
+// store's, and summary.json says which mode ran.
+void expect_checkpointed_within(const std::string& backend, const fs::path& dir) {
+  const std::string cycle = std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv";
+  const std::string common = "solve --backend " + backend + " --cycle " + cycle +
+                             " --soc-grid 0.4:0.0002:0.8 --alpha-grid 0:0.1:2 --out ";
+  const Measured full = run_measured(common + (dir / "full").string(), dir);
+  ASSERT_EQ(full.exit_code, 0) << full.stderr_text;
+  ASSERT_GT(full.estimate_mib, 0) << full.stderr_text;
+  const int limit = static_cast<int>(full.estimate_mib) - 1;
+  const Measured bounded =
+      run_measured(common + (dir / "bounded").string() + " --memory-limit-mib " + std::to_string(limit), dir);
+  ASSERT_EQ(bounded.exit_code, 0) << bounded.stderr_text;
+  ASSERT_GT(bounded.estimate_mib, 0) << bounded.stderr_text;
+  std::printf("%s checkpointed: peak RSS %.1f MiB, estimate %.1f MiB; full store: peak %.1f MiB, estimate %.1f MiB\n",
+              backend.c_str(), bounded.peak_mib, bounded.estimate_mib, full.peak_mib, full.estimate_mib);
+  ::testing::Test::RecordProperty("checkpointed_peak_rss_mib_" + backend, std::to_string(bounded.peak_mib));
+  ::testing::Test::RecordProperty("checkpointed_estimate_mib_" + backend, std::to_string(bounded.estimate_mib));
+  EXPECT_NE(bounded.stderr_text.find("checkpointed"), std::string::npos) << bounded.stderr_text;
+  EXPECT_LE(bounded.peak_mib, bounded.estimate_mib) << bounded.stderr_text;
+  // 994 rows x 20 010 states x 8 bytes: 152 MiB of cost-to-go in the full store.
+  EXPECT_LT(bounded.peak_mib, 994.0 * 20010 * 8 / 1048576.0) << bounded.stderr_text;
+  EXPECT_EQ(read_text(dir / "bounded" / "trajectory.csv"), read_text(dir / "full" / "trajectory.csv"));
+  EXPECT_EQ(read_text(dir / "bounded" / "costate.csv"), read_text(dir / "full" / "costate.csv"));
+  const std::string summary = read_text(dir / "bounded" / "summary.json");
+  EXPECT_NE(summary.find("\"memory_mode\": \"checkpointed\""), std::string::npos) << summary;
+  EXPECT_EQ(read_text(dir / "full" / "summary.json").find("memory_mode"), std::string::npos);
+}
+
+TEST_F(MemoryEstimate, CheckpointedSolveOnTheCpuStaysWithinItsEstimate) { expect_checkpointed_within("cpu", dir); }
+
+TEST_F(MemoryEstimate, CheckpointedSolveOnOpenClStaysWithinItsEstimate) { expect_checkpointed_within("opencl", dir); }
+
 // The grids of the issue that allocated gigabytes before the refusal: now the
 // refusal comes from the sizes, with the process still small.
 TEST_F(MemoryEstimate, RefusalsComeBeforeTheAllocation) {

@@ -1,0 +1,231 @@
+// The checkpointed solve (host/dp_checkpoints.hpp) against the full store on
+// every backend: the rows of every stage and the policy, read back through
+// the checkpoints, memcmp-equal to the full store's, and the forward
+// trajectories (value-based and stored-policy) with the same bits; spacings
+// that divide the stages, that do not, 1 and the whole horizon. A counting
+// stage checks the time formula: the forward pass recomputes each segment
+// at most once, all but the first, which the backward pass leaves in memory.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "host/dp_memory_estimate.hpp"
+#include "host/input_error.hpp"
+#include "host/opencl_stage.hpp"
+#include "integrator_problem.hpp"
+#include "model/p2_model.hpp"
+#include "model/p2_problem.hpp"
+#include "model/p2_solve.hpp"
+#include "model/parametric_vehicle.hpp"
+#include "run_bits.hpp"
+#include "test_support.hpp"
+
+namespace hevdp::dp {
+namespace {
+
+// Runs another stage and counts the stages it was asked for.
+class CountingStage : public BellmanStage {
+ public:
+  explicit CountingStage(BellmanStage& inner) : inner_(inner) {}
+  std::string backend_name() const override { return inner_.backend_name(); }
+  std::string device_name() const override { return inner_.device_name(); }
+  void run(int stage, const StageRows& rows) override {
+    ++stages_run;
+    inner_.run(stage, rows);
+  }
+  void params_changed() override { inner_.params_changed(); }
+  void run_backward(const StageRange& range, const Progress& progress) override {
+    stages_run += range.n_stages();
+    inner_.run_backward(range, progress);
+  }
+  long long stages_run = 0;
+
+ private:
+  BellmanStage& inner_;
+};
+
+bool same_bits(const dp_real* a, const dp_real* b, long long n) { return std::memcmp(a, b, sizeof(dp_real) * n) == 0; }
+
+bool same_trajectory(const ForwardResult& a, const ForwardResult& b) {
+  return a.states.size() == b.states.size() && same_bits(a.states.data(), b.states.data(), a.states.size()) &&
+         a.controls == b.controls && a.stage_costs.size() == b.stage_costs.size() &&
+         same_bits(a.stage_costs.data(), b.stage_costs.data(), a.stage_costs.size()) &&
+         std::memcmp(&a.total_cost, &b.total_cost, sizeof(double)) == 0 &&
+         same_bits(&a.initial_violation, &b.initial_violation, 1) && same_bits(&a.final_violation, &b.final_violation, 1) &&
+         a.feasible == b.feasible && a.first_infeasible_stage == b.first_infeasible_stage;
+}
+
+// The stages a checkpointed solve runs when every row is read forward, from
+// the spacing alone: the backward pass, then once more every segment but the
+// first that holds a row besides its checkpoint (a segment of one stage holds
+// none).
+long long expected_stages_run(int n_stages, int spacing) {
+  spacing = std::min(spacing, n_stages);
+  long long stages = n_stages;
+  for (int first = spacing; first < n_stages; first += spacing) {
+    const int length = std::min(spacing, n_stages - first);
+    if (length > 1) stages += length;
+  }
+  return stages;
+}
+
+// Every spacing against the full store of the same stage, with x0 on the grid.
+void expect_checkpointed_equals_full(const Problem& p, const Model& model, BellmanStage& stage,
+                                     const std::vector<dp_real>& x0, const std::string& what) {
+  const Solution full = solve_backward_with(p, model, stage, 0);
+  ASSERT_TRUE(full.full_store());
+  const ForwardResult full_value = forward_value_based(p, model, full, x0);
+  const ForwardResult full_policy = forward_stored_policy(p, model, full, x0);
+  const int n = p.n_stages;
+  for (int spacing : {1, 2, 3, n / 2 + 1, n, n + 4}) {
+    const std::string where = what + ", spacing " + std::to_string(spacing);
+    CountingStage counting(stage);
+    const Solution bounded = solve_backward_with(p, model, counting, spacing);
+    ASSERT_FALSE(bounded.full_store()) << where;
+    // Every stage's rows, read forward as the forward pass does.
+    for (int k = 0; k <= n; ++k) {
+      const Solution::ValueRows rows = bounded.rows_at(k);
+      ASSERT_TRUE(same_bits(rows.cost_to_go, full.cost_to_go_at(k), p.states.n_states())) << where << " stage " << k;
+      ASSERT_TRUE(same_bits(rows.violation, full.violation_at(k), p.states.n_states())) << where << " stage " << k;
+    }
+    EXPECT_EQ(counting.stages_run, expected_stages_run(n, spacing)) << where;
+    for (int k = 0; k < n; ++k)
+      for (long long s = 0; s < p.states.n_states(); ++s)
+        ASSERT_EQ(bounded.policy_at(k, s), full.policy.get(k, s)) << where << " stage " << k << " state " << s;
+    EXPECT_TRUE(same_trajectory(forward_value_based(p, model, bounded, x0), full_value)) << where;
+    EXPECT_TRUE(same_trajectory(forward_stored_policy(p, model, bounded, x0), full_policy)) << where;
+  }
+}
+
+const std::vector<dp_real> kDisturbance = {1, -2, 0, 2, 1, -1, 1, 1, -2, 0, 1};  // 11 stages: 2, 3 and 6 divide none
+
+TEST(Checkpoints, TinyModelOnTheReference) {
+  const IntegratorModel model;
+  const Problem p = integrator_problem(kDisturbance, 0.7);
+  auto stage = model.make_reference_stage(p);
+  expect_checkpointed_equals_full(p, model, *stage, {0.0, 0.0}, "integrator reference");
+}
+
+TEST(Checkpoints, TinyModelOnTheCpu) {
+  const IntegratorModel model;
+  const Problem p = integrator_problem(kDisturbance, 0.7);
+  auto stage = model.make_structure_aware_stage(p);
+  expect_checkpointed_equals_full(p, model, *stage, {0.0, 0.0}, "integrator cpu");
+}
+
+TEST(Checkpoints, TinyModelOnOpenCl) {
+  const IntegratorModel model;
+  const Problem p = integrator_problem(kDisturbance, 0.7);
+  for (int batch : {1, 4, 64}) {
+    OpenClOptions options;
+    options.batch_stages = batch;
+    OpenClStage stage(p, model, select_opencl_device(-1), options);
+    expect_checkpointed_equals_full(p, model, stage, {0.0, 0.0}, "integrator opencl batch " + std::to_string(batch));
+  }
+}
+
+// The first seconds of Artemis Urban on the coarse grid, every penalty on:
+// the line-form stages (cpu and OpenCL) run there.
+Problem short_p2_problem(int stages = 60) {
+  Cycle urban = testing::shared_artemis_urban();
+  urban.speed_mps.resize(stages + 1);
+  urban.phases.clear();
+  return build_p2_problem(parametric_vehicle(), urban, testing::coarse_p2_options({0.3, 8, 1}));
+}
+
+std::vector<dp_real> p2_x0() { return p2_initial_state(testing::coarse_p2_options({0.3, 8, 1})); }
+
+TEST(Checkpoints, P2OnTheReference) {
+  const Problem p = short_p2_problem(20);  // the full grid is slow
+  const P2Model model;
+  auto stage = model.make_reference_stage(p);
+  expect_checkpointed_equals_full(p, model, *stage, p2_x0(), "p2 reference");
+}
+
+TEST(Checkpoints, P2OnTheCpuLineStage) {
+  const Problem p = short_p2_problem();
+  const P2Model model;
+  auto stage = model.make_structure_aware_stage(p);
+  expect_checkpointed_equals_full(p, model, *stage, p2_x0(), "p2 cpu");
+}
+
+TEST(Checkpoints, P2OnOpenCl) {
+  const Problem p = short_p2_problem();
+  const P2Model model;
+  for (int batch : {7, 64}) {
+    OpenClOptions options;
+    options.batch_stages = batch;
+    OpenClStage stage(p, model, select_opencl_device(-1), options);
+    expect_checkpointed_equals_full(p, model, stage, p2_x0(), "p2 opencl batch " + std::to_string(batch));
+  }
+}
+
+// The estimate picks the mode: the full store where it fits, else
+// checkpoints every ceil(sqrt(stages)) stages, and refuses when neither fits.
+TEST(Checkpoints, TheEstimatePicksTheMode) {
+  const Problem p = short_p2_problem();  // 60 stages: spacing 8, 8 checkpoints (7 x 8 + 4)
+  const P2Model model;
+  const ProblemShape shape = shape_of(p);
+  const MemoryEstimate full = estimate_memory(shape, model, StageKind::structure_aware, kDefaultOpenClBatch);
+  EXPECT_EQ(plan_memory(shape, model, StageKind::structure_aware, kDefaultOpenClBatch, full.total()).checkpoint_spacing, 0);
+  const MemoryEstimate bounded = plan_memory(shape, model, StageKind::structure_aware, kDefaultOpenClBatch, full.total() - 1);
+  EXPECT_EQ(bounded.checkpoint_spacing, 8);
+  EXPECT_EQ(bounded.checkpoints, 8);
+  const std::size_t row = sizeof(dp_real) * static_cast<std::size_t>(p.states.n_states());
+  EXPECT_EQ(bounded.cost_to_go_bytes, (8 + 8) * row);
+  EXPECT_EQ(full.cost_to_go_bytes - bounded.cost_to_go_bytes, (61 - 16) * row);
+  EXPECT_THROW(plan_memory(shape, model, StageKind::structure_aware, kDefaultOpenClBatch, bounded.total() - 1),
+               hevdp::InputError);
+}
+
+// A P2Solver under a limit the full store does not fit: checkpointed, with
+// the full store's steps, summary figures and costate, bit for bit.
+TEST(Checkpoints, P2SolverUnderTheLimitGivesTheFullStoresRun) {
+  const Cycle urban = testing::shared_artemis_urban();
+  const P2Options o = testing::coarse_p2_options({0.3, 8, 1});
+  for (const std::string backend : {"cpu", "opencl"})
+    for (bool stored_policy : {false, true}) {
+      const std::string what = backend + (stored_policy ? ", stored policy" : "");
+      SolveSettings full_settings;
+      full_settings.backend.kind = backend;
+      full_settings.stored_policy = stored_policy;
+      full_settings.memory_limit_bytes = std::size_t(1) << 34;
+      P2Solver full(parametric_vehicle(), urban, o, full_settings);
+      ASSERT_EQ(full.memory_estimate().checkpoint_spacing, 0);
+      SolveSettings bounded_settings = full_settings;
+      bounded_settings.memory_limit_bytes = full.memory_estimate().total() - 1;
+      P2Solver bounded(parametric_vehicle(), urban, o, bounded_settings);
+      ASSERT_EQ(bounded.memory_estimate().checkpoint_spacing, 32) << what;  // ceil(sqrt(993 stages))
+      const P2Run a = full.solve(o.penalties, "a");
+      const P2Run b = bounded.solve(o.penalties, "a");
+      EXPECT_TRUE(testing::same_step_bits(a, b)) << what;
+      EXPECT_EQ(a.summary.checkpoints, 0) << what;
+      EXPECT_EQ(b.summary.checkpoints, 32) << what;  // ceil(993 / 32)
+      EXPECT_EQ(std::memcmp(&a.summary.fuel_g, &b.summary.fuel_g, sizeof(double)), 0) << what;
+      EXPECT_EQ(std::memcmp(&a.summary.total_cost_g, &b.summary.total_cost_g, sizeof(double)), 0) << what;
+      ASSERT_EQ(a.costate.size(), b.costate.size());
+      for (std::size_t k = 0; k < a.costate.size(); ++k) {
+        const P2CostateSample &x = a.costate[k], &y = b.costate[k];
+        ASSERT_EQ(std::memcmp(&x.costate_g, &y.costate_g, sizeof(double)), 0) << what << " step " << k;
+        ASSERT_EQ(std::memcmp(&x.curvature_g, &y.curvature_g, sizeof(double)), 0) << what << " step " << k;
+        ASSERT_EQ(std::memcmp(&x.engine_on_value_g, &y.engine_on_value_g, sizeof(double)), 0) << what << " step " << k;
+      }
+    }
+}
+
+// Whatever reads every stage's rows keeps the full store: refused, not checkpointed.
+TEST(Checkpoints, AFullStoreSolveIsRefusedRatherThanCheckpointed) {
+  const P2Options o = testing::coarse_p2_options();
+  SolveSettings s;
+  s.backend.kind = "cpu";
+  s.full_store = true;
+  const dp::MemoryEstimate full =
+      p2_memory_estimate(parametric_vehicle(), testing::shared_artemis_urban(), o, s.backend);
+  s.memory_limit_bytes = full.total() - 1;
+  EXPECT_THROW(P2Solver(parametric_vehicle(), testing::shared_artemis_urban(), o, s), hevdp::InputError);
+}
+
+}  // namespace
+}  // namespace hevdp::dp
