@@ -41,6 +41,7 @@ class ReferenceStage : public BellmanStage {
 
   std::string backend_name() const override { return "reference"; }
   std::string device_name() const override { return "scalar full-grid reference"; }
+  StageKind kind() const override { return StageKind::reference; }
 
   void run(int stage, const StageRows& rows) override {
     const dp_real* params = problem_.params.data();

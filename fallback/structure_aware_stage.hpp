@@ -69,6 +69,7 @@ class StructureAwareStage : public BellmanStage {
 
   std::string backend_name() const override { return "cpu"; }
   std::string device_name() const override { return "structure-aware CPU"; }
+  StageKind kind() const override { return StageKind::structure_aware; }
 
   void run(int stage, const StageRows& rows) override {
     const dp_real* params = problem_.params.data();

@@ -12,17 +12,12 @@
 
 namespace hevdp::dp {
 
-StageKind stage_kind(const BellmanStage& stage) {
-  const std::string name = stage.backend_name();
-  return name == "reference" ? StageKind::reference : name == "opencl" ? StageKind::opencl : StageKind::structure_aware;
-}
-
 Solution solve_backward(const Problem& problem, const Model& model, BellmanStage& stage,
                         std::size_t memory_limit_bytes, const Progress& progress) {
   problem.check();
   const ProblemShape shape = shape_of(problem);
-  check_index_range(shape, model, stage_kind(stage), kDefaultOpenClBatch);
-  const MemoryEstimate plan = plan_memory(shape, model, stage_kind(stage), kDefaultOpenClBatch, memory_limit_bytes);
+  check_index_range(shape, model, stage.kind(), stage.batch_stages());
+  const MemoryEstimate plan = plan_memory(shape, model, stage.kind(), stage.batch_stages(), memory_limit_bytes);
   return solve_backward_with(problem, model, stage, plan.checkpoint_spacing, progress);
 }
 

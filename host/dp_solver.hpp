@@ -61,6 +61,11 @@ class BellmanStage {
   virtual ~BellmanStage() = default;
   virtual std::string backend_name() const = 0;  // "reference", "cpu", "opencl"
   virtual std::string device_name() const = 0;
+  // What the memory estimate and the index checks (host/dp_memory_estimate.hpp)
+  // count for this stage: its kind, and the stages it moves per transfer (the
+  // OpenCL rings' batch; 1 for the others).
+  virtual StageKind kind() const = 0;
+  virtual int batch_stages() const { return 1; }
   virtual void run(int stage, const StageRows& rows) = 0;
   // The problem's params were changed in place (a sweep's next point): re-derive
   // everything prepared from them, so that a stage serves many solves.
@@ -70,9 +75,6 @@ class BellmanStage {
   // The default runs one stage at a time; a device backend batches transfers.
   virtual void run_backward(const StageRange& range, const Progress& progress);
 };
-
-// The stage's kind for the memory estimate (host/dp_memory_estimate.hpp), from its backend_name().
-StageKind stage_kind(const BellmanStage& stage);
 
 class Checkpoints;
 

@@ -30,6 +30,8 @@ class OpenClStage : public BellmanStage {
 
   std::string backend_name() const override { return "opencl"; }
   std::string device_name() const override { return device_.name; }
+  StageKind kind() const override { return StageKind::opencl; }
+  int batch_stages() const override { return batch_; }  // as OpenClOptions::batch_stages gave it, capped by the stages
   void run(int stage, const StageRows& rows) override;
   void run_backward(const StageRange& range, const Progress& progress) override;
   void params_changed() override;  // uploads the params (and the memory penalty table) and prepares the states again

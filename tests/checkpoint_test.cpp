@@ -31,6 +31,8 @@ class CountingStage : public BellmanStage {
   explicit CountingStage(BellmanStage& inner) : inner_(inner) {}
   std::string backend_name() const override { return inner_.backend_name(); }
   std::string device_name() const override { return inner_.device_name(); }
+  StageKind kind() const override { return inner_.kind(); }
+  int batch_stages() const override { return inner_.batch_stages(); }
   void run(int stage, const StageRows& rows) override {
     ++stages_run;
     inner_.run(stage, rows);
@@ -213,6 +215,23 @@ TEST(Checkpoints, P2SolverUnderTheLimitGivesTheFullStoresRun) {
         ASSERT_EQ(std::memcmp(&x.engine_on_value_g, &y.engine_on_value_g, sizeof(double)), 0) << what << " step " << k;
       }
     }
+}
+
+// Each stage says what the estimate counts for it (BellmanStage::kind and
+// batch_stages): the OpenCL stage the batch it really moves, capped by the stages.
+TEST(StageKinds, EachStageReportsItsKindAndBatch) {
+  const IntegratorModel model;
+  const Problem p = integrator_problem(kDisturbance, 0.7);
+  EXPECT_EQ(model.make_reference_stage(p)->kind(), StageKind::reference);
+  EXPECT_EQ(model.make_reference_stage(p)->batch_stages(), 1);
+  EXPECT_EQ(model.make_structure_aware_stage(p)->kind(), StageKind::structure_aware);
+  for (const auto& [asked, used] : {std::pair{5, 5}, std::pair{64, 11}}) {
+    OpenClOptions options;
+    options.batch_stages = asked;
+    const OpenClStage stage(p, model, select_opencl_device(-1), options);
+    EXPECT_EQ(stage.kind(), StageKind::opencl);
+    EXPECT_EQ(stage.batch_stages(), used) << asked;
+  }
 }
 
 // Whatever reads every stage's rows keeps the full store: refused, not checkpointed.

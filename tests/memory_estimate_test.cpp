@@ -107,13 +107,6 @@ TEST_F(MemoryEstimate, PeakRssOfTheReferenceBackendStaysWithinTheEstimate) {
   expect_within("reference", "--soc-grid 0.4:0.0008:0.8 --alpha-grid 0:1:2");  // 5010 states, 15 controls
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // Under a limit below the full store's estimate the solve runs checkpointed
 // (host/dp_checkpoints.hpp): its peak RSS within its own estimate and below
 // the full store's value rows alone, its trajectory byte for byte the full
@@ -138,16 +131,31 @@ void expect_checkpointed_within(const std::string& backend, const fs::path& dir)
   EXPECT_LE(bounded.peak_mib, bounded.estimate_mib) << bounded.stderr_text;
   // 994 rows x 20 010 states x 8 bytes: 152 MiB of cost-to-go in the full store.
   EXPECT_LT(bounded.peak_mib, 994.0 * 20010 * 8 / 1048576.0) << bounded.stderr_text;
-  EXPECT_EQ(read_text(dir / "bounded" / "trajectory.csv"), read_text(dir / "full" / "trajectory.csv"));
-  EXPECT_EQ(read_text(dir / "bounded" / "costate.csv"), read_text(dir / "full" / "costate.csv"));
-  const std::string summary = read_text(dir / "bounded" / "summary.json");
+  EXPECT_EQ(hevdp::testing::file_text(dir / "bounded" / "trajectory.csv"), hevdp::testing::file_text(dir / "full" / "trajectory.csv"));
+  EXPECT_EQ(hevdp::testing::file_text(dir / "bounded" / "costate.csv"), hevdp::testing::file_text(dir / "full" / "costate.csv"));
+  const std::string summary = hevdp::testing::file_text(dir / "bounded" / "summary.json");
   EXPECT_NE(summary.find("\"memory_mode\": \"checkpointed\""), std::string::npos) << summary;
-  EXPECT_EQ(read_text(dir / "full" / "summary.json").find("memory_mode"), std::string::npos);
+  EXPECT_EQ(hevdp::testing::file_text(dir / "full" / "summary.json").find("memory_mode"), std::string::npos);
 }
 
 TEST_F(MemoryEstimate, CheckpointedSolveOnTheCpuStaysWithinItsEstimate) { expect_checkpointed_within("cpu", dir); }
 
 TEST_F(MemoryEstimate, CheckpointedSolveOnOpenClStaysWithinItsEstimate) { expect_checkpointed_within("opencl", dir); }
+
+// The export writes every stage's rows, so it keeps the full store: under a
+// limit the full store does not fit, refused before solving, naming the
+// export and what to do, where the same solve without it runs checkpointed.
+TEST_F(MemoryEstimate, AnExportBeyondTheLimitIsRefusedNotCheckpointed) {
+  const std::string cycle = std::string(HEVDP_SHARED_DATA) + "/cycles/artemis_urban.csv";
+  const Measured m = run_measured("solve --backend cpu --cycle " + cycle + " --memory-limit-mib 60 --export-dp " +
+                                      (dir / "dp.h5").string() + " --out " + (dir / "o").string(),
+                                  dir);
+  EXPECT_EQ(m.exit_code, 2) << m.stderr_text;
+  for (const char* part : {"--export-dp", "every stage", "--memory-limit-mib", "without --export-dp"})
+    EXPECT_NE(m.stderr_text.find(part), std::string::npos) << part << "\n" << m.stderr_text;
+  EXPECT_FALSE(fs::exists(dir / "o"));
+  EXPECT_FALSE(fs::exists(dir / "dp.h5"));
+}
 
 // The grids of the issue that allocated gigabytes before the refusal: now the
 // refusal comes from the sizes, with the process still small.
