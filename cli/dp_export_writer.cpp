@@ -158,6 +158,9 @@ void write_file(const std::string& path, const dp::Problem& problem, const dp::S
 
 void write_dp_export(const std::string& path, const dp::Problem& problem, const dp::Solution& solution,
                      const DpExportLabels& labels, const DpExportAttributes& attributes) {
+  // Every stage's rows: a checkpointed solution has them only at its checkpoints
+  // (SolveSettings::full_store keeps them all for an export).
+  if (!solution.full_store()) throw std::logic_error("an export needs the full store of the solution's value rows");
   // HDF5 1.10 does not survive a failed write (a full disk): its close then
   // fails and leaves the file in its table of open objects, and the next
   // close, or the library's own at exit, crashes. So a child process writes

@@ -64,7 +64,7 @@ TEST(DpEngine, ForwardPassesAddUpToTheOptimum) {
   const Solution sol = solve(p);
   const IntegratorModel model;
   for (auto forward : {forward_value_based, forward_stored_policy}) {
-    const ForwardResult r = forward(p, model, sol, {3.0, 0.0});
+    const ForwardResult r = forward(p, model, sol, {3.0, 0.0}, {});
     ASSERT_TRUE(r.feasible);
     double sum = 0;
     for (dp_real c : r.stage_costs) sum += c;
@@ -111,7 +111,7 @@ TEST(DpEngine, ForwardPassesReportNoFeasibleControlAndStraysPastTheGrid) {
   EXPECT_EQ(stored.first_outside_stage, 0);
   EXPECT_GE(stored.max_outside_grid, 1.0);  // at least 4 - 2 + 3 = 5, one past the top
   for (auto forward : {forward_value_based, forward_stored_policy}) {
-    const ForwardResult ok = forward(p, model, sol, {-4.0, 0.0});  // -4 + 2 + 3 = 1, then stay
+    const ForwardResult ok = forward(p, model, sol, {-4.0, 0.0}, {});  // -4 + 2 + 3 = 1, then stay
     EXPECT_TRUE(ok.feasible);
     EXPECT_EQ(ok.max_outside_grid, -INFINITY);
     EXPECT_EQ(ok.first_outside_stage, -1);

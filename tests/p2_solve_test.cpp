@@ -61,7 +61,7 @@ TEST(P2Solve, ForwardCostMatchesTheCostToGoOfTheInitialState) {
   const std::vector<dp_real> x0 = p2_initial_state(o);
   const double j0 = dp_interpolate(&g, sol.cost_to_go_at(0), x0.data());
   for (auto forward : {dp::forward_value_based, dp::forward_stored_policy}) {
-    const dp::ForwardResult r = forward(problem, model, sol, x0);
+    const dp::ForwardResult r = forward(problem, model, sol, x0, {});
     ASSERT_TRUE(r.feasible);
     EXPECT_NEAR(r.total_cost, j0, 0.03 * j0);
   }

@@ -38,7 +38,9 @@ int main(int argc, char** argv) {
   const cli::MissionOptions& o = cl.solve_options;
   auto group = cli::single_process();
   const cli::Setup setup = cli::make_setup(o, cli::load_vehicle(o), cli::load_mission(o), *group);
-  P2Solver solver(setup.vehicle, setup.cycle, setup.options, cli::solve_settings(o, *group));
+  SolveSettings settings = cli::solve_settings(o, *group);
+  settings.full_store = true;  // it reads a stage's rows from the sink
+  P2Solver solver(setup.vehicle, setup.cycle, setup.options, settings);
   bool dumped = false;
   solver.solve(cl.penalties, cl.name, {}, [&](const dp::Problem& problem, const dp::Solution& s, const P2Run&) {
     if (stage < 0 || stage > problem.n_stages - 1) throw std::runtime_error("stage out of range");
