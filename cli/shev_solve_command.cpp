@@ -67,6 +67,11 @@ nlohmann::ordered_json summary_json(const shev::ShevSummary& s, bool two_state) 
   j["backend"] = s.backend;
   j["device"] = s.device;
   j["solve_seconds"] = s.solve_seconds;
+  j["memory_mode"] = s.checkpoint_spacing > 0 ? "checkpointed" : "full";
+  if (s.checkpoint_spacing > 0) {
+    j["checkpoints"] = s.checkpoints;
+    j["checkpoint_spacing"] = s.checkpoint_spacing;
+  }
   return j;
 }
 
@@ -121,6 +126,7 @@ ResultFiles shev_solve_files(const MissionOptions& o, const ShevRequest& r, cons
   settings.backend = p2_settings.backend;
   settings.notice = p2_settings.notice;
   settings.stop = p2_settings.stop;
+  settings.full_store = exports.enabled();
   const bool talk = !o.quiet;
   ProgressBar bar(name, talk);
   if (bar.enabled() || o.progress)

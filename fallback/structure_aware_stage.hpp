@@ -70,14 +70,14 @@ class StructureAwareStage : public BellmanStage {
     }
   }
 
-  void run_backward(Solution& solution, const Progress& progress) override {
+  void run_backward(const StageRange& range, const Progress& progress) override {
     if constexpr (HasLineForm<Functions>::value) {
-      if (line_) return line_->run_backward(controls_, solution, progress, stop_);
+      if (line_) return line_->run_backward(controls_, range, progress, stop_);
     }
     if constexpr (HasPlaneForm<Functions>::value) {
-      if (plane_) return plane_->run_backward(controls_, solution, progress, stop_);
+      if (plane_) return plane_->run_backward(controls_, range, progress, stop_);
     }
-    BellmanStage::run_backward(solution, progress);
+    BellmanStage::run_backward(range, progress);
   }
 
   std::string backend_name() const override { return "cpu"; }
@@ -88,6 +88,8 @@ class StructureAwareStage : public BellmanStage {
     if (plane_) return "plane";
     return "general";
   }
+
+  StageKind kind() const override { return StageKind::structure_aware; }
 
   void run(int stage, const StageRows& rows) override {
     const dp_real* params = problem_.params.data();

@@ -33,8 +33,10 @@ class OpenClStage : public BellmanStage {
   // Which kernels run: "line", "plane" (the forms of dp_common.h), or
   // "general" (dp_structure_aware_stage, dp_reference_stage).
   const char* form() const { return line_form_ ? "line" : plane_form_ ? "plane" : "general"; }
+  StageKind kind() const override { return StageKind::opencl; }
+  int batch_stages() const override { return batch_; }  // as OpenClOptions::batch_stages gave it, capped by the stages
   void run(int stage, const StageRows& rows) override;
-  void run_backward(Solution& solution, const Progress& progress) override;
+  void run_backward(const StageRange& range, const Progress& progress) override;
   void params_changed() override;  // uploads the params (and the memory penalty table) and prepares the states again
 
   // Device memory the solve needs with a given batch size.

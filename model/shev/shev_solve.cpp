@@ -33,9 +33,14 @@ ShevSolver::ShevSolver(ShevData data, ShevOptions options, ShevSettings settings
   const dp::ProblemShape shape = shev_problem_shape(data_, options_);
   const dp::StageKind kind = dp::stage_kind_of(settings_.backend);
   dp::check_index_range(shape, model_, kind, settings_.backend.opencl.batch_stages);
-  estimate_ = shev_memory_estimate(data_, options_, settings_.backend);
   memory_limit_ = settings_.memory_limit_bytes ? settings_.memory_limit_bytes : dp::available_memory_bytes();
-  dp::check_memory(estimate_, memory_limit_);
+  // The full store where it fits (and always for an export, which reads every stage), else checkpointed.
+  if (settings_.full_store) {
+    estimate_ = shev_memory_estimate(data_, options_, settings_.backend);
+    dp::check_memory(estimate_, memory_limit_);
+  } else {
+    estimate_ = dp::plan_memory(shape, model_, kind, settings_.backend.opencl.batch_stages, memory_limit_);
+  }
   if (settings_.notice) {
     const double evaluations = dp::backward_evaluations(shape, kind);
     settings_.notice(fmt::format("memory estimate: {:.1f} MiB ({}); backward pass: {:.3g} (state, control) evaluations",
@@ -50,7 +55,8 @@ ShevSolver::ShevSolver(ShevData data, ShevOptions options, ShevSettings settings
 
 ShevRun ShevSolver::solve(const std::string& name, const ShevSolutionSink& sink) {
   const auto start = std::chrono::steady_clock::now();
-  const dp::Solution solution = dp::solve_backward(problem_, model_, *stage_, memory_limit_, settings_.progress);
+  const dp::Solution solution =
+      dp::solve_backward_with(problem_, model_, *stage_, estimate_.checkpoint_spacing, settings_.progress);
   // The forward pass evaluates the open-circuit voltage at the true soc,
   // also where the backward pass reproduces the published code's quirk.
   const std::vector<dp_real> x0 = shev_initial_state(data_, options_);
@@ -68,6 +74,8 @@ ShevRun ShevSolver::solve(const std::string& name, const ShevSolutionSink& sink)
   run.summary.name = name;
   run.summary.backend = stage_->backend_name();
   run.summary.device = stage_->device_name();
+  run.summary.checkpoint_spacing = estimate_.checkpoint_spacing;
+  run.summary.checkpoints = estimate_.checkpoints;
   run.summary.solve_seconds = seconds_since(start) + setup_seconds_;
   setup_seconds_ = 0;  // counted once
   if (sink) sink(problem_, solution, run);
