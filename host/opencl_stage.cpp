@@ -96,6 +96,7 @@ OpenClStage::OpenClStage(const Problem& problem, const Model& model, const OpenC
     b.n_u = static_cast<cl_int>(problem.controls.n_dims());
     b.n_controls = static_cast<cl_int>(n_controls_);
     b.n_states = static_cast<cl_int>(n_states_);
+    b.uniform_mismatch = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(cl_int) * (batch_ + 1));
 
     prepare_states_ = prepare_states_kernel(program_, b);
     queue_.enqueueNDRangeKernel(prepare_states_, cl::NullRange, global_range(n_states_), cl::NullRange);
@@ -114,17 +115,14 @@ OpenClStage::OpenClStage(const Problem& problem, const Model& model, const OpenC
     if (line_form_) {
       b.line_dim = static_cast<cl_int>(line_dim);
       b.line_controls = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(dp_real) * 2 * std::max(1LL, n_controls_));
-      b.block_violation_ring =
-          cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(dp_real) * (batch_ + 1) * std::max(1LL, work_items_));
       kernels_ = line_stage_kernels(program_, b);
     } else if (plane_form_) {
       b.plane_costs = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(dp_real) * std::max(1LL, n_controls_));
-      b.uniform_mismatch = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(cl_int) * (batch_ + 1));
       kernels_ = plane_stage_kernels(program_, b);
-      uniform_violation_ = uniform_violation_kernel(program_, b);
     } else {
       kernels_ = options.structure_aware ? structure_aware_stage_kernels(program_, b) : reference_stage_kernels(program_, b);
     }
+    if (line_form_ || plane_form_) uniform_violation_ = uniform_violation_kernel(program_, b);
     check_kernel_work_group_size(kernels_.stage, device, options_.local_size);
     queue_.finish();
   } catch (const cl::Error& e) {
@@ -146,7 +144,7 @@ void OpenClStage::enqueue_stage(int stage, int next_row, int out_row, int policy
   const auto n = static_cast<int>(n_states_);
   kernels_.stage.setArg(0, dp_ring_rows{next_row * n, out_row * n, policy_row * n});
   queue_.enqueueNDRangeKernel(kernels_.stage, cl::NullRange, global_range(work_items_), local);
-  if (plane_form_) check_uniform_violation(out_row);
+  if (line_form_ || plane_form_) check_uniform_violation(out_row);
 }
 
 // dp_check_uniform_violation on a ring row whose flag is 0.
@@ -156,24 +154,18 @@ void OpenClStage::check_uniform_violation(int ring_row) {
                               options_.local_size > 0 ? cl::NDRange(options_.local_size) : cl::NullRange);
 }
 
-// What the kernels of the stage before need to know of a violation row the
-// host uploads: the line form's block values, the plane form's flag.
+// The flag of a violation row the host uploads (one_value, computed here),
+// as dp_check_uniform_violation would set it, for the line and plane forms.
 void OpenClStage::uploaded_violation(const dp_real* violation, int ring_row) {
-  upload_block_violation(violation, ring_row);
-  if (!plane_form_) return;
-  const cl_int zero = 0;
-  queue_.enqueueWriteBuffer(buffers_.uniform_mismatch, CL_TRUE, sizeof(cl_int) * ring_row, sizeof(cl_int), &zero);
-  check_uniform_violation(ring_row);
+  if (!line_form_ && !plane_form_) return;
+  dp_real value;
+  const cl_int mismatch = one_value(violation, n_states_, &value) ? 0 : 1;
+  queue_.enqueueWriteBuffer(buffers_.uniform_mismatch, CL_TRUE, sizeof(cl_int) * ring_row, sizeof(cl_int), &mismatch);
 }
 
-// The per-row values beside a ring row copied to another row.
+// The flag beside a ring row copied to another row.
 void OpenClStage::copy_ring_row_flags(int from_row, int to_row) {
-  if (line_form_) {
-    const std::size_t blocks = sizeof(dp_real) * work_items_;
-    queue_.enqueueCopyBuffer(buffers_.block_violation_ring, buffers_.block_violation_ring, from_row * blocks,
-                             to_row * blocks, blocks);
-  }
-  if (plane_form_)
+  if (line_form_ || plane_form_)
     queue_.enqueueCopyBuffer(buffers_.uniform_mismatch, buffers_.uniform_mismatch, sizeof(cl_int) * from_row,
                              sizeof(cl_int) * to_row, sizeof(cl_int));
 }
@@ -193,17 +185,6 @@ void OpenClStage::params_changed() {
     drain(queue_);
     throw std::runtime_error(describe_cl_error(e));
   }
-}
-
-// The line kernel's block values of a violation row the host uploads: every
-// work item's the row's one value, or NaN where it has more.
-void OpenClStage::upload_block_violation(const dp_real* violation, int ring_row) {
-  if (!line_form_) return;
-  dp_real value;
-  if (!one_value(violation, n_states_, &value)) value = NAN;
-  block_violation_upload_.assign(static_cast<std::size_t>(work_items_), value);
-  queue_.enqueueWriteBuffer(buffers_.block_violation_ring, CL_TRUE, sizeof(dp_real) * ring_row * work_items_,
-                            sizeof(dp_real) * work_items_, block_violation_upload_.data());
 }
 
 void OpenClStage::run(int stage, const StageRows& rows) {

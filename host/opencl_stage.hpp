@@ -42,7 +42,6 @@ class OpenClStage : public BellmanStage {
 
  private:
   void enqueue_stage(int stage, int next_row, int out_row, int policy_row);
-  void upload_block_violation(const dp_real* violation, int ring_row);
   void check_uniform_violation(int ring_row);
   void uploaded_violation(const dp_real* violation, int ring_row);
   void copy_ring_row_flags(int from_row, int to_row);
@@ -63,11 +62,10 @@ class OpenClStage : public BellmanStage {
   cl::CommandQueue queue_;
   cl::Program program_;
   cl::Kernel prepare_states_;
-  cl::Kernel uniform_violation_;  // plane form: after each stage kernel
+  cl::Kernel uniform_violation_;  // line and plane forms: after each stage kernel
   OpenClStageKernels kernels_;
   long long work_items_ = 0;  // states, or base states when structure-aware
   OpenClStageBuffers buffers_;
-  std::vector<dp_real> block_violation_upload_;
 };
 
 }  // namespace hevdp::dp

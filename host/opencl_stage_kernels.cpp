@@ -47,7 +47,7 @@ OpenClStageKernels line_stage_kernels(const cl::Program& program, const OpenClSt
           bound_kernel(program, "dp_line_stage", kRowsSetLater, b.params, b.grid, b.n_controls, b.inter, b.states,
                        b.sinter, b.base_states, b.n_base, b.memory_layout, b.memory_penalty, b.same_penalty_rows,
                        b.cost_to_go_ring, b.violation_ring, b.policy_ring, b.line_dim, b.line_controls,
-                       b.block_violation_ring)};
+                       b.uniform_mismatch)};
 }
 
 OpenClStageKernels plane_stage_kernels(const cl::Program& program, const OpenClStageBuffers& b) {

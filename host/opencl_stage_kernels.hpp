@@ -22,12 +22,10 @@ struct OpenClStageBuffers {
   cl::Buffer cost_to_go_ring, violation_ring, policy_ring;
   // Structure-aware stages: host/dp_memory_layout.hpp
   cl::Buffer base_states, memory_layout, memory_penalty, same_penalty_rows;
-  // Line stage: per control its line cost and group; per ring row and work
-  // item its states' violation if one value, else NaN.
-  cl::Buffer line_controls, block_violation_ring;
-  // Plane stage: per control its plane cost; per ring row whether its
-  // violation is not one value (kernels/uniform_violation.cl).
-  cl::Buffer plane_costs, uniform_mismatch;
+  // Line stage: per control its line cost and group. Plane stage: per
+  // control its plane cost. Both: per ring row whether its violation is not
+  // one value (kernels/uniform_violation.cl).
+  cl::Buffer line_controls, plane_costs, uniform_mismatch;
   cl_int n_exo = 0, n_u = 0, n_controls = 0, n_base = 0, line_dim = -1, n_states = 0;
 };
 
@@ -46,7 +44,7 @@ OpenClStageKernels line_stage_kernels(const cl::Program& program, const OpenClSt
 OpenClStageKernels plane_stage_kernels(const cl::Program& program, const OpenClStageBuffers& b);
 
 // dp_check_uniform_violation (kernels/uniform_violation.cl): after each
-// stage kernel of the plane form, on the row it wrote (argument 0, set
+// stage kernel of the line and plane forms, on the row it wrote (argument 0, set
 // later), and on each violation row the host uploads.
 cl::Kernel uniform_violation_kernel(const cl::Program& program, const OpenClStageBuffers& b);
 

@@ -40,19 +40,17 @@ __kernel void dp_line_stage(dp_ring_rows rows, __global const dp_real* params, _
                             __global const int* memory_layout, __global const dp_real* memory_penalty,
                             __global const int* same_penalty_rows, __global dp_real* cost_to_go_ring,
                             __global dp_real* violation_ring, __global uint* policy_ring, int line_dim,
-                            __global const dp_real* line, __global dp_real* block_violation_ring) {
+                            __global const dp_real* line, __global int* uniform_mismatch) {
   int first = get_global_id(0) * DP_LANES;
   if (first >= n_base) return;
   dp_state_grid g = *grid_in;
-  /* Per ring row, per work item: its states' violation where they all have
-   * the same, NaN otherwise (the host writes the row it uploads). When every
-   * work item of the next stage has the same, the violation needs no
-   * gathers (dp_line_value_uniform, as fallback/line_lanes.hpp). */
-  int n_items = (n_base + DP_LANES - 1) / DP_LANES;
-  __global const dp_real* next_blocks = block_violation_ring + rows.next / g.n_states * n_items;
-  dp_real uniform = next_blocks[0];
-  int is_uniform = uniform == uniform;
-  for (int i = 1; i < n_items; ++i) is_uniform = is_uniform && next_blocks[i] == uniform;
+  /* Where the next stage's violation is one value (uniform_mismatch, set by
+   * dp_check_uniform_violation once per row), it needs no gathers
+   * (dp_line_value_uniform, as fallback/line_lanes.hpp); state 0 is a base
+   * state and holds that value. */
+  if (first == 0) uniform_mismatch[rows.out / g.n_states] = 0; /* for the check that follows this kernel */
+  int is_uniform = uniform_mismatch[rows.next / g.n_states] == 0;
+  dp_real uniform = violation_ring[rows.next];
   __global const int* mem_offsets = dp_memory_offsets(memory_layout);
   int base[DP_LANES];
   dp_real x_values[DP_LANES];
@@ -114,9 +112,6 @@ __kernel void dp_line_stage(dp_ring_rows rows, __global const dp_real* params, _
     if (group_used[k]) used_groups[n_used++] = k;
   dp_real least_values[DP_LANES];
   DP_LANE_STORE(least_violation, least_values);
-  int same_violation = 1;
-  for (int l = 1; l < DP_LANES && first + l < n_base; ++l) same_violation = same_violation && least_values[l] == least_values[0];
-  block_violation_ring[rows.out / g.n_states * n_items + get_global_id(0)] = same_violation ? least_values[0] : NAN;
   for (int m = 0; m < DP_N_GROUPS; ++m) {
     if (same_penalty_rows[m] != m) { /* the argmin of an earlier combination (dp_structure_aware_stage) */
       int same = mem_offsets[same_penalty_rows[m]];

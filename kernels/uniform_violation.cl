@@ -3,7 +3,7 @@
  * (one_value in host/dp_value_array.hpp: every value == the first, which is
  * a number): then the stage before needs no loads of it
  * (dp_line_value_uniform, dp_plane_value_uniform). Run once per row, after
- * the kernel that writes it, one work item per state, rather than in every
+ * the line- or plane-stage kernel that writes it, one work item per state, rather than in every
  * work item of the stage before: uniform_mismatch[row] must be 0 before
  * (that kernel, or the host for a row it uploads, sets it), and any work
  * item that finds a state unlike the first sets it to 1. Those stores race
