@@ -202,39 +202,53 @@ enum class Isa { kBaseline, kAvx2, kAvx512 };
 // SSE2, AVX2 and AVX-512 (bench/bellman_stage_bench.cpp).
 constexpr int kLanes = 32;
 
-// Blocks [begin, end) of kLanes base states, one build per instruction set.
-// A model instantiates them in a source file of its own compiled with
-// HEVDP_LINE_LANES_FLAGS (CMakeLists.txt): without those GCC leaves these
-// loops scalar.
-template <class F>
-void run_blocks_baseline(const Stage& s, int begin, int end, const Scratch& w) {
-  for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b * kLanes, w);
+// Blocks [begin, end) of a stage, Blocks::run(s, b, w) for each (inlined),
+// one build per instruction set: the line form's (LineBlocks below) and the
+// plane form's (plane_lanes.hpp). A model instantiates them in a source file
+// of its own compiled with HEVDP_LINE_LANES_FLAGS (CMakeLists.txt): without
+// those GCC leaves these loops scalar.
+template <class Blocks, class S, class W>
+void blocks_baseline(const S& s, int begin, int end, const W& w) {
+  for (int b = begin; b < end; ++b) Blocks::run(s, b, w);
 }
 
 // The wider builds exist on x86 with GCC (whose target attribute takes the
 // vector width); elsewhere only the baseline build runs.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define HEVDP_LINE_WIDE_BUILDS 1
-template <class F>
-__attribute__((target("avx2"))) void run_blocks_avx2(const Stage& s, int begin, int end, const Scratch& w) {
-  for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b * kLanes, w);
+template <class Blocks, class S, class W>
+__attribute__((target("avx2"))) void blocks_avx2(const S& s, int begin, int end, const W& w) {
+  for (int b = begin; b < end; ++b) Blocks::run(s, b, w);
 }
-template <class F>
-__attribute__((target("avx512f,prefer-vector-width=512"))) void run_blocks_avx512(const Stage& s, int begin, int end,
-                                                                                   const Scratch& w) {
-  for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b * kLanes, w);
+template <class Blocks, class S, class W>
+__attribute__((target("avx512f,prefer-vector-width=512"))) void blocks_avx512(const S& s, int begin, int end,
+                                                                               const W& w) {
+  for (int b = begin; b < end; ++b) Blocks::run(s, b, w);
 }
 #endif
 
-template <class F>
-void run_blocks(Isa isa, const Stage& s, int begin, int end, const Scratch& w) {
+template <class Blocks, class S, class W>
+void blocks_for_isa(Isa isa, const S& s, int begin, int end, const W& w) {
   switch (isa) {
 #ifdef HEVDP_LINE_WIDE_BUILDS
-    case Isa::kAvx512: run_blocks_avx512<F>(s, begin, end, w); break;
-    case Isa::kAvx2: run_blocks_avx2<F>(s, begin, end, w); break;
+    case Isa::kAvx512: blocks_avx512<Blocks>(s, begin, end, w); break;
+    case Isa::kAvx2: blocks_avx2<Blocks>(s, begin, end, w); break;
 #endif
-    default: run_blocks_baseline<F>(s, begin, end, w); break;
+    default: blocks_baseline<Blocks>(s, begin, end, w); break;
   }
+}
+
+// Block b of kLanes base states.
+template <class F>
+struct LineBlocks {
+  __attribute__((always_inline)) static void run(const Stage& s, int b, const Scratch& w) {
+    run_block<F, kLanes>(s, b * kLanes, w);
+  }
+};
+
+template <class F>
+void run_blocks(Isa isa, const Stage& s, int begin, int end, const Scratch& w) {
+  blocks_for_isa<LineBlocks<F>>(isa, s, begin, end, w);
 }
 
 // Whether this build and this CPU (and its OS) can run the loops for isa.

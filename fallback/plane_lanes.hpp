@@ -204,35 +204,19 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int block, 
 // control's latency and having blocks enough for the threads).
 constexpr int kLanes = line::kLanes;
 
-// Blocks [begin, end), one build per instruction set; a model instantiates
-// them in a source file of its own compiled with HEVDP_LINE_LANES_FLAGS
-// (CMakeLists.txt), as for the line form.
 template <class F>
-void run_blocks_baseline(const Stage& s, int begin, int end, const Scratch& w) {
-  for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b, w);
-}
+struct PlaneBlocks {
+  __attribute__((always_inline)) static void run(const Stage& s, int b, const Scratch& w) {
+    run_block<F, kLanes>(s, b, w);
+  }
+};
 
-#ifdef HEVDP_LINE_WIDE_BUILDS
-template <class F>
-__attribute__((target("avx2"))) void run_blocks_avx2(const Stage& s, int begin, int end, const Scratch& w) {
-  for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b, w);
-}
-template <class F>
-__attribute__((target("avx512f,prefer-vector-width=512"))) void run_blocks_avx512(const Stage& s, int begin, int end,
-                                                                                   const Scratch& w) {
-  for (int b = begin; b < end; ++b) run_block<F, kLanes>(s, b, w);
-}
-#endif
-
+// Blocks [begin, end), one build per instruction set (line::blocks_for_isa);
+// a model instantiates them in a source file of its own compiled with
+// HEVDP_LINE_LANES_FLAGS (CMakeLists.txt), as for the line form.
 template <class F>
 void run_blocks(Isa isa, const Stage& s, int begin, int end, const Scratch& w) {
-  switch (isa) {
-#ifdef HEVDP_LINE_WIDE_BUILDS
-    case Isa::kAvx512: run_blocks_avx512<F>(s, begin, end, w); break;
-    case Isa::kAvx2: run_blocks_avx2<F>(s, begin, end, w); break;
-#endif
-    default: run_blocks_baseline<F>(s, begin, end, w); break;
-  }
+  line::blocks_for_isa<PlaneBlocks<F>>(isa, s, begin, end, w);
 }
 
 }  // namespace hevdp::dp::plane

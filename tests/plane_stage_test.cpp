@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "host/opencl_stage.hpp"
+#include "instruction_sets.hpp"
 #include "plane_problem.hpp"
 #include "solution_bits.hpp"
 
@@ -90,17 +91,7 @@ TEST(PlaneStage, ProblemExercisesEveryCase) {
 }
 
 TEST(PlaneStage, CpuIdenticalToTheReferenceOnEveryInstructionSet) {
-  // As StructureAware.P2IdenticalOnEveryInstructionSet: every build this CPU
-  // runs, named on stdout and in the property "instruction_sets".
-  const std::pair<line::Isa, const char*> builds[] = {
-      {line::Isa::kBaseline, "SSE2"}, {line::Isa::kAvx2, "AVX2"}, {line::Isa::kAvx512, "AVX-512"}};
-  std::string ran, not_on_this_cpu;
-  for (const auto& [isa, name] : builds) {
-    if (!line::supported(isa)) {
-      not_on_this_cpu += std::string(not_on_this_cpu.empty() ? "" : " ") + name;
-      continue;
-    }
-    ran += std::string(ran.empty() ? "" : " ") + name;
+  hevdp::testing::on_every_instruction_set([](line::Isa isa, const char* name) {
     for (const auto& grid : kGrids) {
       const Problem p = grid_problem(grid);
       const CellModel model;
@@ -111,12 +102,7 @@ TEST(PlaneStage, CpuIdenticalToTheReferenceOnEveryInstructionSet) {
       const Solution b = solve_with(p, model, stage);
       EXPECT_TRUE(hevdp::testing::same_solution_bits(a, b)) << name << " grid " << grid.first << "x" << grid.second;
     }
-  }
-  const std::string report =
-      "ran: " + ran + "; not on this CPU: " + (not_on_this_cpu.empty() ? "none" : not_on_this_cpu);
-  std::cout << "[ instruction sets ] " << report << std::endl;
-  ::testing::Test::RecordProperty("instruction_sets", report);
-  EXPECT_NE(ran.find("SSE2"), std::string::npos);
+  });
 }
 
 TEST(PlaneStage, OneStageAtATimeAndTheGenericStageGiveTheSameBits) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "instruction_sets.hpp"
 #include "integrator_problem.hpp"
 #include "model/builtin_vehicles.hpp"
 #include "model/parametric_vehicle.hpp"
@@ -61,33 +62,17 @@ Problem urban_coarse_problem() {
 TEST(StructureAware, P2DefaultGridIdenticalToTheFullGrid) { expect_p2_identical({0.4, 0.001, 0.8}, {0.0, 0.05, 2.0}); }
 
 TEST(StructureAware, P2IdenticalOnEveryInstructionSet) {
-  // The vectorized loops exist once per instruction set; CI may run only the
-  // SSE2 build, so every build this CPU can run is compared here, and the
-  // test says which ran and which this CPU lacks (stdout and the ctest/XML
-  // property "instruction_sets"), so that a CPU without AVX-512 shows as such
-  // rather than as a silent pass.
+  // The vectorized loops exist once per instruction set: every build this
+  // CPU can run (instruction_sets.hpp).
   const Problem p = urban_coarse_problem();
   const P2Model model;
   auto reference = model.make_reference_stage(p);
   const Solution a = solve_backward(p, model, *reference, std::size_t(1) << 34);
-  const std::pair<line::Isa, const char*> builds[] = {
-      {line::Isa::kBaseline, "SSE2"}, {line::Isa::kAvx2, "AVX2"}, {line::Isa::kAvx512, "AVX-512"}};
-  std::string ran, not_on_this_cpu;
-  for (const auto& [isa, name] : builds) {
-    if (!line::supported(isa)) {
-      not_on_this_cpu += std::string(not_on_this_cpu.empty() ? "" : " ") + name;
-      continue;
-    }
+  hevdp::testing::on_every_instruction_set([&](line::Isa isa, const char* name) {
     StructureAwareStage<P2Functions> stage(p, isa);
     const Solution b = solve_backward(p, model, stage, std::size_t(1) << 34);
     EXPECT_TRUE(hevdp::testing::same_solution_bits(a, b)) << "instruction set " << name;
-    ran += std::string(ran.empty() ? "" : " ") + name;
-  }
-  const std::string report =
-      "ran: " + ran + "; not on this CPU: " + (not_on_this_cpu.empty() ? "none" : not_on_this_cpu);
-  std::cout << "[ instruction sets ] " << report << std::endl;
-  ::testing::Test::RecordProperty("instruction_sets", report);
-  EXPECT_NE(ran.find("SSE2"), std::string::npos);  // the baseline runs on every x86-64 CPU
+  });
 }
 
 TEST(StructureAware, IdenticalWhateverTheThreadCount) {
