@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -216,6 +217,29 @@ TEST(ShevPublished, BaseAndSmallBatteryWithinAPermilleOfTheThesis) {
     // The trapezoidal evaluation differs from the sum by half the first and last nodes' rates.
     const double first = run.steps.front().fuel_g;
     EXPECT_NEAR(s.published_evaluation.fuel_g, s.fuel_g - first / 2 + 0.17999602284006988 / 2, 1e-9);
+  }
+}
+
+// Bounded memory (host/dp_checkpoints.hpp) through the plane stage: a limit
+// below the full store's runs checkpointed, with the full store's trajectory.
+TEST(ShevCheckpoints, TwoStateCheckpointedGivesTheFullStoresTrajectory) {
+  ShevOptions o = coarse(Experiment::two_state);
+  o.soc_grid = {0.4, 0.005, 0.8};
+  for (const char* backend : {"cpu", "opencl"}) {
+    ShevSettings full_settings;
+    full_settings.backend.kind = backend;
+    ShevSolver full_solver(shared_data(), o, full_settings);
+    const dp::MemoryEstimate full_estimate = full_solver.memory_estimate();
+    ASSERT_EQ(full_estimate.checkpoint_spacing, 0);
+    ShevSettings bounded = full_settings;
+    bounded.memory_limit_bytes = full_estimate.total() - full_estimate.cost_to_go_bytes / 2;
+    ShevSolver bounded_solver(shared_data(), o, bounded);
+    ASSERT_GT(bounded_solver.memory_estimate().checkpoint_spacing, 0) << backend;
+    const ShevRun a = full_solver.solve("full"), b = bounded_solver.solve("bounded");
+    ASSERT_EQ(a.steps.size(), b.steps.size());
+    EXPECT_EQ(std::memcmp(a.steps.data(), b.steps.data(), a.steps.size() * sizeof(ShevStep)), 0) << backend;
+    EXPECT_EQ(a.summary.fuel_g, b.summary.fuel_g);
+    EXPECT_EQ(b.summary.checkpoint_spacing, bounded_solver.memory_estimate().checkpoint_spacing);
   }
 }
 
