@@ -10,6 +10,12 @@ hevdp_embed_sources(${CMAKE_CURRENT_BINARY_DIR}/embedded_test_models.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/min_energy_model.h)
 add_library(hevdp_test_models STATIC ${CMAKE_CURRENT_BINARY_DIR}/embedded_test_models.cpp)
 
+# The brute-force oracle (tests/oracle): its own target, linked to nothing of
+# the project, so that it cannot include the shared physics or the DP headers
+# it is meant to check; oracle_brute_force_test compares the solver with it.
+add_library(hevdp_oracle STATIC ${CMAKE_CURRENT_SOURCE_DIR}/oracle/p2_brute_force.cpp)
+target_link_libraries(hevdp_oracle PRIVATE nlohmann_json::nlohmann_json)
+
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -21,6 +27,9 @@ foreach(src ${TEST_SOURCES})
     HEVDP_MAKE_VEHICLES="$<TARGET_FILE:hevdp-make-vehicles>"
     HEVDP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(${name} hevdp hevdp-make-vehicles)
+  if(name STREQUAL "oracle_brute_force_test")
+    target_link_libraries(${name} PRIVATE hevdp_oracle)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
 
