@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "host/atomic_write.hpp"
+#include "host/fnv1a.hpp"
 
 namespace hevdp::dp {
 namespace {
@@ -39,14 +40,6 @@ bool turned_off(const char* value) {
   std::string v(value);
   std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return std::tolower(c); });
   return v == "0" || v == "off" || v == "no" || v == "false";
-}
-
-// FNV-1a, 64 bits: names the file and checks its contents. The whole key is
-// stored and compared too, so a collision can only cost a rebuild.
-std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = 1469598103934665603ull) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  return h;
 }
 
 // Everything that can change the binary.

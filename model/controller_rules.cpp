@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "errors.hpp"
+#include "host/fnv1a.hpp"
 #include "input_file.hpp"
 #include "vehicle_io.hpp"
 
@@ -205,12 +206,7 @@ StrategyRules fit_strategy_rules(const std::vector<RuleSample>& samples, const s
 
 std::string vehicle_fingerprint(const Vehicle& vehicle) {
   const std::string text = vehicle_to_json(vehicle).dump();
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return fmt::format("fnv1a64:{:016x}", h);
+  return fmt::format("fnv1a64:{:016x}", dp::fnv1a(text.data(), text.size()));
 }
 
 namespace {
