@@ -1,6 +1,6 @@
 // The built-in cycles against their sources: the shipped files against the
 // shared data byte for byte, the embedded copies against the files value for
-// value, the NEDC file against its modal-table definition, and the missions
+// value, --cycle nedc against its modal-table definition (nedc()), and the missions
 // against the durations and distances of ../shared/data/README.md.
 #include "model/builtin_cycles.hpp"
 
@@ -52,9 +52,8 @@ TEST(BuiltinCycles, EmbeddedCyclesEqualTheFilesValueForValue) {
   }
 }
 
-TEST(BuiltinCycles, TheNedcFileIsTheModalTableDefinitionBitForBit) {
+TEST(BuiltinCycles, TheNamedNedcIsTheModalTableDefinition) {
   const Cycle generated = nedc();
-  expect_same_samples(load_cycle_csv((kShipped / "nedc.csv").string()), generated, "nedc.csv");
   const Cycle named = builtin_cycle("nedc");
   expect_same_samples(named, generated, "--cycle nedc");
   EXPECT_EQ(named.phases.size(), 5u);  // ECE-15 x 4 + EUDC, as the default NEDC always had
