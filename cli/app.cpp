@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "cli/command_line.hpp"
+#include "cli/error_words.hpp"
 #include "model/errors.hpp"
 
 namespace hevdp::cli {
@@ -45,7 +46,7 @@ int run(int argc, char** argv, ProcessGroup& group) {
     const int code = group.is_root() ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 2);
     return code == 0 ? 0 : 2;
   } catch (const InputError& e) {
-    return fail(group, 2, fmt::format("error: {}", e.what()));
+    return fail(group, 2, fmt::format("error: {}", cli_message(e)));
   } catch (const std::exception& e) {
     return fail(group, 1, fmt::format("failed: {}", e.what()));
   }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "cli/error_words.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/progress.hpp"
 #include "model/builtin_cycles.hpp"
@@ -14,15 +15,25 @@
 namespace hevdp::cli {
 namespace {
 
+// A grid option's range; its errors are about the field.
+dp::UniformRange grid_option(const std::string& text, const std::string& field) {
+  try {
+    return dp::parse_range(text, "{" + field + "}");
+  } catch (const InputError& e) {
+    throw InputError(about_field(field), e.text());
+  }
+}
+
 P2Options p2_options(const MissionOptions& o, const Vehicle& vehicle) {
   P2Options p;
-  p.soc_grid = dp::parse_range(o.soc_grid, "--soc-grid");
-  p.alpha_grid = dp::parse_range(o.alpha_grid, "--alpha-grid");
+  p.soc_grid = grid_option(o.soc_grid, "soc_grid");
+  p.alpha_grid = grid_option(o.alpha_grid, "alpha_grid");
   p.soc_init = o.soc_init;
   p.soc_final_min = o.soc_final_min;
   p.soc_final_max = o.soc_final_max;
   if (o.initial_gear < 1 || o.initial_gear > vehicle.n_gears())
-    throw InputError(fmt::format("--initial-gear {}: the vehicle has gears 1 to {}", o.initial_gear, vehicle.n_gears()));
+    throw InputError(about_field("initial_gear"),
+                     fmt::format("{{initial_gear}} {}: the vehicle has gears 1 to {}", o.initial_gear, vehicle.n_gears()));
   p.initial_gear = o.initial_gear - 1;
   p.final_soc_penalty_g = o.final_soc_penalty_g;
   p.brake_blending = o.brake_blending;
@@ -159,7 +170,7 @@ SolveSettings solve_settings(const MissionOptions& o, const ProcessGroup& group)
   s.notice = [talk, prefix](const std::string& message, bool warning) {
     if (!warning && !talk) return;
     end_progress_line();
-    fmt::print(stderr, "hevdp: {}{}\n", prefix, message);
+    fmt::print(stderr, "hevdp: {}{}\n", prefix, word_notice(message, cli_option_name));
   };
   return s;
 }

@@ -22,17 +22,19 @@ std::unique_ptr<BellmanStage> make_bellman_stage(const Problem& problem, const M
     return model.make_structure_aware_stage(problem);
   }
   if (choice.kind != "auto" && choice.kind != "opencl")
-    throw InputError(fmt::format("--backend {}: expected auto, opencl, cpu or reference", choice.kind));
+    throw InputError(about_field("backend"), fmt::format("{{backend}} {}: expected auto, opencl, cpu or reference", choice.kind));
   if (choice.device && *choice.device < 0)
-    throw InputError(fmt::format("--device {}: device numbers start at 0 (see `hevdp devices`)", *choice.device));
+    throw InputError({{"device", "device_list"}, {}, 0},
+                     fmt::format("{{device}} {}: device numbers start at 0 (see {{device_list}})", *choice.device));
   try {
     const OpenClDevice device = select_opencl_device(choice.device.value_or(-1));
     auto stage = std::make_unique<OpenClStage>(problem, model, device, choice.opencl);
     say(fmt::format("backend: opencl on device {} '{}' ({})", device.index, device.name, device.platform));
     return stage;
   } catch (const OpenClUnavailable& e) {
-    if (choice.kind == "opencl") throw InputError(fmt::format("--backend opencl: {}", e.what()));
-    say(fmt::format("backend: cpu (structure-aware); OpenCL is not usable: {}", e.what()), true);
+    if (choice.kind == "opencl") throw InputError(e.about(), e.text()).prefixed("{backend} opencl: ", {"backend"});
+    // The notice names fields as {id}, as the error would (host/input_error.hpp: word_notice).
+    say(fmt::format("backend: cpu (structure-aware); OpenCL is not usable: {}", e.text()), true);
     return model.make_structure_aware_stage(problem);
   }
 }

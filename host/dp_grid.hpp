@@ -17,7 +17,7 @@ struct UniformRange {
   std::vector<double> values() const;
   std::string to_string() const;
 };
-// Parses "LO:STEP:HI"; throws InputError naming `what` (e.g. "--soc-grid").
+// Parses "LO:STEP:HI"; throws InputError naming `what` (a field as {soc_grid}, or a JSON path).
 UniformRange parse_range(const std::string& text, const std::string& what);
 
 struct StateDim {

@@ -140,9 +140,10 @@ std::size_t available_memory_bytes() {
 
 void check_memory(const MemoryEstimate& e, std::size_t limit_bytes) {
   if (e.total() <= limit_bytes) return;
-  throw InputError(fmt::format(
-      "grid too large: the solve needs an estimated {:.1f} MiB ({}) but only {:.1f} MiB are available; coarsen "
-      "--soc-grid or --alpha-grid, or shorten the cycle",
+  throw InputError(
+      {{"state_grid", "control_grid"}, {}, 0},
+      fmt::format("grid too large: the solve needs an estimated {:.1f} MiB ({}) but only {:.1f} MiB are available; "
+                  "coarsen {{state_grid}} or {{control_grid}}, or shorten the cycle",
       e.total() / kMiB, e.breakdown(), limit_bytes / kMiB));
 }
 
@@ -168,9 +169,10 @@ void check_index_range(const ProblemShape& shape, const Model& model, StageKind 
   };
   for (const Extent& e : extents)
     if (e.n > INT32_MAX)
-      throw InputError(fmt::format("grid too large: {} ({} states, {} controls, {} stages) makes a flat index of "
-                                   "{}, beyond the 32-bit indices of the stages (at most {}); coarsen --soc-grid or "
-                                   "--alpha-grid",
+      throw InputError({{"state_grid", "control_grid"}, {}, 0},
+                       fmt::format("grid too large: {} ({} states, {} controls, {} stages) makes a flat index of "
+                                   "{}, beyond the 32-bit indices of the stages (at most {}); coarsen {{state_grid}} "
+                                   "or {{control_grid}}",
                                    e.what, s, c, shape.n_stages, e.n, INT32_MAX));
 }
 

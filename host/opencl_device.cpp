@@ -81,14 +81,16 @@ std::vector<OpenClDeviceInfo> list_opencl_devices() {
 
 void check_work_group_size(const OpenClDevice& device, int local_size) {
   if (local_size > 0 && static_cast<std::size_t>(local_size) > device.max_work_group_size)
-    throw InputError(fmt::format("--work-group-size {}: OpenCL device {} '{}' takes at most {}", local_size,
+    throw InputError(about_field("work_group_size"),
+                     fmt::format("{{work_group_size}} {}: OpenCL device {} '{}' takes at most {}", local_size,
                                  device.index, device.name, device.max_work_group_size));
 }
 
 void check_kernel_work_group_size(const cl::Kernel& kernel, const OpenClDevice& device, int local_size) {
   const std::size_t kernel_max = kernel.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(device.device);
   if (local_size > 0 && static_cast<std::size_t>(local_size) > kernel_max)
-    throw InputError(fmt::format("--work-group-size {}: the Bellman kernel on OpenCL device {} '{}' takes at most {}",
+    throw InputError(about_field("work_group_size"),
+                     fmt::format("{{work_group_size}} {}: the Bellman kernel on OpenCL device {} '{}' takes at most {}",
                                  local_size, device.index, device.name, kernel_max));
 }
 
@@ -102,7 +104,8 @@ OpenClDevice select_opencl_device(int index) {
   if (devices.empty()) throw OpenClUnavailable("no OpenCL platform or device is installed");
   if (index >= 0) {
     if (index >= static_cast<int>(devices.size()))
-      throw OpenClUnavailable(fmt::format("--device {}: there are only {} OpenCL devices (see `hevdp devices`)",
+      throw OpenClUnavailable({{"device", "device_list"}, {}, 0},
+                              fmt::format("{{device}} {}: there are only {} OpenCL devices (see {{device_list}})",
                                           index, devices.size()));
     if (!devices[index].fp64)
       throw OpenClUnavailable(fmt::format("OpenCL device {} ({}) has no double precision (cl_khr_fp64), which the "

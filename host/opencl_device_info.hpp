@@ -7,7 +7,10 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "host/input_error.hpp"
 
 namespace hevdp::dp {
 
@@ -25,9 +28,19 @@ struct OpenClDeviceInfo {
 
 // Thrown when no usable OpenCL device is there or it cannot run the solve;
 // `auto` falls back to the CPU on it, `opencl` turns it into exit code 2.
+// It may be about a field (the device asked for), as InputError is, which it
+// becomes for `opencl`.
 class OpenClUnavailable : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit OpenClUnavailable(const std::string& text) : OpenClUnavailable(InputError::About{}, text) {}
+  OpenClUnavailable(InputError::About about, const std::string& text)
+      : std::runtime_error(InputError(about, text).what()), about_(std::move(about)), text_(text) {}
+  const InputError::About& about() const { return about_; }
+  const std::string& text() const { return text_; }
+
+ private:
+  InputError::About about_;
+  std::string text_;
 };
 
 // Every device of every platform; empty when no platform is installed.

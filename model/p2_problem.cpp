@@ -26,12 +26,15 @@ namespace {
 void check_options(const Vehicle& vehicle, const P2Options& o) {
   const double soc_hi = o.soc_grid.values().back();
   if (o.soc_grid.lo < 0 || soc_hi > 1)
-    throw InputError(fmt::format("--soc-grid {}: soc must lie within [0, 1]", o.soc_grid.to_string()));
+    throw InputError(about_field("soc_grid"),
+                     fmt::format("{{soc_grid}} {}: soc must lie within [0, 1]", o.soc_grid.to_string()));
   if (o.alpha_grid.lo != 0)
-    throw InputError(fmt::format("--alpha-grid {}: LO must be 0 (pure electric, and the only split while braking)",
+    throw InputError(about_field("alpha_grid"),
+                     fmt::format("{{alpha_grid}} {}: LO must be 0 (pure electric, and the only split while braking)",
                                  o.alpha_grid.to_string()));
   if (!(o.soc_init >= o.soc_grid.lo && o.soc_init <= soc_hi))
-    throw InputError(fmt::format("--soc-init {} lies outside --soc-grid {}", o.soc_init, o.soc_grid.to_string()));
+    throw InputError({{"soc_init", "soc_grid"}, {}, 0},
+                     fmt::format("{{soc_init}} {} lies outside {{soc_grid}} {}", o.soc_init, o.soc_grid.to_string()));
   if (!(o.final_soc_min() <= o.final_soc_max()))
     throw InputError(fmt::format("final soc window [{}, {}] is empty", o.final_soc_min(), o.final_soc_max()));
   if (o.initial_gear < 0 || o.initial_gear >= vehicle.n_gears())
@@ -65,7 +68,8 @@ dp::Problem build_p2_problem(const Vehicle& vehicle, const Cycle& cycle, const P
   const double final_min = o.final_soc_min() - tol;
   const double final_max = o.final_soc_max() + tol;
   if (o.final_soc_penalty_g && !(*o.final_soc_penalty_g > 0 && std::isfinite(*o.final_soc_penalty_g)))
-    throw InputError(fmt::format("--final-soc-penalty {}: must be finite and > 0", *o.final_soc_penalty_g));
+    throw InputError(about_field("final_soc_penalty"),
+                     fmt::format("{{final_soc_penalty}} {}: must be finite and > 0", *o.final_soc_penalty_g));
   p.terminal_cost.resize(static_cast<size_t>(g.n_states));
   p.terminal_violation.resize(static_cast<size_t>(g.n_states));
   for (int s = 0; s < g.n_states; ++s) {

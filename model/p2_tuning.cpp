@@ -66,28 +66,28 @@ Target parse_target(const std::string& text) {
   static const std::regex re(R"(^\s*([a-z_]+)\s*(<=|>=|<|>)\s*(fuel_optimal\s*)?([-+0-9.eE]+)\s*$)");
   std::smatch m;
   if (!std::regex_match(text, m, re))
-    throw InputError(fmt::format("--target '{}': expected METRIC<VALUE or METRIC>=fuel_optimal+OFFSET, "
+    throw InputError(about_field("target"), fmt::format("{{target}} '{}': expected METRIC<VALUE or METRIC>=fuel_optimal+OFFSET, "
                                  "e.g. gear_shifts_per_min<1",
                                  text));
   Target t{m[1], m[2], 0, m[3].matched, text};
   const std::string number = m[4];
   if (t.relative && number[0] != '+' && number[0] != '-')
-    throw InputError(fmt::format("--target '{}': write the offset with its sign, e.g. fuel_optimal+0.075", text));
+    throw InputError(about_field("target"), fmt::format("{{target}} '{}': write the offset with its sign, e.g. fuel_optimal+0.075", text));
   try {
     std::size_t used = 0;
     t.value = std::stod(number, &used);
     if (used != number.size()) throw std::invalid_argument(number);
   } catch (const std::exception&) {
-    throw InputError(fmt::format("--target '{}': '{}' is not a number", text, number));
+    throw InputError(about_field("target"), fmt::format("{{target}} '{}': '{}' is not a number", text, number));
   }
   try {
     summary_metric(P2Summary{}, t.metric);  // validates the name
   } catch (const InputError& e) {
-    throw InputError(fmt::format("--target '{}': {}", text, e.what()));
+    throw InputError(about_field("target"), fmt::format("{{target}} '{}': {}", text, e.what()));
   }
   const bool reserve = t.metric == "torque_reserve_mean";
   if (reserve != (t.op[0] == '>'))
-    throw InputError(fmt::format("--target '{}': {} should be {} (its penalty pushes it that way)", text, t.metric,
+    throw InputError(about_field("target"), fmt::format("{{target}} '{}': {} should be {} (its penalty pushes it that way)", text, t.metric,
                                  reserve ? "bounded below (> or >=)" : "bounded above (< or <=)"));
   return t;
 }

@@ -44,6 +44,24 @@ CLI::App* solving_command(cli::CommandLine& cl, const std::string& command, cli:
   throw std::invalid_argument("not a solving command: " + command);
 }
 
+// A CLI11 message about the command's options with each --flag written as
+// the keyword that sets it (--soc-grid -> soc_grid), longest names first so
+// that --soc-final-min is not read as --soc-final.
+std::string in_keywords(std::string text, const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::Option* o : app.get_options())
+    for (const std::string& n : o->get_lnames()) names.push_back(n);
+  std::sort(names.begin(), names.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  for (const std::string& n : names) {
+    std::string keyword = n;
+    std::replace(keyword.begin(), keyword.end(), '-', '_');
+    const std::string flag = "--" + n;
+    for (std::size_t at = text.find(flag); at != std::string::npos; at = text.find(flag, at + keyword.size()))
+      text.replace(at, flag.size(), keyword);
+  }
+  return text;
+}
+
 // One of solve, study, sweep, tune with CLI arguments (without the command),
 // an optional vehicle and mission given as objects (instead of --vehicle and
 // --cycle or --mission) and a progress callback; returns the result folder's files.
@@ -51,18 +69,19 @@ Files run_command(const std::string& command, std::vector<std::string> args, con
                   const std::optional<std::vector<Cycle>>& cycles, const py::object& progress) {
   cli::CommandLine cl;
   cli::MissionOptions* options = nullptr;
-  solving_command(cl, command, options);
+  const CLI::App* app = solving_command(cl, command, options);
   args.insert(args.begin(), command);
   std::reverse(args.begin(), args.end());  // CLI11 takes a vector in reverse order
   try {
     cl.app.parse(args);
   } catch (const CLI::ParseError& e) {
-    throw InputError(e.what());
+    throw InputError(in_keywords(e.what(), *app));
   }
   if (cycles && !options->mission.empty())
-    throw InputError("--mission " + options->mission + ": not together with cycles given as objects");
+    throw InputError(about_field("mission"),
+                     "{mission} " + options->mission + ": not together with cycles given as objects");
   if (cl.study_request.report_dir || !cl.study_request.sweep_dirs.empty())
-    throw InputError("--report: not from Python; save() the study and run `hevdp plot` on its folder");
+    throw InputError(about_field("report"), "{report}: not from Python; save() the study and run `hevdp plot` on its folder");
   cli::ResultFiles files;
   python::call_released(
       [&](const python::ProgressHook& hook) {
@@ -127,11 +146,27 @@ std::vector<std::string> builtin_mission_names() {
   return names;
 }
 
+std::string python_keyword(const std::string& field) {
+  if (field == "state_grid") return "soc_grid";
+  if (field == "control_grid") return "alpha_grid";
+  if (field == "device_list") return "hevdp.devices()";
+  return field;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_hevdp, m) {
   m.doc() = "hevdp's compiled core; use the hevdp package (docs/python.md)";
-  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  // InputError in Python's words: its fields named as the keyword arguments
+  // that set them (the engine's generic grids are the p2 soc and alpha grids).
+  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      input_error(e.worded(python_keyword).c_str());
+    }
+  });
 
   py::class_<Vehicle>(m, "Vehicle", "A p2 vehicle: Table 1 parameters and every map as a table")
       .def_property_readonly("name", [](const Vehicle& v) { return v.name; })

@@ -10,6 +10,13 @@
 # headers reach no engine header outside host/opencl_*. Called by run-tests.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# The engine names no front end's words in its messages: no CLI flag
+# (--soc-grid) and no CLI command (`hevdp devices`) inside a string literal;
+# it names fields by id as {soc_grid} (host/input_error.hpp).
+if grep -nE '"[^"]*(--[a-z][a-z-]*|`hevdp [a-z])[^"]*"' host/*.cpp host/*.hpp fallback/* kernels/*; then
+  echo "check-engine-includes: the engine's messages above name a front end's words" >&2
+  exit 1
+fi
 jobs=${HEVDP_JOBS:-2}
 scratch=$(mktemp -d /tmp/hevdp_engine_check.XXXXXX)
 trap 'rm -rf "$scratch"' EXIT

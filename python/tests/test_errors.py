@@ -1,5 +1,8 @@
-"""Errors arrive as Python exceptions carrying the CLI's messages; none
-crashes the interpreter."""
+"""Errors arrive as Python exceptions with the CLI's messages in Python's
+words: where the CLI names a flag (--soc-grid) the module names the keyword
+(soc_grid); none crashes the interpreter."""
+import re
+
 import pytest
 
 import hevdp
@@ -33,11 +36,14 @@ def test_a_missing_file_and_bad_options_raise_the_cli_messages(tmp_path):
     message = cli_error("solve", "--backend", "gpu", "--out", tmp_path / "out")
     with pytest.raises(hevdp.InputError) as caught:
         hevdp.solve(backend="gpu")
-    assert message == str(caught.value)
+    assert "--backend" in message and "gpu" in message
+    assert "backend" in str(caught.value) and "--" not in str(caught.value)
+    assert str(caught.value) == message.replace("--backend", "backend")
     message = cli_error("solve", "--soc-grid", "0.8:0.1:0.4", "--out", tmp_path / "out")
     with pytest.raises(hevdp.InputError) as caught:
         hevdp.solve(soc_grid="0.8:0.1:0.4")
-    assert message == "hevdp: error: " + str(caught.value)
+    assert message == "hevdp: error: --soc-grid: HI must exceed LO (an empty grid), got '0.8:0.1:0.4'"
+    assert str(caught.value) == "soc_grid: HI must exceed LO (an empty grid), got '0.8:0.1:0.4'"
     with pytest.raises(TypeError, match="soc_grd"):
         hevdp.solve(soc_grd="0.4:0.1:0.8")
 
@@ -53,5 +59,12 @@ def test_an_unreachable_final_window_raises(urban, tmp_path):
     with pytest.raises(hevdp.InputError, match=r"final soc window \[0.79, 0.8\]") as caught:
         hevdp.solve(cycle=str(short), **options)
     assert message == "hevdp: error: " + str(caught.value)
-    with pytest.raises(hevdp.InputError, match=r"--initial-gear 9: the vehicle has gears 1 to \d"):
+    message = cli_error("solve", "-q", "--cycle", urban, *cli_arguments(COARSE), "--initial-gear", "9",
+                        "--out", tmp_path / "gear")
+    assert re.fullmatch(r"hevdp: error: --initial-gear 9: the vehicle has gears 1 to \d", message), message
+    with pytest.raises(hevdp.InputError, match=r"^initial_gear 9: the vehicle has gears 1 to \d$"):
         hevdp.solve(cycle=str(urban), initial_gear=9, **COARSE)
+    with pytest.raises(hevdp.InputError, match=r"^soc_init 0.3 lies outside soc_grid 0.5:0.002:0.7$"):
+        hevdp.solve(cycle=str(urban), soc_init=0.3, **COARSE)
+    with pytest.raises(hevdp.InputError, match=r"^target 'shifts<1': "):
+        hevdp.tune(cycle=str(urban), target="shifts<1", **COARSE)
