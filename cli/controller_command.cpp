@@ -2,14 +2,6 @@
 // (model/controller_rules.hpp, model/ecms_controller.hpp), simulated forward
 // on any mission with the trajectory.csv and summary.json of a solve.
 #include <fmt/format.h>
-// The CSV library copies file names into a fixed buffer with strncpy, which
-// GCC flags; the truncation is the library's intent (as in model/cycle.cpp).
-#pragma GCC diagnostic push
-#ifndef __clang__
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#endif
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
 
 #include <cmath>
 #include <filesystem>
@@ -33,10 +25,6 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-template <unsigned N>
-using Csv = io::CSVReader<N, io::trim_chars<' ', '\t'>, io::no_quote_escape<','>, io::throw_on_overflow,
-                          io::empty_line_comment>;
-
 Json read_json_file(const fs::path& path) {
   const std::string text = read_input_file(path.string(), 256 << 20, "JSON");
   try {
@@ -52,26 +40,19 @@ std::vector<RuleSample> read_trajectory(const fs::path& path, const std::vector<
   if (!fs::exists(path)) throw InputError(path.string() + ": missing");
   std::vector<RuleSample> out;
   const std::string file = path.string();
-  try {
-    Csv<6> csv(file);
-    csv.read_header(io::ignore_extra_column, "speed_kmh", "accel_mps2", "gear", "alpha", "engine_on", "soc");
-    char *v = nullptr, *a = nullptr, *g = nullptr, *al = nullptr, *e = nullptr, *s = nullptr;
-    while (csv.read_row(v, a, g, al, e, s)) {
-      const unsigned line = csv.get_file_line();
-      RuleSample r;
-      r.speed_kmh = parse_csv_number(v, "speed_kmh", file, line);
-      const double accel = r.accel_mps2 = parse_csv_number(a, "accel_mps2", file, line);
-      r.gear = static_cast<int>(parse_csv_number(g, "gear", file, line));
-      r.alpha = parse_csv_number(al, "alpha", file, line);
-      r.engine_on = parse_csv_number(e, "engine_on", file, line) != 0;
-      r.soc = parse_csv_number(s, "soc", file, line);
-      const double speed = r.speed_kmh / 3.6;
-      r.power_kW = p2_tractive_force_N(params.data(), speed, accel) * speed / 1000.0;
-      out.push_back(r);
-    }
-  } catch (const io::error::base& e) {
-    throw InputError(fmt::format("{}: {}", file, e.what()));
-  }
+  read_csv(read_csv_file(file, "trajectory CSV"), file, {"speed_kmh", "accel_mps2", "gear", "alpha", "engine_on", "soc"},
+           CsvHeader::extra_ignored, [&](unsigned line, const std::vector<const char*>& f) {
+             RuleSample r;
+             r.speed_kmh = parse_csv_number(f[0], "speed_kmh", file, line);
+             const double accel = r.accel_mps2 = parse_csv_number(f[1], "accel_mps2", file, line);
+             r.gear = static_cast<int>(parse_csv_number(f[2], "gear", file, line));
+             r.alpha = parse_csv_number(f[3], "alpha", file, line);
+             r.engine_on = parse_csv_number(f[4], "engine_on", file, line) != 0;
+             r.soc = parse_csv_number(f[5], "soc", file, line);
+             const double speed = r.speed_kmh / 3.6;
+             r.power_kW = p2_tractive_force_N(params.data(), speed, accel) * speed / 1000.0;
+             out.push_back(r);
+           });
   return out;
 }
 
@@ -84,17 +65,11 @@ std::vector<CostateSample> read_costate(const fs::path& path) {
   const auto value = [&](const char* field, const char* column, unsigned line) {
     return *field ? parse_csv_number(field, column, file, line) : std::numeric_limits<double>::quiet_NaN();
   };
-  try {
-    Csv<3> csv(file);
-    csv.read_header(io::ignore_extra_column, "costate_g_per_soc", "curvature_g_per_soc2", "engine_on_value_g");
-    char *c = nullptr, *k = nullptr, *e = nullptr;
-    while (csv.read_row(c, k, e))
-      out.push_back({value(c, "costate_g_per_soc", csv.get_file_line()),
-                     value(k, "curvature_g_per_soc2", csv.get_file_line()),
-                     value(e, "engine_on_value_g", csv.get_file_line())});
-  } catch (const io::error::base& e) {
-    throw InputError(fmt::format("{}: {}", file, e.what()));
-  }
+  read_csv(read_csv_file(file, "costate CSV"), file, {"costate_g_per_soc", "curvature_g_per_soc2", "engine_on_value_g"},
+           CsvHeader::extra_ignored, [&](unsigned line, const std::vector<const char*>& f) {
+             out.push_back({value(f[0], "costate_g_per_soc", line), value(f[1], "curvature_g_per_soc2", line),
+                            value(f[2], "engine_on_value_g", line)});
+           });
   return out;
 }
 

@@ -1,24 +1,12 @@
 #include "model/cycle.hpp"
 
-// The header-only parser copies file names with strncpy into fixed buffers,
-// which GCC flags once inlined here; the truncation is its documented behaviour.
-#pragma GCC diagnostic push
-#ifndef __clang__  // a GCC warning; clang would warn about the unknown name
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#endif
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
-
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <functional>
-#include <memory>
 #include <sstream>
 
 #include "model/errors.hpp"
-#include "model/input_file.hpp"
 #include "model/numeric_csv.hpp"
 
 namespace hevdp {
@@ -28,14 +16,11 @@ constexpr double kKmhPerMps = 3.6;
 constexpr double kStepTol = 1e-9;              // relative, on the time step
 constexpr double kStandstillMps = 0.1 / 3.6;  // joins are allowed only below this
 // Bounds that keep every later size and cast defined: a mission of up to 1e6 s
-// (11.6 days; the paper's is 3143 s) and road-vehicle speeds. The file cap
-// holds 1e6 s at 1 s steps several times over.
+// (11.6 days; the paper's is 3143 s) and road-vehicle speeds. The CSV
+// reader's file cap (model/numeric_csv.hpp) holds 1e6 s at 1 s steps many
+// times over.
 constexpr double kMaxDurationS = 1e6;
 constexpr double kMaxSpeedKmh = 1000;
-constexpr std::size_t kMaxCycleFileBytes = 64u << 20;
-
-using CsvReader = io::CSVReader<2, io::trim_chars<' ', '\t'>, io::no_quote_escape<','>,
-                                io::throw_on_overflow, io::empty_line_comment>;
 
 std::string num(double x) {
   std::ostringstream s;
@@ -62,21 +47,6 @@ void check_next_sample(const std::vector<double>& t, double ti, double vi_kmh, c
   if (ti > kMaxDurationS)
     throw InputError(where + ": time " + num(ti) + " s is beyond " + num(kMaxDurationS) + " s, the longest mission");
 }
-
-// The library's own messages repeat a truncated file name and its own line
-// wording; ours lead with the full path and line, so only the cause is kept.
-std::string describe(const io::error::base& e) {
-  namespace err = io::error;
-  if (auto* m = dynamic_cast<const err::missing_column_in_header*>(&e))
-    return "header lacks column \"" + std::string(m->column_name) + "\" (expected time_s,speed_kmh)";
-  if (auto* d = dynamic_cast<const err::duplicated_column_in_header*>(&e))
-    return "header has column \"" + std::string(d->column_name) + "\" twice";
-  if (dynamic_cast<const err::header_missing*>(&e)) return "no header (expected time_s,speed_kmh)";
-  if (dynamic_cast<const err::too_few_columns*>(&e)) return "truncated row: fewer columns than the header";
-  if (dynamic_cast<const err::too_many_columns*>(&e)) return "more columns than the header";
-  return e.what();
-}
-
 
 // Linear interpolation at t = 0, 1, ..., T of samples spaced T/(n-1) apart.
 std::vector<double> resample_to_1s(const std::vector<double>& v, int duration_s) {
@@ -155,33 +125,20 @@ double Cycle::distance_m() const {
 namespace {
 
 // `path` names the source in messages; its stem names the cycle.
-Cycle read_cycle(const std::unique_ptr<CsvReader>& csv, const std::string& path) {
-  try {
-    csv->read_header(io::ignore_extra_column, "time_s", "speed_kmh");
-  } catch (const io::error::base& e) {
-    throw csv_error_at(path, std::max(1u, csv->get_file_line()), describe(e));
-  }
-
+Cycle read_cycle(const std::string& text, const std::string& path) {
   std::vector<double> t, v;     // v in m/s
   std::vector<unsigned> lines;  // file line of each sample
-  try {
-    char* time_field = nullptr;
-    char* speed_field = nullptr;
-    while (csv->read_row(time_field, speed_field)) {
-      const unsigned line = csv->get_file_line();
-      const double ti = parse_csv_number(time_field, "time_s", path, line);
-      const double vi = parse_csv_number(speed_field, "speed_kmh", path, line);
-      check_next_sample(t, ti, vi, file_line(path, line));
-      t.push_back(ti);
-      v.push_back(vi / kKmhPerMps);
-      lines.push_back(line);
-    }
-  } catch (const io::error::base& e) {
-    throw csv_error_at(path, csv->get_file_line(), describe(e));
-  }
-
+  const unsigned last_line = read_csv(text, path, {"time_s", "speed_kmh"}, CsvHeader::extra_ignored,
+                                      [&](unsigned line, const std::vector<const char*>& fields) {
+                                        const double ti = parse_csv_number(fields[0], "time_s", path, line);
+                                        const double vi = parse_csv_number(fields[1], "speed_kmh", path, line);
+                                        check_next_sample(t, ti, vi, file_line(path, line));
+                                        t.push_back(ti);
+                                        v.push_back(vi / kKmhPerMps);
+                                        lines.push_back(line);
+                                      });
   return from_samples(std::filesystem::path(path).stem().string(), std::move(t), std::move(v), [&](std::size_t k) {
-    return file_line(path, k == kNoSample ? std::max(1u, csv->get_file_line()) : lines[k]);
+    return file_line(path, k == kNoSample ? last_line : lines[k]);
   });
 }
 
@@ -206,18 +163,9 @@ Cycle cycle_from_samples(const std::string& name, const std::vector<double>& tim
   return from_samples(name, std::move(t), std::move(v), where);
 }
 
-Cycle load_cycle_csv(const std::string& path) {
-  return parse_cycle_csv(read_input_file(path, kMaxCycleFileBytes, "cycle CSV"), path);
-}
+Cycle load_cycle_csv(const std::string& path) { return parse_cycle_csv(read_csv_file(path, "cycle CSV"), path); }
 
-Cycle parse_cycle_csv(const std::string& text, const std::string& path) {
-  // The parser hands out NUL-terminated fields, so a NUL byte would silently cut one short.
-  if (const auto nul = text.find('\0'); nul != std::string::npos)
-    throw csv_error_at(path, 1 + static_cast<unsigned>(std::count(text.begin(), text.begin() + nul, '\n')),
-                       "NUL byte in the file (a CSV cycle is text)");
-  const auto csv = std::make_unique<CsvReader>(path, text.data(), text.data() + text.size());
-  return read_cycle(csv, path);
-}
+Cycle parse_cycle_csv(const std::string& text, const std::string& path) { return read_cycle(text, path); }
 
 Cycle concatenate(const std::vector<Cycle>& parts, const std::string& name) {
   if (parts.empty()) throw InputError("cycle \"" + name + "\": no cycles to concatenate");

@@ -30,7 +30,7 @@ struct Cycle {
 // all (CyclePhase::time_offset_s); steps other than 1 s are resampled to 1 s by
 // linear interpolation when the times are integral multiples of a constant
 // step, refused otherwise. Throws InputError naming the file and line.
-// Files over 64 MiB are refused before parsing.
+// Files over the CSV reader's cap (kMaxCsvFileBytes, 256 MiB) are refused before parsing.
 Cycle load_cycle_csv(const std::string& path);
 // The same from the file's text; `path` names it in messages and names the cycle (its stem).
 Cycle parse_cycle_csv(const std::string& text, const std::string& path);
