@@ -100,11 +100,14 @@ Penalties penalties_from_json(const nlohmann::ordered_json& j) {
   return {j.at("gear").get<double>(), j.at("start").get<double>(), j.at("reserve").get<double>()};
 }
 
+nlohmann::ordered_json target_json(const Target& t) {
+  return {{"text", t.text}, {"metric", t.metric}, {"op", t.op}, {"value", t.value}};
+}
+
 nlohmann::ordered_json tuning_json(const TuneResult& r) {
   nlohmann::ordered_json j;
   j["resolved_targets"] = nlohmann::ordered_json::array();
-  for (const Target& t : r.targets)
-    j["resolved_targets"].push_back({{"text", t.text}, {"metric", t.metric}, {"op", t.op}, {"value", t.value}});
+  for (const Target& t : r.targets) j["resolved_targets"].push_back(target_json(t));
   j["penalties"] = penalties_json(r.penalties);
   j["fuel_increase"] = r.fuel_increase ? nlohmann::ordered_json(*r.fuel_increase) : nlohmann::ordered_json();
   if (!r.fuel_increase) j["fuel_increase_note"] = "undefined: the fuel-optimal run uses no fuel";

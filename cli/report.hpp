@@ -22,6 +22,8 @@ std::string trajectory_csv(const P2Run& run);
 
 nlohmann::ordered_json penalties_json(const Penalties& penalties);  // {gear, start, reserve} in g
 Penalties penalties_from_json(const nlohmann::ordered_json& json);
+// A resolved target as tune.json and study.json hold it: text, metric, op, value.
+nlohmann::ordered_json target_json(const Target& target);
 // tune.json's content: penalties, fuel_increase, solves, summary, fuel_optimal,
 // the resolved targets and every solve's metrics in order.
 nlohmann::ordered_json tuning_json(const TuneResult& result);

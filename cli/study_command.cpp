@@ -72,12 +72,12 @@ StudyFactors study_factors(const StudyRequest& request, const Vehicle& vehicle, 
 // The targets are recorded in study.json even when not tuned to: a bad one is refused either way.
 void check_targets(const StudyTargets& t) {
   const std::pair<const char*, const std::string*> given[] = {
-      {"--target-b", &t.gear}, {"--target-c", &t.start}, {"--target-d", &t.reserve}};
+      {"target_b", &t.gear}, {"target_c", &t.start}, {"target_d", &t.reserve}};
   for (const auto& [option, text] : given) {
     try {
       parse_target(*text);
     } catch (const InputError& e) {
-      throw InputError(fmt::format("{}: {}", option, e.what()));
+      throw e.prefixed("{" + std::string(option) + "}: ", {option});
     }
   }
 }
@@ -147,6 +147,10 @@ ResultFiles study_files(const MissionOptions& o, const Setup& setup, const Study
     nlohmann::ordered_json s = summary_json(summaries[i]);
     s["label"] = strategies[i].label;
     s["target"] = strategies[i].target;
+    // Resolved here, against the fuel-optimal strategy (the first), so that
+    // no reader parses the target's syntax again (the report reads this).
+    if (!strategies[i].target.empty())
+      s["resolved_target"] = target_json(parse_target(strategies[i].target).resolved(summaries.front()));
     study["strategies"].push_back(s);
   }
   study["factors_from"] = factors_from;

@@ -2,7 +2,6 @@
 
 import html
 import os
-import re
 import shutil
 
 import markdown
@@ -136,29 +135,22 @@ def _solver_text(s):
     return ", ".join(parts)
 
 
-_TARGET_RE = re.compile(r"^\s*([a-z_]+)\s*(<=|>=|<|>)\s*(fuel_optimal\s*)?([-+0-9.eE]+)\s*$")
-
-
 def _compare(v, op, value):
     return {"<": v < value, "<=": v <= value, ">": v > value, ">=": v >= value}[op]
 
 
-def evaluate_target(text, summary, base_summary=None):
-    """(metric, op, resolved value, met) of a target such as 'gear_shifts_per_min<1' or
-    'torque_reserve_mean>=fuel_optimal+0.075' (hevdp's syntax); None if it cannot be read."""
-    m = _TARGET_RE.match(text or "")
-    if not m or m.group(1) not in summary:
+def evaluate_target(resolved, summary):
+    """(metric, op, value, met) of a target hevdp resolved (study.json's
+    resolved_target, tune.json's resolved_targets: text, metric, op and the
+    absolute value, a relative target already added to the fuel-optimal
+    run's); None when there is none or it is not of that form. The target's
+    syntax is hevdp's to read, not the report's."""
+    if not isinstance(resolved, dict):
         return None
-    metric, op, rel, num = m.group(1), m.group(2), m.group(3), m.group(4)
-    try:
-        value = float(num)
-    except ValueError:
+    metric, op, value = resolved.get("metric"), resolved.get("op"), resolved.get("value")
+    if metric not in summary or op not in ("<", "<=", ">", ">=") or not isinstance(value, (int, float)):
         return None
-    if rel:
-        if base_summary is None or metric not in base_summary:
-            return None
-        value += float(base_summary[metric])
-    return metric, op, value, _compare(float(summary[metric]), op, value)
+    return metric, op, float(value), _compare(float(summary[metric]), op, float(value))
 
 
 def _fmt_metric(metric, v):
@@ -178,9 +170,9 @@ def _tuning_cells(t, summary, base_summary):
             if not isinstance(r, dict):
                 continue
             texts.append(str(r.get("text", r.get("metric", "?"))))
-            metric, op, value = r.get("metric"), r.get("op"), r.get("value")
-            if metric in summary and op in ("<", "<=", ">", ">=") and isinstance(value, (int, float)):
-                met = _compare(float(summary[metric]), op, float(value))
+            ev = evaluate_target(r, summary)
+            if ev is not None:
+                metric, op, value, met = ev
                 details.append(f"{metric} {op} {_fmt_metric(metric, float(value))}: "
                                f"{_fmt_metric(metric, float(summary[metric]))}, {'met' if met else 'NOT met'}")
     else:
@@ -349,7 +341,7 @@ def build_markdown(res, figure_names, table_names, notes=()):
         elif same:
             r += ["–", "–", "–"]
         if any_own:
-            ev = evaluate_target(own, s.summary, base.summary if base else None) if own else None
+            ev = evaluate_target(s.summary.get("resolved_target"), s.summary) if own else None
             if ev is None:
                 r += [f"`{own}`" if own else "–", "–"]
             else:

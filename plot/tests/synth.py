@@ -126,7 +126,9 @@ def make_study(folder, tuning=False, paper_mission=True):
     strategies = [summary("fuel_optimal", (0, 0, 0), 100.0, shifts=20.0),
                   summary("gear_shift_penalty", (0.3, 0, 0), 103.21, shifts=0.8)]
     strategies[0].update({"label": "a) fuel-optimal", "target": ""})
-    strategies[1].update({"label": "b) gear shift penalty", "target": "gear_shifts_per_min<1"})
+    strategies[1].update({"label": "b) gear shift penalty", "target": "gear_shifts_per_min<1",
+                          "resolved_target": {"text": "gear_shifts_per_min<1", "metric": "gear_shifts_per_min",
+                                              "op": "<", "value": 1.0}})
     for i, s in enumerate(strategies):
         write_trajectory(os.path.join(folder, f"trajectory_{s['name']}.csv"), trajectory_rows(seed=i,
                                                                                              shift_every=7 + 30 * i))

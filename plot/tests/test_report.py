@@ -11,17 +11,20 @@ from hevdp_figures import report  # noqa: E402
 
 
 class TargetTest(unittest.TestCase):
-    def test_relative_and_absolute_targets(self):
-        base = {"torque_reserve_mean": 0.692, "gear_shifts_per_min": 20.0}
+    def test_targets_as_hevdp_resolved_them(self):
+        # study.json's resolved_target / tune.json's resolved_targets: hevdp
+        # has read the syntax and added a relative offset to the fuel-optimal
+        # run's value (0.692 + 0.075); the report only compares.
         ours = {"torque_reserve_mean": 0.718, "gear_shifts_per_min": 0.8}
-        metric, op, value, met = report.evaluate_target("torque_reserve_mean>=fuel_optimal+0.075", ours, base)
-        self.assertEqual((metric, op), ("torque_reserve_mean", ">="))
-        self.assertAlmostEqual(value, 0.767)
-        self.assertFalse(met)  # 71.8 % < 69.2 % + 7.5 points
-        self.assertTrue(report.evaluate_target("gear_shifts_per_min<1", ours, base)[3])
-        self.assertFalse(report.evaluate_target("gear_shifts_per_min<0.5", ours, base)[3])
-        self.assertIsNone(report.evaluate_target("nonsense", ours, base))
-        self.assertIsNone(report.evaluate_target("torque_reserve_mean>=fuel_optimal+0.1", ours, None))
+        relative = {"text": "torque_reserve_mean>=fuel_optimal+0.075", "metric": "torque_reserve_mean",
+                    "op": ">=", "value": 0.767}
+        self.assertEqual(report.evaluate_target(relative, ours), ("torque_reserve_mean", ">=", 0.767, False))
+        below = {"text": "gear_shifts_per_min<1", "metric": "gear_shifts_per_min", "op": "<", "value": 1}
+        self.assertTrue(report.evaluate_target(below, ours)[3])
+        self.assertFalse(report.evaluate_target(dict(below, value=0.5), ours)[3])
+        self.assertIsNone(report.evaluate_target(None, ours))  # an older study.json without it
+        self.assertIsNone(report.evaluate_target(dict(below, metric="fuel_g"), ours))
+        self.assertIsNone(report.evaluate_target(dict(below, op="=="), ours))
 
     def test_html_has_tables_and_css(self):
         html = report.to_html("# T\n\n| a | b |\n|---|---|\n| 1 | 2 |\n\n![x](fig_soc.png)\n")
