@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds the hevdp program alone (not
-# the tests or benchmarks), and runs the paper's study on the paper's mission
+# The main job: installs what is missing of the program's packages (not the
+# tests', scripts/install-deps.sh), builds the hevdp program alone (not the
+# tests or benchmarks), and runs the paper's study on the paper's mission
 # (Artemis Urban + Rural Road + Motorway 130, the default) with the default
 # vehicle and its tuned factors: one sweep per penalty for the trade-off
 # figure (out/sweep_*), the four strategies (tables on stdout, files in
@@ -9,8 +10,11 @@
 # every solve (e.g. --cycle nedc; the report then keeps the paper apart).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
+bash scripts/install-deps.sh main
+# Only what the program needs (none of the test-only packages is installed):
+# no tests, benchmarks, Python module or MPI.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHEVDP_BUILD_TESTS=OFF -DHEVDP_BUILD_BENCH=OFF \
+  -DHEVDP_PYTHON_MODULE=OFF -DHEVDP_MPI=OFF > /dev/null
 cmake --build build -j "$(nproc)" --target hevdp
 hevdp=./build/hevdp
 "$hevdp" sweep "$@" --gear-penalty 0,0.05,0.1,0.2375,0.4,1 --out out/sweep_gear > /dev/null

@@ -8,8 +8,9 @@
 # Needs ../shared/data.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
-bash scripts/build.sh -DHEVDP_MPI=ON -DHEVDP_PYTHON_MODULE=ON
+bash scripts/install-deps.sh all  # the main job's packages and the tests'
+# Every part on (the main job may have configured build/ without them).
+bash scripts/build.sh -DHEVDP_MPI=ON -DHEVDP_PYTHON_MODULE=ON -DHEVDP_BUILD_TESTS=ON -DHEVDP_BUILD_BENCH=ON
 ctest --test-dir build --output-on-failure -j 2
 # Which vector builds of the cpu backend the bit-identity test compared on this
 # CPU (the others cannot run here): said in the CI log, not skipped silently.
