@@ -14,9 +14,7 @@
 #include "model/vehicle_io.hpp"
 
 namespace hevdp::cli {
-namespace {
 
-// A grid option's range; its errors are about the field.
 dp::UniformRange grid_option(const std::string& text, const std::string& field) {
   try {
     return dp::parse_range(text, "{" + field + "}");
@@ -24,6 +22,8 @@ dp::UniformRange grid_option(const std::string& text, const std::string& field) 
     throw InputError(about_field(field), e.text());
   }
 }
+
+namespace {
 
 P2Options p2_options(const MissionOptions& o, const Vehicle& vehicle) {
   P2Options p;

@@ -45,6 +45,8 @@ struct MissionOptions {
 };
 
 void add_mission_options(CLI::App* command, MissionOptions& options);
+// A grid option's range LO:STEP:HI; its errors are about the field id (soc_grid).
+dp::UniformRange grid_option(const std::string& text, const std::string& field);
 // --vehicle NAME|FILE alone (also used by `hevdp vehicle export`).
 void add_vehicle_option(CLI::App* command, std::string& vehicle);
 

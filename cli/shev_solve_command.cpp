@@ -16,17 +16,18 @@ namespace {
 
 shev::ShevOptions shev_options(const MissionOptions& o, const ShevRequest& r) {
   shev::ShevOptions s;
-  s.experiment = shev::parse_experiment(r.experiment, "--experiment");
-  if (r.soc_grid_given) s.soc_grid = dp::parse_range(o.soc_grid, "--soc-grid");
+  s.experiment = shev::parse_experiment(r.experiment, "experiment");
+  if (r.soc_grid_given) s.soc_grid = grid_option(o.soc_grid, "soc_grid");
   if (r.temperature_grid) {
     if (!shev::has_temperature_state(s))
-      throw InputError("--temperature-grid: only the two-state experiment has a temperature state");
-    s.temperature_grid = dp::parse_range(*r.temperature_grid, "--temperature-grid");
+      throw InputError(about_field("temperature_grid"), "{temperature_grid}: only the two-state experiment has a temperature state");
+    s.temperature_grid = grid_option(*r.temperature_grid, "temperature_grid");
   }
-  if (r.u_grid) s.u_grid = dp::parse_range(*r.u_grid, "--u-grid");
+  if (r.u_grid) s.u_grid = grid_option(*r.u_grid, "u_grid");
   s.current_limits = r.current_limits;
   if (r.published_ocv_quirk && shev::has_temperature_state(s))
-    throw InputError("--published-ocv-quirk: the two-state experiment's published code has no such quirk");
+    throw InputError(about_field("published_ocv_quirk"),
+                     "{published_ocv_quirk}: the two-state experiment's published code has no such quirk");
   s.published_ocv_quirk = r.published_ocv_quirk;
   return s;
 }

@@ -15,7 +15,7 @@ Experiment parse_experiment(const std::string& name, const std::string& field) {
   if (name == "base") return Experiment::base;
   if (name == "small-battery") return Experiment::small_battery;
   if (name == "two-state") return Experiment::two_state;
-  throw InputError(fmt::format("{} '{}': expected base, small-battery or two-state", field, name));
+  throw InputError(about_field(field), fmt::format("{{{}}} '{}': expected base, small-battery or two-state", field, name));
 }
 
 std::string experiment_name(Experiment e) {
@@ -42,17 +42,19 @@ dp::StateGrid state_grid(const ShevOptions& o) {
 void check_shev_options(const ShevData& d, const ShevOptions& o) {
   const double soc_hi = o.soc_grid.values().back();
   if (o.soc_grid.lo < 0 || soc_hi > 1)
-    throw InputError(fmt::format("--soc-grid {}: soc must lie within [0, 1]", o.soc_grid.to_string()));
+    throw InputError(about_field("soc_grid"), fmt::format("{{soc_grid}} {}: soc must lie within [0, 1]", o.soc_grid.to_string()));
   if (!(d.soc_init >= o.soc_grid.lo && d.soc_init <= soc_hi))
-    throw InputError(fmt::format("--soc-grid {}: must hold the initial soc {}", o.soc_grid.to_string(), d.soc_init));
+    throw InputError(about_field("soc_grid"),
+                     fmt::format("{{soc_grid}} {}: must hold the initial soc {}", o.soc_grid.to_string(), d.soc_init));
   const std::vector<double> u = o.u_grid.values();
   if (o.u_grid.lo < 0 || u.back() > 1 + 1e-12)
-    throw InputError(fmt::format("--u-grid {}: u must lie within [0, 1]", o.u_grid.to_string()));
+    throw InputError(about_field("u_grid"), fmt::format("{{u_grid}} {}: u must lie within [0, 1]", o.u_grid.to_string()));
   if (has_temperature_state(o)) {
     const double t_hi = o.temperature_grid.values().back();
     const double t0 = d.temperature_init_two_state_C;
     if (!(t0 >= o.temperature_grid.lo && t0 <= t_hi))
-      throw InputError(fmt::format("--temperature-grid {}: must hold the initial temperature {} C",
+      throw InputError(about_field("temperature_grid"),
+                       fmt::format("{{temperature_grid}} {}: must hold the initial temperature {} C",
                                    o.temperature_grid.to_string(), t0));
   }
 }

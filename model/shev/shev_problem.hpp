@@ -14,7 +14,7 @@
 namespace hevdp::shev {
 
 enum class Experiment { base, small_battery, two_state };
-// "base", "small-battery", "two-state"; InputError naming `field` otherwise.
+// "base", "small-battery", "two-state"; InputError about the field id `field` otherwise.
 Experiment parse_experiment(const std::string& name, const std::string& field);
 std::string experiment_name(Experiment e);
 
@@ -35,7 +35,7 @@ bool has_temperature_state(const ShevOptions& o);
 
 // The sizes build_shev_problem will give, for the memory estimate.
 dp::ProblemShape shev_problem_shape(const ShevData& data, const ShevOptions& options);
-// InputError naming the option (--soc-grid, --temperature-grid, --u-grid) for grids the problem cannot use.
+// InputError about soc_grid, temperature_grid or u_grid for grids the problem cannot use.
 void check_shev_options(const ShevData& data, const ShevOptions& options);
 std::vector<dp_real> pack_shev_params(const ShevData& data, const ShevOptions& options);
 dp::Problem build_shev_problem(const ShevData& data, const ShevOptions& options);
