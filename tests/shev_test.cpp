@@ -78,15 +78,18 @@ TEST(ShevPhysics, ResistanceFuelAndMotorPowerMatchTheSharedTabulations) {
     EXPECT_NEAR(shev_fuel_rate_g_per_s(p.data(), row[0]), row[2], 1e-14) << row[0];
     EXPECT_NEAR(row[0] * p[SHEV_GEN_POWER_MAX_W], row[1], 1e-9) << row[0];
   }
-  const auto profile = read_numeric_csv(
-      (kData / "motor_power_profile.csv").string(),
-      {"time_s", "speed_m_per_s", "accel_m_per_s2", "wheel_torque_Nm", "motor_speed_rad_per_s", "motor_torque_Nm",
-       "motor_eff_frac", "motor_elec_power_W"});
+  // The derived file's e-machine power column (the file has more columns than a table reader takes).
+  const std::string profile_path = (kData / "motor_power_profile.csv").string();
+  std::vector<double> profile;
+  read_csv(read_csv_file(profile_path, "power profile CSV"), profile_path, {"time_s", "motor_elec_power_W"},
+           CsvHeader::extra_ignored, [&](unsigned line, const std::vector<const char*>& f) {
+             profile.push_back(parse_csv_number(f[1], "motor_elec_power_W", profile_path, line));
+           });
   const std::vector<double> ours = motor_power_profile_W(d);
   ASSERT_EQ(ours.size(), profile.size());
   double sum_Wh = 0;
   for (std::size_t k = 0; k < ours.size(); ++k) {
-    EXPECT_NEAR(ours[k], profile[k][7], 1e-9 * (1 + std::fabs(profile[k][7]))) << "t = " << k;
+    EXPECT_NEAR(ours[k], profile[k], 1e-9 * (1 + std::fabs(profile[k]))) << "t = " << k;
     if (k + 1 < ours.size()) sum_Wh += ours[k] / 3600.0;
   }
   EXPECT_NEAR(sum_Wh / 1000, 1.925, 0.0005);  // the README's sum over stages 0..1799
