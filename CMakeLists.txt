@@ -150,13 +150,16 @@ target_compile_definitions(hevdp_cli PRIVATE ${HDF5_DEFINITIONS})
 target_link_libraries(hevdp_cli PUBLIC ${HDF5_LIBRARIES})
 target_compile_definitions(hevdp_cli PRIVATE
   HEVDP_PYTHON="${plot_python}" HEVDP_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/plot/hevdp_plot.py")
-if(HEVDP_WITH_MPI)
-  target_sources(hevdp_cli PRIVATE cli/process_group_mpi.cpp)
-  target_link_libraries(hevdp_cli PUBLIC MPI::MPI_CXX)
-  target_compile_definitions(hevdp_cli PUBLIC HEVDP_WITH_MPI)
-endif()
 add_executable(hevdp cli/main.cpp)
 target_link_libraries(hevdp PRIVATE hevdp_cli)
+# MPI reaches only the process group and main(): the rest of the CLI compiles
+# the same with and without it (so a compiler cache serves both builds).
+if(HEVDP_WITH_MPI)
+  add_library(hevdp_mpi STATIC cli/process_group_mpi.cpp)
+  target_link_libraries(hevdp_mpi PUBLIC hevdp_cli MPI::MPI_CXX)
+  target_compile_definitions(hevdp_mpi PUBLIC HEVDP_WITH_MPI)
+  target_link_libraries(hevdp PRIVATE hevdp_mpi)
+endif()
 # Writes model/vehicles/*.json from the generators and ../shared/data.
 add_executable(hevdp-make-vehicles tools/make_vehicles.cpp)
 target_link_libraries(hevdp-make-vehicles PRIVATE hevdp_model)

@@ -34,11 +34,26 @@ foreach(src ${TEST_SOURCES})
     HEVDP_MAKE_VEHICLES="$<TARGET_FILE:hevdp-make-vehicles>"
     HEVDP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(${name} hevdp hevdp-make-vehicles)
+  if(name STREQUAL "cli_test" AND HEVDP_WITH_MPI)
+    target_compile_definitions(${name} PRIVATE HEVDP_WITH_MPI)  # the hevdp binary runs under mpirun
+  endif()
   if(name STREQUAL "oracle_brute_force_test")
     target_link_libraries(${name} PRIVATE hevdp_oracle)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  if(name STREQUAL "controller_test")
+    # Its tests read one Artemis study and the rules fitted on it: made once
+    # (controller_fixture below), not once per test process.
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 FIXTURES_REQUIRED controller_study
+                         ENVIRONMENT HEVDP_CONTROLLER_FIXTURE=${CMAKE_CURRENT_BINARY_DIR}/controller_fixture)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  endif()
 endforeach()
+
+set(controller_fixture ${CMAKE_CURRENT_BINARY_DIR}/controller_fixture)
+add_test(NAME controller_fixture
+         COMMAND sh -c "rm -rf '${controller_fixture}' && '$<TARGET_FILE:hevdp>' study --backend cpu -q --mission artemis --out '${controller_fixture}/dp' && '$<TARGET_FILE:hevdp>' controller fit -q --from '${controller_fixture}/dp' --out '${controller_fixture}/rules'")
+set_tests_properties(controller_fixture PROPERTIES FIXTURES_SETUP controller_study TIMEOUT 900)
 
 # The figure and report generator's own tests (plot/tests, Python unittest).
 add_test(NAME plot_unittests

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -272,20 +273,34 @@ TEST(RuleFit, MedianIgnoresUndefinedSamples) {
 
 class ControllerProgram : public ::testing::Test {
  protected:
+  // fixture: the Artemis study (dp/) and the rules fitted on it (rules/),
+  // read only; ctest makes them once for every test of this program
+  // (tests/CMakeLists.txt, controller_fixture), a run by hand here. dir: this
+  // process's own scratch.
+  static std::filesystem::path fixture;
   static std::filesystem::path dir;
   static void SetUpTestSuite() {
     dir = std::filesystem::temp_directory_path() / ("hevdp_controller_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
-    ASSERT_EQ(run("study --backend cpu -q --mission artemis --out " + (dir / "dp").string()), 0);
-    ASSERT_EQ(run("controller fit -q --from " + (dir / "dp").string() + " --out " + (dir / "rules").string()), 0);
+    if (const char* made = std::getenv("HEVDP_CONTROLLER_FIXTURE")) {
+      fixture = made;
+      ASSERT_TRUE(std::filesystem::exists(fixture / "rules" / "rules.json"))
+          << fixture << ": no rules.json (the ctest fixture controller_fixture failed?)";
+      return;
+    }
+    fixture = dir / "fixture";
+    ASSERT_EQ(run("study --backend cpu -q --mission artemis --out " + (fixture / "dp").string()), 0);
+    ASSERT_EQ(run("controller fit -q --from " + (fixture / "dp").string() + " --out " + (fixture / "rules").string()),
+              0);
   }
   static void TearDownTestSuite() { std::filesystem::remove_all(dir); }
   static int run(const std::string& args) {
     return testing::run_hevdp("", args, dir).exit_code;
   }
-  static std::string rules() { return (dir / "rules" / "rules.json").string(); }
+  static std::string rules() { return (fixture / "rules" / "rules.json").string(); }
 };
+std::filesystem::path ControllerProgram::fixture;
 std::filesystem::path ControllerProgram::dir;
 
 TEST_F(ControllerProgram, EveryStrategyStaysInTheBatteryWindowAndEndsInItsBandOnEveryMission) {
@@ -349,7 +364,7 @@ TEST_F(ControllerProgram, EveryStrategyStaysInTheBatteryWindowAndEndsInItsBandOn
 TEST_F(ControllerProgram, StudyWritesTheCostateOfEveryStrategy) {
   for (const std::string strategy :
        {"fuel_optimal", "gear_shift_penalty", "engine_start_penalty", "torque_reserve_penalty"}) {
-    const std::string text = testing::file_text(dir / "dp" / ("costate_" + strategy + ".csv"));
+    const std::string text = testing::file_text(fixture / "dp" / ("costate_" + strategy + ".csv"));
     EXPECT_EQ(text.substr(0, text.find('\n')), "time_s,soc,costate_g_per_soc,curvature_g_per_soc2,engine_on_value_g");
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3143 + 1) << strategy;
   }
@@ -420,7 +435,7 @@ TEST_F(BadRules, FitFromAStudyWithMalformedPhasesIsRefused) {
   // whose phases are not phases of its trajectories is refused, naming them.
   const std::filesystem::path bad = dir / "dp_bad_phases";
   std::filesystem::remove_all(bad);
-  std::filesystem::copy(dir / "dp", bad, std::filesystem::copy_options::recursive);
+  std::filesystem::copy(fixture / "dp", bad, std::filesystem::copy_options::recursive);
   nlohmann::ordered_json study = nlohmann::ordered_json::parse(testing::file_text(bad / "study.json"));
   study["mission"]["phases"][1]["end_s"] = 99999;
   std::ofstream(bad / "study.json") << study.dump(1);

@@ -70,14 +70,23 @@ TEST(OpenCl, TinyModelBitIdenticalAcrossWorkGroupSizesAndBatches) {
 using testing::coarse_p2_options;
 Cycle artemis_urban() { return testing::shared_artemis_urban(); }
 
+// Which bits the OpenCL runs are compared with: the scalar reference's, or
+// the cpu structure-aware stage's where structure_aware_test has compared
+// that one with the reference on the same problems (the default grid, where
+// the reference alone takes most of this test's time).
+enum class Against { reference, cpu_compared_with_the_reference };
+
 // lanes: of the line-form kernel (structure-aware only): 1 as on GPUs, 8 as on CPU devices.
 void expect_p2_identical(const P2Options& o, const std::vector<int>& local_sizes, bool structured,
-                         const std::vector<int>& lanes = {OpenClOptions::kAuto}) {
+                         const std::vector<int>& lanes = {OpenClOptions::kAuto},
+                         Against against = Against::reference) {
   const Vehicle v = parametric_vehicle();
   const Cycle c = artemis_urban();
   const Problem p = build_p2_problem(v, c, o);
   const P2Model model;
-  const Solution ref = reference(p, model);
+  const Solution ref = against == Against::reference
+                           ? reference(p, model)
+                           : solve_with(p, model, *model.make_structure_aware_stage(p));
   const std::vector<dp_real> x0 = p2_initial_state(o);
   const ForwardResult fref = forward_value_based(p, model, ref, x0);
   const std::string what = fmt::format("penalties {}/{}/{} soc {} alpha {}", o.penalties.gear_g, o.penalties.start_g,
@@ -114,11 +123,12 @@ TEST(OpenCl, P2DefaultGridArtemisUrbanAllStrategies) {
   for (const Penalties& pen : four_strategies()) {
     P2Options o;  // the default grid
     o.penalties = pen;
-    expect_p2_identical(o, {2}, true, {1, 8});  // 401 soc states: the last lanes of 8 are padding
+    // 401 soc states: the last lanes of 8 are padding
+    expect_p2_identical(o, {2}, true, {1, 8}, Against::cpu_compared_with_the_reference);
   }
   P2Options o;  // the full-grid kernel once at the default grid
   o.penalties = four_strategies()[1];
-  expect_p2_identical(o, {64}, false);
+  expect_p2_identical(o, {64}, false, {OpenClOptions::kAuto}, Against::cpu_compared_with_the_reference);
 }
 
 TEST(OpenCl, SummariesEqualThroughTheSolvePath) {
