@@ -61,6 +61,9 @@ struct Stage {
   // Per block of this stage: its states' violation where they all have the
   // same, NaN otherwise; the stage before reduces them (one_value).
   dp_real* block_violation;
+  // The next stage's, the same for its blocks of base states along the line
+  // (one_violation_over): a violation does not depend on the memory values.
+  const dp_real* block_violation_next;
 };
 
 // Per thread: the best violation key, part before the memory penalty and
@@ -79,13 +82,59 @@ struct Scratch {
   int lanes;
 };
 
+// The next stage's violation where it is one value at every index in
+// [first, last] of its rows (nodes along the line; padded indices in the
+// plane form), read from that stage's per-block values (Stage::
+// block_violation: NaN where a block's states differ). The blend of equal
+// ends is that value (dp_lerp), so a control whose loads all fall there
+// needs no violation loads for the same bits: near the final window or a
+// grid edge some states cannot meet the constraints, the rest can.
+inline bool one_violation_over(const dp_real* block_violation, int lanes_per_block, int first, int last,
+                               dp_real* value) {
+  const dp_real v = block_violation[first / lanes_per_block];
+  for (int b = first / lanes_per_block + 1; b <= last / lanes_per_block; ++b)
+    if (!(block_violation[b] == v)) return false;
+  *value = v;
+  return v == v;
+}
+
+// The range of lowest nodes (corners) of a control's valid lanes, and
+// whether they are consecutive: then each corner's loads are one contiguous
+// run. Padding lanes (n_valid on) do not count: their loads stay inside the
+// padded rows and their results are dropped; nor do invalid lanes (their
+// value is INFINITY whatever they load). hi < lo: no valid lane.
+struct Corners {
+  int scattered;
+  int lo;
+  int hi;
+};
+inline Corners corners_of(const int* node, const int* valid, int n_valid) {
+  int scattered = 0;
+  int lo = 1 << 30;
+  int hi = -1;
+  const int node0 = node[0];
+#pragma omp simd reduction(| : scattered) reduction(min : lo) reduction(max : hi)
+  for (int l = 0; l < n_valid; ++l) {
+    scattered |= node[l] - l - node0;
+    lo = valid[l] && node[l] < lo ? node[l] : lo;
+    hi = valid[l] && node[l] > hi ? node[l] : hi;
+  }
+  return {scattered, lo, hi};
+}
+
 template <class F, int kLanes>
 __attribute__((always_inline)) inline void run_block(const Stage& s, int first, const Scratch& w) {
   const int n_groups = s.n_groups;
   dp_clear_candidates(n_groups * kLanes, w.violation_key, w.before, w.control);
   const dp_real* x = s.x + first;
-  const dp_real* sinter = s.sinter + first;
+  // The block's state intermediates, copied once to a stride the compiler
+  // sees: with the stage's stride (a run-time value) it gathers each lane's
+  // intermediates one at a time in every control's loop.
+  dp_real sinter[F::kStateIntermediate * kLanes];
+  for (int i = 0; i < F::kStateIntermediate; ++i)
+    for (int l = 0; l < kLanes; ++l) sinter[i * kLanes + l] = s.sinter[i * s.row_length + first + l];
   const int lanes = w.lanes;
+  const int n_valid = s.n_base - first < kLanes ? s.n_base - first : kLanes;
   dp_real least_violation[kLanes];
   for (int l = 0; l < kLanes; ++l) least_violation[l] = INFINITY;
   // The interpolation in its two halves (dp_line_node, dp_line_value) around
@@ -101,7 +150,7 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
     int* valid = node + lanes;
 #pragma omp simd
     for (int l = 0; l < lanes; ++l) {
-      const dp_real x_next = F::line_next(s.params, c.inter, sinter + l, s.row_length, x[l]);
+      const dp_real x_next = F::line_next(s.params, c.inter, sinter + l, kLanes, x[l]);
       node[l] = dp_line_node(s.lo, s.step, s.inv_step, s.size, x_next, &weight[l], &outside[l], &valid[l]);
     }
   };
@@ -116,12 +165,12 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
     dp_real* violation_at_next = weight + 5 * lanes;
     const int* node = w.lane_int + (a & 1) * 2 * lanes;
     const int* valid = node + lanes;
-    const bool uniform = s.violation_next_is_uniform;
-    // Neighbouring soc states mostly land on neighbouring nodes (the battery
-    // current changes little across a block): then the loads are contiguous
-    // runs, which vectorize; otherwise one load at a time.
-    int scattered = 0;
-    for (int l = 0; l < lanes; ++l) scattered |= node[l] - l - node[0];
+    const Corners corners = corners_of(node, valid, n_valid);
+    const int scattered = corners.scattered;
+    // Where the violation is one value over every node the lanes load.
+    dp_real one_violation = s.violation_next_uniform;
+    const bool uniform = s.violation_next_is_uniform || corners.hi < corners.lo ||
+                         one_violation_over(s.block_violation_next, kLanes, corners.lo, corners.hi + 1, &one_violation);
     auto load = [&](const dp_real* row, dp_real* at, dp_real* at_next_node) {
       if (scattered == 0) {
         row += node[0];
@@ -150,7 +199,7 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
                         &group_control[l]);
     };
     if (uniform) {
-      const dp_real v = s.violation_next_uniform;
+      const dp_real v = one_violation;
 #pragma omp simd
       for (int l = 0; l < lanes; ++l) {
         dp_real violation;
@@ -168,7 +217,6 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
       }
     }
   }
-  const int n_valid = s.n_base - first < kLanes ? s.n_base - first : kLanes;
   bool same_violation = true;
   for (int l = 1; l < n_valid; ++l) same_violation = same_violation && least_violation[l] == least_violation[0];
   s.block_violation[first / kLanes] = same_violation ? least_violation[0] : NAN;

@@ -50,6 +50,7 @@ class LineStage {
   void run(const PreparedControls<Functions>& controls, const StageRows& rows) {
     to_rows(rows.cost_to_go_next, rows_[1]);
     to_rows(rows.violation_next, violation_rows_[1]);
+    block_values(rows.violation_next, block_violation_[1]);
     selected_.clear();
     select(controls, 0, controls.size(), 1, selected_);
     find_used_groups(selected_, used_groups_[0]);
@@ -97,6 +98,7 @@ class LineStage {
     const int next_parity = (range.last + 1) & 1;
     to_rows(range.cost_to_go_next, rows_[next_parity]);
     to_rows(range.violation_next, violation_rows_[next_parity]);
+    block_values(range.violation_next, block_violation_[next_parity]);
     ProgressRelay relay(progress, n_stages);  // the callback runs outside the region
 #pragma omp parallel
     {
@@ -178,6 +180,20 @@ class LineStage {
         rows[static_cast<std::size_t>(m) * row_length_ + b] = cost_to_go[layout_.base_states[b] + layout_.offsets[m]];
   }
 
+  // line::Stage::block_violation of a violation given for every state: one
+  // value per block where all its base states have it with every memory
+  // combination (a stage's do; a terminal violation need not).
+  void block_values(const dp_real* violation, std::vector<dp_real>& out) const {
+    for (int block = 0; block < n_blocks_; ++block) {
+      const dp_real first = violation[layout_.base_states[block * kLanes]];
+      bool same = true;
+      for (int m = 0; m < layout_.n_groups; ++m)
+        for (int b = block * kLanes; b < std::min(n_base_, (block + 1) * kLanes); ++b)
+          same = same && violation[layout_.base_states[b] + layout_.offsets[m]] == first;
+      out[block] = same ? first : NAN;
+    }
+  }
+
   // Appends the controls [begin, end) that can be feasible at this stage:
   // the others, and those whose next memory values are off the grid
   // (dp_interpolate), never reach the lanes.
@@ -209,7 +225,7 @@ class LineStage {
             static_cast<int>(used_groups_[rows_out].size()), layout_.offsets.data(), layout_.base_states.data(), n_base_, x_.data(), sinter_.data(),
             row_length_, grid_.lo[line_dim_], grid_.step[line_dim_], grid_.inv_step[line_dim_], grid_.size[line_dim_],
             cost_to_go, violation, policy, rows_[rows_out].data(), violation_rows_[rows_out].data(), next.is,
-            next.value, block_violation_[rows_out].data()};
+            next.value, block_violation_[rows_out].data(), block_violation_[rows_out ^ 1].data()};
   }
 
   const Problem& problem_;

@@ -24,23 +24,28 @@ struct Control {
   const dp_real* inter;
 };
 
-// Rows along dimension 1 are padded to whole blocks of lanes: row i0 starts
-// at i0 * row_length in the padded arrays (x1, sinter, rows_*), so that no
-// block straddles two rows.
+// The lanes of a block run along one dimension, `lanes_along` (the model
+// says which: the one whose neighbouring states mostly move to neighbouring
+// nodes), in one row of the other. Rows are padded to whole blocks of lanes:
+// in the padded arrays (x_lane, sinter, rows_*) row i starts at i *
+// row_length and holds the lane dimension's nodes in order, so that no block
+// straddles two rows and a block's loads are contiguous runs.
 struct Stage {
   const dp_real* params;
   const Control* controls;
   int n_controls;
   dp_state_grid grid;
-  int row_length;      // dimension 1's size padded to whole blocks
+  int lanes_along;     // 0 or 1: the dimension along the lanes; rows run along the other
+  int row_length;      // the lane dimension's size padded to whole blocks
   int blocks_per_row;
-  const dp_real* x0;     // dimension 0's value of row i0
-  const dp_real* x1;     // dimension 1's value of padded column j, padded with the last one
+  const dp_real* x_row;   // the row dimension's value of row i
+  const dp_real* x_lane;  // the lane dimension's value of padded column j, padded with the last one
   const dp_real* sinter;  // intermediate i of padded state p at [i * sinter_stride + p], padded the same way
   int sinter_stride;
   dp_real memory_penalty;  // the one entry of the penalty table (no memory dimension)
-  // The next stage's cost-to-go and violation, padded rows ([i0 * row_length
-  // + i1]; loads past the last row's end stay inside their slack).
+  // The next stage's cost-to-go and violation, padded rows ([row *
+  // row_length + column]; loads past the last row's end stay inside their
+  // slack).
   const dp_real* rows_next;
   const dp_real* violation_rows_next;
   dp_real* cost_to_go;  // this stage's outputs, the grid's flat order
@@ -76,16 +81,28 @@ struct Scratch {
 
 template <class F, int kLanes>
 __attribute__((always_inline)) inline void run_block(const Stage& s, int block, const Scratch& w) {
-  const int i0 = block / s.blocks_per_row;
+  const int row = block / s.blocks_per_row;
   const int j0 = (block % s.blocks_per_row) * kLanes;
-  const int first = i0 * s.row_length + j0;  // padded index of lane 0
+  const int first = row * s.row_length + j0;  // padded index of lane 0
+  const int along = s.lanes_along;
+  const int n_lane = s.grid.size[along];
   const int n1 = s.grid.size[1];
-  const int n_valid = n1 - j0 < kLanes ? n1 - j0 : kLanes;
+  const int n_valid = n_lane - j0 < kLanes ? n_lane - j0 : kLanes;
   const int lanes = w.lanes;
   const int r = s.row_length;
-  const dp_real x0 = s.x0[i0];
-  const dp_real* x1 = s.x1 + j0;
-  const dp_real* sinter = s.sinter + first;
+  // Padded offsets of one step along dimensions 0 and 1, and the flat
+  // grid's strides of a row and a lane.
+  const int step0 = along == 0 ? 1 : r;
+  const int step1 = along == 0 ? r : 1;
+  const int row_stride = along == 0 ? 1 : n1;
+  const int lane_stride = along == 0 ? n1 : 1;
+  const dp_real x_row = s.x_row[row];
+  const dp_real* x_lane = s.x_lane + j0;
+  // The block's state intermediates at a stride the compiler sees
+  // (line::run_block says why).
+  dp_real sinter[F::kStateIntermediate * kLanes];
+  for (int i = 0; i < F::kStateIntermediate; ++i)
+    for (int l = 0; l < kLanes; ++l) sinter[i * kLanes + l] = s.sinter[i * s.sinter_stride + first + l];
   const dp_state_grid* g = &s.grid;
   dp_clear_candidates(kLanes, w.violation_key, w.before, w.control);
   dp_real least_violation[kLanes];
@@ -110,9 +127,12 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int block, 
     int* valid = corner + lanes;
 #pragma omp simd
     for (int l = 0; l < lanes; ++l) {
+      const dp_real x0 = along == 0 ? x_lane[l] : x_row;
+      const dp_real x1 = along == 0 ? x_row : x_lane[l];
       dp_real x1_next;
-      const dp_real x0_next = F::plane_next(s.params, c.inter, sinter + l, s.sinter_stride, x0, x1[l], &x1_next);
-      corner[l] = dp_plane_node(g, r, x0_next, x1_next, &weight0[l], &weight1[l], &outside[l], &valid[l]);
+      const dp_real x0_next = F::plane_next(s.params, c.inter, sinter + l, kLanes, x0, x1, &x1_next);
+      corner[l] =
+          dp_plane_node(g, step0, step1, x0_next, x1_next, &weight0[l], &weight1[l], &outside[l], &valid[l]);
     }
   };
   if (s.n_controls > 0) locate(0);
@@ -123,30 +143,29 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int block, 
     const dp_real* outside = weight0 + 2 * lanes;
     const int* corner = w.lane_int + (a & 1) * 2 * lanes;
     const int* valid = corner + lanes;
+    // Neighbouring states along the lanes mostly land on neighbouring nodes:
+    // then each corner's loads are one contiguous run, which vectorizes;
+    // otherwise one load at a time.
+    const line::Corners corners = line::corners_of(corner, valid, n_valid);
+    const int scattered = corners.scattered;
     const bool uniform = s.violation_next_is_uniform;
-    // Neighbouring states along dimension 1 mostly land on neighbouring
-    // nodes: then each corner's loads are one contiguous run, which
-    // vectorizes; otherwise one load at a time. Padding lanes do not count
-    // (their loads stay inside the padded rows and their results are dropped).
-    int scattered = 0;
-    for (int l = 0; l < n_valid; ++l) scattered |= corner[l] - l - corner[0];
     auto load = [&](const dp_real* rows, dp_real* at00, dp_real* at10, dp_real* at01, dp_real* at11) {
       if (scattered == 0) {
-        const dp_real* row = rows + corner[0];
+        const dp_real* from = rows + corner[0];
 #pragma omp simd  // the rows are read-only here, the lane buffers other memory
         for (int l = 0; l < lanes; ++l) {
-          at00[l] = row[l];
-          at01[l] = row[l + 1];
-          at10[l] = row[l + r];
-          at11[l] = row[l + r + 1];
+          at00[l] = from[l];
+          at10[l] = from[l + step0];
+          at01[l] = from[l + step1];
+          at11[l] = from[l + step0 + step1];
         }
       } else {
         for (int l = 0; l < lanes; ++l) {
-          const dp_real* row = rows + corner[l];
-          at00[l] = row[0];
-          at01[l] = row[1];
-          at10[l] = row[r];
-          at11[l] = row[r + 1];
+          const dp_real* from = rows + corner[l];
+          at00[l] = from[0];
+          at10[l] = from[step0];
+          at01[l] = from[step1];
+          at11[l] = from[step0 + step1];
         }
       }
     };
@@ -190,11 +209,11 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int block, 
   int best_control[kLanes];
   dp_best_over_groups(lanes, &group, 1, &s.memory_penalty, w.violation_key, w.before, w.control, best_violation_key,
                       best_total, best_before, best_control);
-  const int state = i0 * n1 + j0;
+  const int state = row * row_stride + j0 * lane_stride;
   for (int l = 0; l < n_valid; ++l) {
-    s.cost_to_go[state + l] = best_total[l];
-    s.violation[state + l] = least_violation[l];
-    s.policy[state + l] = static_cast<uint32_t>(best_control[l]);
+    s.cost_to_go[state + l * lane_stride] = best_total[l];
+    s.violation[state + l * lane_stride] = least_violation[l];
+    s.policy[state + l * lane_stride] = static_cast<uint32_t>(best_control[l]);
     s.rows_out[first + l] = best_total[l];
     s.violation_rows_out[first + l] = least_violation[l];
   }

@@ -26,24 +26,27 @@ class PlaneStage {
   static bool applies(const Problem& problem) { return is_plane_grid(problem.states); }
 
   // sinter: the state intermediates of every state; memory_penalty: the one
-  // entry of the penalty table.
-  PlaneStage(const Problem& problem, const std::vector<dp_real>& sinter, dp_real memory_penalty, line::Isa isa)
-      : problem_(problem), grid_(problem.states.to_shared()), isa_(isa), memory_penalty_(memory_penalty) {
+  // entry of the penalty table; lanes_along: the dimension along a block's
+  // lanes (plane::Stage::lanes_along).
+  PlaneStage(const Problem& problem, const std::vector<dp_real>& sinter, dp_real memory_penalty, line::Isa isa,
+             int lanes_along)
+      : problem_(problem), grid_(problem.states.to_shared()), isa_(isa), memory_penalty_(memory_penalty),
+        along_(lanes_along) {
     constexpr int nsi = Functions::kStateIntermediate;
-    const int n0 = grid_.size[0];
-    const int n1 = grid_.size[1];
-    blocks_per_row_ = (n1 + kLanes - 1) / kLanes;
+    const int n_rows = grid_.size[1 - along_];
+    const int n_lane = grid_.size[along_];
+    blocks_per_row_ = (n_lane + kLanes - 1) / kLanes;
     row_length_ = blocks_per_row_ * kLanes;
-    n_blocks_ = n0 * blocks_per_row_;
-    padded_ = n0 * row_length_;
-    x0_.resize(n0);
-    for (int i = 0; i < n0; ++i) x0_[i] = dp_state_value(&grid_, 0, i);
-    x1_.resize(row_length_);
-    for (int j = 0; j < row_length_; ++j) x1_[j] = dp_state_value(&grid_, 1, std::min(j, n1 - 1));
+    n_blocks_ = n_rows * blocks_per_row_;
+    padded_ = n_rows * row_length_;
+    x_row_.resize(n_rows);
+    for (int i = 0; i < n_rows; ++i) x_row_[i] = dp_state_value(&grid_, 1 - along_, i);
+    x_lane_.resize(row_length_);
+    for (int j = 0; j < row_length_; ++j) x_lane_[j] = dp_state_value(&grid_, along_, std::min(j, n_lane - 1));
     sinter_.resize(static_cast<std::size_t>(padded_) * nsi);
-    for (int i = 0; i < n0; ++i)
+    for (int i = 0; i < n_rows; ++i)
       for (int j = 0; j < row_length_; ++j) {
-        const std::size_t from = static_cast<std::size_t>(i) * n1 + std::min(j, n1 - 1);
+        const std::size_t from = flat_state(i, std::min(j, n_lane - 1));
         for (int k = 0; k < nsi; ++k)
           sinter_[static_cast<std::size_t>(k) * padded_ + i * row_length_ + j] = sinter[from * nsi + k];
       }
@@ -164,12 +167,17 @@ class PlaneStage {
     std::vector<int> lane_int;
   };
 
+  // The grid's flat index of row i, column j (plane::Stage::lanes_along).
+  std::size_t flat_state(int i, int j) const {
+    const int n1 = grid_.size[1];
+    return along_ == 1 ? static_cast<std::size_t>(i) * n1 + j : static_cast<std::size_t>(j) * n1 + i;
+  }
+
   // A value function into padded rows.
   void to_rows(const dp_real* values, std::vector<dp_real>& rows) const {
-    const int n1 = grid_.size[1];
-    for (int i = 0; i < grid_.size[0]; ++i)
-      std::copy(values + static_cast<std::size_t>(i) * n1, values + static_cast<std::size_t>(i + 1) * n1,
-                rows.begin() + static_cast<std::ptrdiff_t>(i) * row_length_);
+    const int n_lane = grid_.size[along_];
+    for (int i = 0; i < grid_.size[1 - along_]; ++i)
+      for (int j = 0; j < n_lane; ++j) rows[static_cast<std::size_t>(i) * row_length_ + j] = values[flat_state(i, j)];
   }
 
   // Appends the controls [begin, end) that can be feasible at this stage.
@@ -186,8 +194,8 @@ class PlaneStage {
   plane::Stage view(const std::vector<plane::Control>& controls, dp_real* cost_to_go, dp_real* violation,
                     uint32_t* policy, int rows_out, Uniform next) {
     const int rows_next = rows_out ^ 1;
-    return {problem_.params.data(), controls.data(), static_cast<int>(controls.size()), grid_, row_length_,
-            blocks_per_row_, x0_.data(), x1_.data(), sinter_.data(), padded_, memory_penalty_,
+    return {problem_.params.data(), controls.data(), static_cast<int>(controls.size()), grid_, along_,
+            row_length_, blocks_per_row_, x_row_.data(), x_lane_.data(), sinter_.data(), padded_, memory_penalty_,
             rows_[rows_next].data(), violation_rows_[rows_next].data(), cost_to_go, violation, policy,
             rows_[rows_out].data(), violation_rows_[rows_out].data(), next.is, next.value,
             block_violation_[rows_out].data()};
@@ -197,12 +205,13 @@ class PlaneStage {
   dp_state_grid grid_;
   line::Isa isa_;
   dp_real memory_penalty_;
+  int along_;  // plane::Stage::lanes_along
   int blocks_per_row_ = 0;
-  int row_length_ = 0;  // dimension 1 padded to whole blocks
+  int row_length_ = 0;  // the lane dimension padded to whole blocks
   int n_blocks_ = 0;
   int padded_ = 0;      // states with the padding
-  std::vector<dp_real> x0_;
-  std::vector<dp_real> x1_;
+  std::vector<dp_real> x_row_;   // plane::Stage::x_row
+  std::vector<dp_real> x_lane_;  // plane::Stage::x_lane
   std::vector<dp_real> sinter_;  // plane::Stage::sinter
   std::vector<dp_real> rows_[2];            // cost-to-go of even and odd stages, padded rows
   std::vector<dp_real> violation_rows_[2];  // the same for the violation

@@ -35,15 +35,21 @@ template <class Functions>
 class StructureAwareStage : public BellmanStage {
  public:
   // isa: the instruction set of the line- and plane-form loops (the widest the CPU has
-  // by default); every choice gives the same bits.
-  explicit StructureAwareStage(const Problem&& problem, line::Isa isa = line::best_isa()) = delete;  // would dangle
-  explicit StructureAwareStage(const Problem& problem, line::Isa isa = line::best_isa())
+  // by default); plane_lanes_along: the dimension along the plane form's
+  // lanes (plane::Stage::lanes_along), the model's kPlaneLanesAlong by
+  // default. Every choice gives the same bits.
+  static constexpr int kModelsLanes = -1;
+  explicit StructureAwareStage(const Problem&& problem, line::Isa isa = line::best_isa(),
+                               int plane_lanes_along = kModelsLanes) = delete;  // would dangle
+  explicit StructureAwareStage(const Problem& problem, line::Isa isa = line::best_isa(),
+                               int plane_lanes_along = kModelsLanes)
       : problem_(problem),
         grid_(problem.states.to_shared()),
         controls_(problem.controls),
         layout_(problem.states),
         sinter_(layout_.base_states.size() * Functions::kStateIntermediate),
-        isa_(isa) {
+        isa_(isa),
+        plane_lanes_along_(plane_lanes_along) {
     params_changed();
   }
 
@@ -66,7 +72,9 @@ class StructureAwareStage : public BellmanStage {
     }
     if constexpr (HasPlaneForm<Functions>::value) {
       if (PlaneStage<Functions>::applies(problem_))
-        plane_ = std::make_unique<PlaneStage<Functions>>(problem_, sinter_, penalty_[0], isa_);
+        plane_ = std::make_unique<PlaneStage<Functions>>(
+            problem_, sinter_, penalty_[0], isa_,
+            plane_lanes_along_ == kModelsLanes ? Functions::kPlaneLanesAlong : plane_lanes_along_);
     }
   }
 
@@ -157,6 +165,7 @@ class StructureAwareStage : public BellmanStage {
   std::vector<dp_real> penalty_;  // MemoryLayout::penalty_table
   std::vector<int> same_penalties_as_;  // first_equal_penalty_rows of penalty_
   line::Isa isa_;
+  int plane_lanes_along_;
   std::unique_ptr<LineStage<Functions>> line_;  // when the model and the grid have the line form
   std::unique_ptr<PlaneStage<Functions>> plane_;  // when they have the plane form
 };

@@ -116,11 +116,11 @@ DP_LANE_FN dp_lane_real dp_line_value_uniform(dp_lane_real at_node, dp_lane_real
 /* The plane form's interpolation (dp_common.h), two continuous dimensions:
  * where a next state (x0, x1) lies, as dp_locate finds it on a grid whose
  * only dimensions these are. Returns the flat index of its lowest corner,
- * node0 * row_stride + node1 (row_stride: dimension 0's stride in the rows
+ * node0 * stride0 + node1 * stride1 (the dimensions' strides in the rows
  * read, the grid's or a padded copy's); *outside is the larger of the two
  * dimensions' distances past an edge (dp_locate's maximum, from -INFINITY);
  * *valid is false when either value is not a number. */
-DP_LANE_FN dp_lane_int dp_plane_node(const dp_state_grid* g, int row_stride, dp_lane_real x0, dp_lane_real x1,
+DP_LANE_FN dp_lane_int dp_plane_node(const dp_state_grid* g, int stride0, int stride1, dp_lane_real x0, dp_lane_real x1,
                                      dp_lane_real* weight0, dp_lane_real* weight1, dp_lane_real* outside,
                                      dp_lane_int* valid) {
   dp_lane_real outside0;
@@ -131,7 +131,7 @@ DP_LANE_FN dp_lane_int dp_plane_node(const dp_state_grid* g, int row_stride, dp_
   dp_lane_int node1 = dp_line_node(g->lo[1], g->step[1], g->inv_step[1], g->size[1], x1, weight1, &outside1, &valid1);
   *outside = outside1 > outside0 ? outside1 : outside0;
   *valid = valid0 & valid1;
-  return node0 * row_stride + node1;
+  return node0 * stride0 + node1 * stride1;
 }
 
 /* The bilinear blend of dp_blend with two continuous dimensions: corners

@@ -74,7 +74,7 @@ __kernel void dp_plane_stage(dp_ring_rows rows, __global const dp_real* params, 
     dp_lane_real weight1;
     dp_lane_real outside;
     dp_lane_int valid;
-    dp_lane_int corner = dp_plane_node(&g, stride0, x0_next, x1_next, &weight0, &weight1, &outside, &valid);
+    dp_lane_int corner = dp_plane_node(&g, stride0, 1, x0_next, x1_next, &weight0, &weight1, &outside, &valid);
     dp_lane_real c00 = DP_LANE_GATHER(row, corner);
     dp_lane_real c10 = DP_LANE_GATHER(row, corner + stride0);
     dp_lane_real c01 = DP_LANE_GATHER(row, corner + 1);

@@ -32,6 +32,7 @@ struct CellFunctions {
   }
   // The plane form (kernels/dp_common.h).
   static constexpr bool kPlaneForm = true;
+  static constexpr int kPlaneLanesAlong = 1;  // the tests run both (StructureAwareStage's plane_lanes_along)
   static dp_real plane_cost(const dp_real* p, const dp_real* inter) { return cell_plane_cost(p, inter); }
   static dp_real plane_next(const dp_real* p, const dp_real* inter, const dp_real* sinter, int sinter_stride,
                             dp_real x0, dp_real x1, dp_real* x1_next) {

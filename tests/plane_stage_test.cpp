@@ -31,10 +31,12 @@ Solution solve_with(const Problem& p, const Model& model, BellmanStage& stage) {
 
 const std::vector<dp_real> kDemand = {0.3, 1.2, -0.4, 0.9, 1.5, 0.0, 0.6, 1.1, -0.2, 0.8, 1.4, 0.2};
 
-// Grids whose dimension 1 is not a multiple of 32 (cpu lanes) nor of 8
+// Grids whose dimensions are not multiples of 32 (cpu lanes) nor of 8
 // (OpenCL vector lanes): one partial block, two blocks with a partial
-// last, and fewer states than one block.
-const std::pair<int, int> kGrids[] = {{13, 37}, {7, 70}, {5, 3}};
+// last, and fewer states than one block along dimension 1, and two blocks
+// with a partial last along dimension 0 (the cpu stage's lanes run along
+// either).
+const std::pair<int, int> kGrids[] = {{13, 37}, {7, 70}, {5, 3}, {70, 9}};
 
 Problem grid_problem(std::pair<int, int> grid) {
   Problem p = cell_problem(grid.first, grid.second, kDemand);
@@ -97,10 +99,13 @@ TEST(PlaneStage, CpuIdenticalToTheReferenceOnEveryInstructionSet) {
       const CellModel model;
       auto reference = model.make_reference_stage(p);
       const Solution a = solve_with(p, model, *reference);
-      StructureAwareStage<CellFunctions> stage(p, isa);
-      EXPECT_STREQ(stage.form(), "plane");
-      const Solution b = solve_with(p, model, stage);
-      EXPECT_TRUE(hevdp::testing::same_solution_bits(a, b)) << name << " grid " << grid.first << "x" << grid.second;
+      for (int along : {0, 1}) {  // lanes along either dimension
+        StructureAwareStage<CellFunctions> stage(p, isa, along);
+        EXPECT_STREQ(stage.form(), "plane");
+        const Solution b = solve_with(p, model, stage);
+        EXPECT_TRUE(hevdp::testing::same_solution_bits(a, b))
+            << name << " grid " << grid.first << "x" << grid.second << " lanes along " << along;
+      }
     }
   });
 }
@@ -113,14 +118,18 @@ TEST(PlaneStage, OneStageAtATimeAndTheGenericStageGiveTheSameBits) {
     const CellModel model;
     StructureAwareStage<CellFunctions> plane(p);
     const Solution a = solve_with(p, model, plane);
-    Solution b = a;
-    for (int k = p.n_stages - 1; k >= 0; --k) {
-      std::vector<uint32_t> policy(static_cast<std::size_t>(b.n_states));
-      plane.run(k, {b.cost_to_go.data() + (k + 1) * b.n_states, b.violation.data() + (k + 1) * b.n_states,
-                    b.cost_to_go.data() + k * b.n_states, b.violation.data() + k * b.n_states, policy.data()});
-      b.policy.set_stage(k, policy.data());
+    for (int along : {0, 1}) {
+      StructureAwareStage<CellFunctions> one_stage(p, line::best_isa(), along);
+      Solution b = a;
+      for (int k = p.n_stages - 1; k >= 0; --k) {
+        std::vector<uint32_t> policy(static_cast<std::size_t>(b.n_states));
+        one_stage.run(k, {b.cost_to_go.data() + (k + 1) * b.n_states, b.violation.data() + (k + 1) * b.n_states,
+                          b.cost_to_go.data() + k * b.n_states, b.violation.data() + k * b.n_states, policy.data()});
+        b.policy.set_stage(k, policy.data());
+      }
+      EXPECT_TRUE(hevdp::testing::same_solution_bits(a, b))
+          << "run() grid " << grid.first << "x" << grid.second << " lanes along " << along;
     }
-    EXPECT_TRUE(hevdp::testing::same_solution_bits(a, b)) << "run() grid " << grid.first << "x" << grid.second;
     const SharedHeaderModel<CellGenericFunctions> generic_model;
     StructureAwareStage<CellGenericFunctions> generic(p);
     EXPECT_STREQ(generic.form(), "general");
@@ -136,12 +145,15 @@ TEST(PlaneStage, IdenticalWhateverTheThreadCount) {
   std::vector<Solution> solutions;
   for (int threads : {1, 2, 3}) {
     omp_set_num_threads(threads);
-    StructureAwareStage<CellFunctions> stage(p);
-    solutions.push_back(solve_with(p, model, stage));
+    for (int along : {0, 1}) {
+      StructureAwareStage<CellFunctions> stage(p, line::best_isa(), along);
+      solutions.push_back(solve_with(p, model, stage));
+    }
   }
   omp_set_num_threads(max_threads);
   for (size_t i = 1; i < solutions.size(); ++i)
-    EXPECT_TRUE(hevdp::testing::same_solution_bits(solutions[0], solutions[i])) << "threads " << i + 1;
+    EXPECT_TRUE(hevdp::testing::same_solution_bits(solutions[0], solutions[i]))
+        << "threads " << i / 2 + 1 << " lanes along " << i % 2;
 }
 
 TEST(PlaneStage, OpenClIdenticalToTheReference) {

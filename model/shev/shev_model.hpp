@@ -39,6 +39,11 @@ struct ShevFunctions {
   static dp::KernelSource line_lanes_source() { return {"shev_lanes.h", hevdp_embedded_shev_lanes_h()}; }
   // The plane form (soc and temperature: the two-state experiment).
   static constexpr bool kPlaneForm = true;
+  // Lanes along the soc: neighbouring socs draw almost the same current, so
+  // their next states keep their spacing; neighbouring temperatures differ in
+  // resistance, and their next temperatures bunch up (a block of 32 of them
+  // loaded its corners one at a time in 58 % of the pairs).
+  static constexpr int kPlaneLanesAlong = SHEV_X_SOC;
   static dp_real plane_cost(const dp_real* p, const dp_real* inter) { return shev_plane_cost(p, inter); }
   static dp_real plane_next(const dp_real* p, const dp_real* inter, const dp_real* sinter, int sinter_stride,
                             dp_real soc, dp_real temperature, dp_real* temperature_next) {
