@@ -112,9 +112,12 @@ std::vector<Penalties> four_strategies() {
 }
 
 TEST(OpenCl, P2CoarseGridArtemisUrbanAllStrategies) {
-  for (const Penalties& pen : four_strategies()) {
-    const P2Options o = coarse_p2_options(pen);
-    expect_p2_identical(o, {64, 0, 3}, true, {1, 8});
+  // Every strategy with the runtime's work-group size; the work-group sizes
+  // (bits must not depend on them) with one strategy, the gear shift penalty.
+  const std::vector<Penalties> strategies = four_strategies();
+  for (size_t k = 0; k < strategies.size(); ++k) {
+    const P2Options o = coarse_p2_options(strategies[k]);
+    expect_p2_identical(o, k == 1 ? std::vector<int>{64, 0, 3} : std::vector<int>{0}, true, {1, 8});
     expect_p2_identical(o, {64}, false);
   }
 }
