@@ -1,7 +1,7 @@
 // The inner loops of the CPU stage for models in plane form
-// (kernels/dp_common.h): a block of kLanes neighbouring states along
-// dimension 1, in one row of dimension 0, shares each control's prepared
-// data, and every lane runs the reference's IEEE operations in the
+// (kernels/dp_common.h): a block of kLanes neighbouring states along one
+// dimension (Stage::lanes_along), in one row of the other, shares each
+// control's prepared data, and every lane runs the reference's IEEE operations in the
 // reference's order (dp_plane_node, dp_plane_value), so vector lanes give
 // the scalar bits. Compiled once per instruction set, as line_lanes.hpp;
 // the stage picks the widest the CPU has.
