@@ -39,8 +39,9 @@ TEST(FinalWindow, NoLowLoadEngineRunsToBuySocAtTheEnd) {
   for (auto st = run.steps.rbegin(); st != run.steps.rend() && traction_steps < 10; ++st) {
     if (!(st->torque_demand_Nm > 0 && st->speed_mps > 0)) continue;
     ++traction_steps;
-    if (st->engine_on)
+    if (st->engine_on) {
       EXPECT_GE(st->engine_torque_Nm / full_load_Nm(v, st->engine_speed_rad_s), 0.2) << "t = " << st->time_s << " s";
+    }
   }
   EXPECT_EQ(traction_steps, 10);
 }
