@@ -82,10 +82,9 @@ struct Scratch {
   int lanes;
 };
 
-// The next stage's violation where it is one value at every index in
-// [first, last] of its rows (nodes along the line; padded indices in the
-// plane form), read from that stage's per-block values (Stage::
-// block_violation: NaN where a block's states differ). The blend of equal
+// The next stage's violation where it is one value at every node in
+// [first, last] along the line, read from that stage's per-block values
+// (Stage::block_violation: NaN where a block's states differ). The blend of equal
 // ends is that value (dp_lerp), so a control whose loads all fall there
 // needs no violation loads for the same bits: near the final window or a
 // grid edge some states cannot meet the constraints, the rest can.

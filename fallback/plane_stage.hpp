@@ -7,6 +7,8 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "fallback/plane_lanes.hpp"
@@ -32,6 +34,9 @@ class PlaneStage {
              int lanes_along)
       : problem_(problem), grid_(problem.states.to_shared()), isa_(isa), memory_penalty_(memory_penalty),
         along_(lanes_along) {
+    if (along_ != 0 && along_ != 1)
+      throw std::invalid_argument("plane stage: lanes along dimension " + std::to_string(along_) +
+                                  ", which is neither 0 nor 1");
     constexpr int nsi = Functions::kStateIntermediate;
     const int n_rows = grid_.size[1 - along_];
     const int n_lane = grid_.size[along_];

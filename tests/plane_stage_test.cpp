@@ -110,6 +110,12 @@ TEST(PlaneStage, CpuIdenticalToTheReferenceOnEveryInstructionSet) {
   });
 }
 
+TEST(PlaneStage, LanesAlongADimensionThePlaneHasNotAreRefused) {
+  const Problem p = grid_problem(kGrids[0]);
+  for (int along : {-2, 2})
+    EXPECT_THROW(StructureAwareStage<CellFunctions>(p, line::best_isa(), along), std::invalid_argument) << along;
+}
+
 TEST(PlaneStage, OneStageAtATimeAndTheGenericStageGiveTheSameBits) {
   // run() (one stage, rows from outside) against run_backward(), and the
   // generic structure-aware stage (dp_locate, dp_blend) against both.

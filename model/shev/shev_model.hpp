@@ -42,7 +42,8 @@ struct ShevFunctions {
   // Lanes along the soc: neighbouring socs draw almost the same current, so
   // their next states keep their spacing; neighbouring temperatures differ in
   // resistance, and their next temperatures bunch up (a block of 32 of them
-  // loaded its corners one at a time in 58 % of the pairs).
+  // loaded its corners one at a time in 58 % of the control-blocks at soc
+  // step 0.004 x 0.5 C).
   static constexpr int kPlaneLanesAlong = SHEV_X_SOC;
   static dp_real plane_cost(const dp_real* p, const dp_real* inter) { return shev_plane_cost(p, inter); }
   static dp_real plane_next(const dp_real* p, const dp_real* inter, const dp_real* sinter, int sinter_stride,
