@@ -140,23 +140,34 @@ if(GIT_FOUND)
 endif()
 configure_file(cmake/build_info.cpp.in ${CMAKE_BINARY_DIR}/build_info.cpp @ONLY)
 
+# The HDF5 export of a solution (docs/export.md): generic to the engine.
+file(GLOB EXPORT_SOURCES CONFIGURE_DEPENDS export/*.cpp)
+add_library(hevdp_export STATIC ${EXPORT_SOURCES})
+target_link_libraries(hevdp_export PUBLIC hevdp_dp)
+target_include_directories(hevdp_export PRIVATE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(hevdp_export PRIVATE ${HDF5_DEFINITIONS})
+target_link_libraries(hevdp_export PUBLIC ${HDF5_LIBRARIES})
+# The application layer: typed requests in, results in memory out (app/run_requests.hpp),
+# for every front end.
+file(GLOB APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
+list(FILTER APP_SOURCES EXCLUDE REGEX ".*/process_group_mpi\\.cpp$")
+add_library(hevdp_app STATIC ${APP_SOURCES} ${CMAKE_BINARY_DIR}/build_info.cpp)
+target_link_libraries(hevdp_app PUBLIC hevdp_model hevdp_export)
+# The command line: CLI11 options bound to the requests, files and tables written.
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
-list(FILTER CLI_SOURCES EXCLUDE REGEX ".*/(main|process_group_mpi)\\.cpp$")
-add_library(hevdp_cli STATIC ${CLI_SOURCES} ${CMAKE_BINARY_DIR}/build_info.cpp)
-set_target_properties(hevdp_dp hevdp_model hevdp_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(hevdp_cli PUBLIC hevdp_model CLI11::CLI11)
-target_include_directories(hevdp_cli PRIVATE ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(hevdp_cli PRIVATE ${HDF5_DEFINITIONS})
-target_link_libraries(hevdp_cli PUBLIC ${HDF5_LIBRARIES})
+list(FILTER CLI_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(hevdp_cli STATIC ${CLI_SOURCES})
+set_target_properties(hevdp_dp hevdp_model hevdp_export hevdp_app hevdp_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(hevdp_cli PUBLIC hevdp_app CLI11::CLI11)
 target_compile_definitions(hevdp_cli PRIVATE
   HEVDP_PYTHON="${plot_python}" HEVDP_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/plot/hevdp_plot.py")
 add_executable(hevdp cli/main.cpp)
 target_link_libraries(hevdp PRIVATE hevdp_cli)
-# MPI reaches only the process group and main(): the rest of the CLI compiles
-# the same with and without it (so a compiler cache serves both builds).
+# MPI reaches only the process group and main(): the rest compiles the same
+# with and without it (so a compiler cache serves both builds).
 if(HEVDP_WITH_MPI)
-  add_library(hevdp_mpi STATIC cli/process_group_mpi.cpp)
-  target_link_libraries(hevdp_mpi PUBLIC hevdp_cli MPI::MPI_CXX)
+  add_library(hevdp_mpi STATIC app/process_group_mpi.cpp)
+  target_link_libraries(hevdp_mpi PUBLIC hevdp_app MPI::MPI_CXX)
   target_compile_definitions(hevdp_mpi PUBLIC HEVDP_WITH_MPI)
   target_link_libraries(hevdp PRIVATE hevdp_mpi)
 endif()

@@ -1,6 +1,6 @@
 #include "cli/command_line.hpp"
 
-#include "cli/build_info.hpp"
+#include "app/build_info.hpp"
 #include "cli/option_checks.hpp"
 
 #include <cstdlib>
@@ -8,33 +8,25 @@
 namespace hevdp::cli {
 namespace {
 
-constexpr double kPenaltyMax_g = 1e12;
-constexpr const char* kPenaltyRange = "from 0 to 1e12 g";
-
-const CLI::Validator& penalty_value() {
-  static const CLI::Validator v = finite_within(0, kPenaltyMax_g, kPenaltyRange);
-  return v;
-}
-
 void add_penalty(CLI::App* cmd, const std::string& name, double& value, const std::string& what) {
-  cmd->add_option(name, value, what)->check(penalty_value())->capture_default_str();
+  cmd->add_option(name, value, what)->capture_default_str();
 }
 
+// A comma-separated list, repeatable; its items' values are the request's to check.
 void add_penalty_list(CLI::App* cmd, const std::string& name, std::vector<double>& values, const std::string& what) {
-  static const CLI::Validator list = finite_list_within(0, kPenaltyMax_g, kPenaltyRange);
   cmd->add_option_function<std::vector<std::string>>(
          name,
          [&values](const std::vector<std::string>& lists) {
-           values.clear();  // each list is checked (list) before this runs
+           values.clear();  // each list is checked (number_list) before this runs
            for (const std::string& text : lists)
              for (const std::string& item : comma_items(text)) values.push_back(std::strtod(item.c_str(), nullptr));
          },
-         what + " values, comma-separated")
-      ->check(list);
+         what + " values in g, comma-separated")
+      ->check(number_list());
 }
 
 // solve --model shev and its options; the options of the other model are refused.
-void add_shev_options(CLI::App* solve, std::string& model, ShevRequest& r) {
+void add_shev_options(CLI::App* solve, std::string& model, app::SolveRequest& p2, app::ShevSolveRequest& r) {
   solve->add_option("--model", model, "p2 (the paper's parallel hybrid) or shev (the series-hybrid benchmark, "
                                       "docs/shev.md)")
       ->check(CLI::IsMember({"p2", "shev"}))
@@ -43,19 +35,18 @@ void add_shev_options(CLI::App* solve, std::string& model, ShevRequest& r) {
       solve->add_option("--experiment", r.experiment, "shev: base, small-battery or two-state")
           ->check(CLI::IsMember({"base", "small-battery", "two-state"}))
           ->capture_default_str(),
-      solve->add_option("--shev-data", r.data_dir,
+      solve->add_option("--shev-data", r.shev_data,
                         "shev: folder laid out as ../shared/data/shev (default: the built-in copy)")
           ->check(CLI::ExistingDirectory),
-      solve->add_option("--temperature-grid", r.temperature_grid,
-                        "shev two-state: battery temperature grid LO:STEP:HI in degC (default -10:0.1:20)"),
-      solve->add_option("--u-grid", r.u_grid, "shev: gen-set power share grid LO:STEP:HI (default 0:0.0125:1)"),
-      solve->add_flag("--battery-current-limits", r.current_limits,
+      add_grid_option(solve, "--temperature-grid", r.temperature_grid, "temperature_grid",
+                      "shev two-state: battery temperature grid LO:STEP:HI in degC (default -10:0.1:20)"),
+      add_grid_option(solve, "--u-grid", r.u_grid, "u_grid", "shev: gen-set power share grid LO:STEP:HI (default 0:0.0125:1)"),
+      solve->add_flag("--battery-current-limits", r.battery_current_limits,
                       "shev: enforce the data's +-108 A battery current limits (the published set-up does not)"),
       solve->add_flag("--published-ocv-quirk", r.published_ocv_quirk,
                       "shev one-state: the published code's backward pass, open-circuit voltage at the soc grid's "
                       "first node (docs/shev.md)")};
-  solve->callback([solve, &model, &r, shev_only] {
-    r.soc_grid_given = solve->get_option("--soc-grid")->count() > 0;
+  solve->callback([solve, &model, &p2, &r, shev_only] {
     if (model == "shev") {
       for (const char* p2_only : {"--vehicle", "--cycle", "--mission", "--alpha-grid", "--soc-init", "--soc-final-min",
                                   "--soc-final-max", "--initial-gear", "--final-soc-penalty", "--no-brake-blending",
@@ -64,6 +55,12 @@ void add_shev_options(CLI::App* solve, std::string& model, ShevRequest& r) {
         if (solve->get_option(p2_only)->count() > 0)
           throw CLI::ValidationError(p2_only, "a p2 option; --model shev takes --experiment, --soc-grid, "
                                               "--temperature-grid, --u-grid, --shev-data, --battery-current-limits");
+      // The options both models take are bound to the p2 request.
+      if (solve->get_option("--soc-grid")->count() > 0) r.soc_grid = p2.p2.soc_grid;
+      r.memory_limit_mib = p2.p2.memory_limit_mib;
+      r.export_dp = p2.p2.export_dp;
+      r.backend = p2.p2.backend;
+      r.name = p2.name;
     } else {
       for (const CLI::Option* o : shev_only)
         if (o->count() > 0) throw CLI::ValidationError(o->get_name(), "an option of --model shev");
@@ -75,55 +72,47 @@ void add_shev_options(CLI::App* solve, std::string& model, ShevRequest& r) {
 
 CommandLine::CommandLine() {
   app.require_subcommand(1);
-  app.set_version_flag("--version", version_text());
+  app.set_version_flag("--version", app::version_text());
 
   solve = app.add_subcommand("solve", "Solve one strategy and write summary.json and trajectory.csv");
-  add_mission_options(solve, solve_options);
+  add_mission_options(solve, solve_request.p2, solve_output);
+  Penalties& penalties = solve_request.penalties;
   add_penalty(solve, "--gear-penalty", penalties.gear_g, "phi_gear: g of fuel per gear shift");
   add_penalty(solve, "--start-penalty", penalties.start_g, "phi_start: g per engine start");
   add_penalty(solve, "--reserve-penalty", penalties.reserve_g, "phi_reserve: g per step at full torque use");
-  solve->add_option("--name", name, "Name recorded in the summary")->capture_default_str();
-  add_shev_options(solve, model, shev_request);
+  solve->add_option("--name", solve_request.name, "Name recorded in the summary")->capture_default_str();
+  add_shev_options(solve, model, solve_request, shev_request);
 
-  StudyFactors& factors = study_request.factors;
   StudyTargets& targets_bcd = study_request.targets;
   study = app.add_subcommand("study", "The paper's four strategies a-d; writes study.json, both tables and "
                                       "the trajectories");
-  add_mission_options(study, study_options);
+  add_mission_options(study, study_request.p2, study_output);
   const std::string stored = " (default: the factor stored for the vehicle, model/vehicles/study_factors.json)";
-  auto* gear_factor = study->add_option("--study-gear-penalty", factors.gear_g, "phi_gear of strategy b" + stored)
-                          ->check(penalty_value());
-  auto* start_factor = study->add_option("--study-start-penalty", factors.start_g, "phi_start of strategy c" + stored)
-                           ->check(penalty_value());
-  auto* reserve_factor =
-      study->add_option("--study-reserve-penalty", factors.reserve_g, "phi_reserve of strategy d" + stored)
-          ->check(penalty_value());
-  // Runs after parsing, for the program and the Python module alike.
-  study->callback([this, gear_factor, start_factor, reserve_factor] {
-    study_request.given = {gear_factor->count() > 0, start_factor->count() > 0, reserve_factor->count() > 0};
-  });
+  study->add_option("--study-gear-penalty", study_request.study_gear_penalty, "phi_gear of strategy b" + stored);
+  study->add_option("--study-start-penalty", study_request.study_start_penalty, "phi_start of strategy c" + stored);
+  study->add_option("--study-reserve-penalty", study_request.study_reserve_penalty, "phi_reserve of strategy d" + stored);
   // Not `--tune`: Open MPI's mpirun takes `--tune` for itself wherever it appears.
-  study->add_flag("--tune-penalties", study_request.tune,
+  study->add_flag("--tune-penalties", study_request.tune_penalties,
                   "Tune b, c and d to their targets on this mission first (instead of the --study-*-penalty factors)");
   study->add_option("--target-b", targets_bcd.gear, "Target of strategy b")->capture_default_str();
   study->add_option("--target-c", targets_bcd.start, "Target of strategy c")->capture_default_str();
   study->add_option("--target-d", targets_bcd.reserve, "Target of strategy d")->capture_default_str();
-  study->add_option("--report", study_request.report_dir,
+  study->add_option("--report", study_report.report_dir,
                     "Also write a report (report.md, report.html, tables, figures) into this folder");
-  study->add_option("--report-sweep", study_request.sweep_dirs,
+  study->add_option("--report-sweep", study_report.sweep_dirs,
                     "Sweep folder whose trade-off curves go into the report; repeatable")
       ->check(CLI::ExistingDirectory);
 
   sweep = app.add_subcommand("sweep", "A grid of penalty factors; writes sweep.json (points, Pareto fronts) and "
                                       "sweep.csv. Under mpirun the points are spread over the ranks");
-  add_mission_options(sweep, sweep_options);
-  add_penalty_list(sweep, "--gear-penalty", sweep_gear, "phi_gear");
-  add_penalty_list(sweep, "--start-penalty", sweep_start, "phi_start");
-  add_penalty_list(sweep, "--reserve-penalty", sweep_reserve, "phi_reserve");
+  add_mission_options(sweep, sweep_request.p2, sweep_output);
+  add_penalty_list(sweep, "--gear-penalty", sweep_request.gear_penalty, "phi_gear");
+  add_penalty_list(sweep, "--start-penalty", sweep_request.start_penalty, "phi_start");
+  add_penalty_list(sweep, "--reserve-penalty", sweep_request.reserve_penalty, "phi_reserve");
 
   tune = app.add_subcommand("tune", "Smallest penalty factors that meet driveability targets; writes tune.json");
-  add_mission_options(tune, tune_options);
-  tune->add_option("--target", targets,
+  add_mission_options(tune, tune_request.p2, tune_output);
+  tune->add_option("--target", tune_request.target,
                    "gear_shifts_per_min<1, engine_starts_per_min<0.67, torque_reserve_mean>=0.65 or "
                    "torque_reserve_mean>=fuel_optimal+0.075; repeatable")
       ->required();
@@ -146,7 +135,7 @@ CommandLine::CommandLine() {
   controller_fit->add_flag("-q,--quiet", controller_quiet, "No table on stdout");
   controller_run = controller->add_subcommand(
       "run", "Simulate a controller from rules.json on a mission; writes summary.json and trajectory.csv");
-  add_mission_options(controller_run, controller_options);
+  add_mission_options(controller_run, controller_p2, controller_output);
   controller_run->add_option("--rules", controller_request.rules_file, "rules.json from `hevdp controller fit`")
       ->required();
   controller_run->add_option("--kind", controller_request.kind, "rules, ecms (constant factor) or a-ecms (soc feedback)")
@@ -168,7 +157,7 @@ CommandLine::CommandLine() {
   vehicle_export->add_option("--out", vehicle_out, "Output folder")->required();
 
   cycle = app.add_subcommand("cycle", "Duration, distance and phases of a mission; `cycle list`: the built-in ones");
-  add_cycle_options(cycle, cycle_options);
+  add_cycle_options(cycle, cycle_request);
   cycle_list = cycle->add_subcommand("list", "The built-in cycles and missions with duration and distance");
 
   devices = app.add_subcommand("devices", "List OpenCL platforms and devices with fp64 support and memory");

@@ -1,7 +1,6 @@
 // The command line's definition: every subcommand, with its options bound to
-// the fields below and their defaults, help and checks. The program parses
-// argv with it (cli/app.cpp); the Python module parses its keyword arguments
-// with it too, so that both take the same options with the same defaults.
+// the fields below (the application layer's requests, app/requests.hpp) and
+// their defaults and help. The program parses argv with it (cli/app.cpp).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -19,23 +18,24 @@ struct CommandLine {
 
   CLI::App app{"hevdp: dynamic programming for hybrid-vehicle energy management under driveability constraints"};
 
-  MissionOptions solve_options;
-  Penalties penalties;
-  std::string name = "solve";
-  std::string model = "p2";  // solve --model: p2 (the paper's) or shev (docs/shev.md)
-  ShevRequest shev_request;
+  // solve: --model p2 (the paper's; solve_request) or shev (docs/shev.md; shev_request)
+  std::string model = "p2";
+  app::SolveRequest solve_request;
+  app::ShevSolveRequest shev_request;
+  Output solve_output;
   CLI::App* solve = nullptr;
 
-  MissionOptions study_options;
-  StudyRequest study_request;  // `given` is filled once the study's options are parsed
+  app::StudyRequest study_request;
+  StudyReport study_report;
+  Output study_output;
   CLI::App* study = nullptr;
 
-  MissionOptions sweep_options;
-  std::vector<double> sweep_gear, sweep_start, sweep_reserve;
+  app::SweepRequest sweep_request;
+  Output sweep_output;
   CLI::App* sweep = nullptr;
 
-  MissionOptions tune_options;
-  std::vector<std::string> targets;
+  app::TuneRequest tune_request;
+  Output tune_output;
   CLI::App* tune = nullptr;
 
   std::vector<std::string> plot_from;
@@ -46,15 +46,16 @@ struct CommandLine {
   std::string controller_out;
   bool controller_quiet = false;
   CLI::App* controller_fit = nullptr;
-  MissionOptions controller_options;
+  app::P2Request controller_p2;
   ControllerRequest controller_request;
+  Output controller_output;
   CLI::App* controller_run = nullptr;
 
   CLI::App* vehicle_list = nullptr;
   std::string vehicle_choice, vehicle_out;  // a built-in's name or a file; empty: the default built-in
   CLI::App* vehicle_export = nullptr;
 
-  MissionOptions cycle_options;  // only its --cycle and --mission
+  app::P2Request cycle_request;  // only its cycle and mission
   CLI::App* cycle = nullptr;
   CLI::App* cycle_list = nullptr;
 

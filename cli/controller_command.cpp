@@ -9,9 +9,11 @@
 #include <limits>
 #include <map>
 
-#include "cli/build_info.hpp"
+#include "app/build_info.hpp"
 #include "cli/commands.hpp"
-#include "cli/report.hpp"
+#include "app/p2_setup.hpp"
+#include "app/report.hpp"
+#include "cli/console_listener.hpp"
 #include "model/controller_rules.hpp"
 #include "model/ecms_calibration.hpp"
 #include "model/errors.hpp"
@@ -24,6 +26,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
+using app::build_info_json;
+using app::mission_json;
+using app::penalties_from_json;
+using app::ResultFiles;
+using app::summary_json;
 
 Json read_json_file(const fs::path& path) {
   const std::string text = read_input_file(path.string(), 256 << 20, "JSON");
@@ -136,7 +143,7 @@ Penalties read_penalties(const Json& j, const std::string& where) {
 }  // namespace
 
 int cmd_controller_fit(const std::vector<std::string>& from_dirs, const std::string& out_dir, bool quiet) {
-  check_output_location(out_dir, "--out");
+  app::check_output_location(out_dir, "out");
   std::map<std::string, StrategyData> data;  // by strategy name
   std::vector<std::string> order;
   Json fitted_on = Json::array();
@@ -269,8 +276,8 @@ int cmd_controller_fit(const std::vector<std::string>& from_dirs, const std::str
   return 0;
 }
 
-ResultFiles controller_files(const MissionOptions&, const Setup& setup_in, const ControllerRequest& request) {
-  Setup setup = setup_in;
+// The controller of `request` simulated on the setup's mission: its result folder's files.
+static app::ResultFiles controller_files(app::Setup setup, const ControllerRequest& request) {
   const RuleSet rules = load_rules_json(request.rules_file, setup.vehicle);
   const StrategyRules& strategy =
       request.strategy.empty() ? rules.strategies.front() : rules.strategy(request.strategy);
@@ -298,7 +305,7 @@ ResultFiles controller_files(const MissionOptions&, const Setup& setup_in, const
     throw std::runtime_error(fmt::format("{}: no feasible control at step {} (soc {:.6f})", name,
                                          run.summary.first_infeasible_step,
                                          run.steps.at(run.summary.first_infeasible_step).soc));
-  ResultFiles files = result_files(setup);
+  app::ResultFiles files = app::setup_files(setup);
   Json summary{{"hevdp", build_info_json()}};
   summary.update(summary_json(run.summary));
   summary["mission"] = mission_json(setup.cycle);
@@ -313,20 +320,22 @@ ResultFiles controller_files(const MissionOptions&, const Setup& setup_in, const
               {"guard_soc", ecms.guard_soc}});
   summary["controller"] = c;
   files.add("summary.json", summary.dump(2) + "\n");
-  files.add("trajectory.csv", trajectory_csv(run));
+  files.add("trajectory.csv", app::trajectory_csv(run));
   return files;
 }
 
-int cmd_controller_run(const MissionOptions& o, const ControllerRequest& request, ProcessGroup& group) {
+int cmd_controller_run(const app::P2Request& p2, const ControllerRequest& request, const Output& output,
+                       app::ProcessGroup& group) {
   if (!group.is_root()) return 0;
   // The rules file before the mission: a bad one is refused before anything runs.
-  check_output_location(o.out, "--out");
-  const RuleSet rules = load_rules_json(request.rules_file, load_vehicle(o));
+  app::check_output_location(output.out, "out");
+  const RuleSet rules = load_rules_json(request.rules_file, app::load_vehicle(p2));
   if (!request.strategy.empty()) rules.strategy(request.strategy);
-  const ResultFiles files = controller_files(o, load_setup(o, group), request);
-  files.write(o.out);
-  if (!o.quiet)
-    std::cout << performance_table_markdown({summary_from_json(Json::parse(files.at("summary.json")))});
+  ConsoleListener listener(output.quiet, group);
+  const app::ResultFiles files = controller_files(app::load_setup(p2, listener, group), request);
+  files.write(output.out);
+  if (!output.quiet)
+    std::cout << app::performance_table_markdown({app::summary_from_json(Json::parse(files.at("summary.json")))});
   return 0;
 }
 

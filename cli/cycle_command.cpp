@@ -2,6 +2,7 @@
 // every built-in cycle and mission, measured from its samples.
 #include <fmt/format.h>
 
+#include "app/p2_setup.hpp"
 #include "cli/commands.hpp"
 #include "model/builtin_cycles.hpp"
 
@@ -15,8 +16,9 @@ void print_row(const std::string& name, const std::string& title, const Cycle& c
 
 }  // namespace
 
-int cmd_cycle_info(const MissionOptions& o) {
-  const Cycle c = load_mission(o);
+int cmd_cycle_info(const app::P2Request& request) {
+  app::RunListener silent;  // a cycle's file offset is said in its phases below
+  const Cycle c = app::load_mission(request, silent);
   fmt::print("{}: {} intervals of {} s, {:.0f} s ({:.1f} min), {:.3f} km{}\n", c.name, c.n_intervals(), c.dt_s,
              c.duration_s(), c.duration_s() / 60, c.distance_m() / 1000,
              is_paper_mission(c) ? " (the paper's mission)" : "");

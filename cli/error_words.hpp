@@ -9,7 +9,8 @@
 namespace hevdp::cli {
 
 // "soc_grid" -> "--soc-grid"; the engine's generic grids are the p2 problem's
-// soc and alpha grids; "device_list" is the command that lists the devices.
+// soc and alpha grids; "device_list" and "cycle_list" are the commands that
+// list the devices and the built-in cycles.
 std::string cli_option_name(const std::string& field);
 
 // The error's text in the CLI's words.

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
 #ifdef HEVDP_WITH_MPI
   if (launched_by_mpi()) {
-    auto world = hevdp::cli::mpi_world(argc, argv);
+    auto world = hevdp::app::mpi_world(argc, argv);
     return hevdp::cli::run(argc, argv, *world);
   }
 #endif

@@ -33,15 +33,18 @@ std::vector<std::string> comma_items(const std::string& text) {
   }
 }
 
-CLI::Validator finite_list_within(double lo, double hi, const std::string& range) {
+CLI::Validator number_list() {
   return CLI::Validator(
-      [lo, hi, range](std::string& text) -> std::string {
-        for (const std::string& item : comma_items(text))
-          if (std::string error = finite_within_error(item, lo, hi, range); !error.empty())
-            return error + (item == text ? "" : " (in '" + text + "')");
+      [](std::string& text) -> std::string {
+        for (const std::string& item : comma_items(text)) {
+          char* end = nullptr;
+          std::strtod(item.c_str(), &end);
+          if (item.empty() || end != item.c_str() + item.size())
+            return "'" + item + "' is not a number" + (item == text ? "" : " (in '" + text + "')");
+        }
         return {};
       },
-      "NUMBER,... " + range);
+      "NUMBER,...");
 }
 
 CLI::Validator device_number() {

@@ -11,9 +11,10 @@ namespace hevdp::cli {
 
 // A finite number in [lo, hi]; `range` says it in words ("within [0, 1]").
 CLI::Validator finite_within(double lo, double hi, const std::string& range);
-// A comma-separated list of such numbers; an empty item ("1,,2") is refused
-// (CLI11's own delimiter split would drop it).
-CLI::Validator finite_list_within(double lo, double hi, const std::string& range);
+// A comma-separated list of numbers; an empty item ("1,,2") is refused
+// (CLI11's own delimiter split would drop it). Their values are the request's
+// to check (app/sweep_tune.cpp).
+CLI::Validator number_list();
 // The items of a comma-separated list, empty ones kept.
 std::vector<std::string> comma_items(const std::string& text);
 // An OpenCL device number: digits only (0, 1, ...).

@@ -5,7 +5,8 @@
 #include <filesystem>
 
 #include "cli/commands.hpp"
-#include "cli/output_dir.hpp"
+#include "app/output_dir.hpp"
+#include "app/vehicle_export.hpp"
 #include "model/builtin_vehicles.hpp"
 #include "model/vehicle_io.hpp"
 
@@ -18,19 +19,9 @@ int cmd_vehicle_list() {
 }
 
 int cmd_vehicle_export(const std::string& vehicle, const std::string& out_dir) {
-  check_output_location(out_dir, "--out");
-  export_vehicle(choose_vehicle(vehicle, "--vehicle"), vehicle.empty() ? "built-in vehicle" : vehicle, out_dir);
+  app::check_output_location(out_dir, "out");
+  app::export_vehicle(choose_vehicle(vehicle, "--vehicle"), vehicle.empty() ? "built-in vehicle" : vehicle, out_dir);
   return 0;
-}
-
-// vehicle.json and maps/*.csv as one folder, all or nothing, like every
-// result folder (OutputDir).
-void export_vehicle(const Vehicle& vehicle, const std::string& source, const std::string& out_dir) {
-  validate_vehicle(vehicle, source);
-  OutputDir out(out_dir);
-  out.add("vehicle.json", vehicle_json_text(vehicle));
-  for (const auto& [name, text] : vehicle_maps_csv_files(vehicle)) out.add("maps/" + name, text);
-  out.commit();
 }
 
 }  // namespace hevdp::cli

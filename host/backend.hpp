@@ -14,8 +14,14 @@
 
 namespace hevdp::dp {
 
+enum class Backend { automatic, opencl, cpu, reference };
+// "auto", "opencl", "cpu", "reference": how the backend is named in requests and results.
+const char* backend_name(Backend backend);
+// The backend of that name; InputError about {backend} otherwise.
+Backend parse_backend(const std::string& name);
+
 struct BackendChoice {
-  std::string kind = "auto";  // auto | opencl | cpu | reference
+  Backend kind = Backend::automatic;
   std::optional<int> device;  // OpenCL device number; unset: the first with fp64, GPUs first
   OpenClOptions opencl;
 };

@@ -25,12 +25,18 @@ UniformRange parse_range(const std::string& text, const std::string& what) {
   std::istringstream in(text);
   if (!(in >> r.lo >> c1 >> r.step >> c2 >> r.hi) || c1 != ':' || c2 != ':' || !(in >> std::ws).eof())
     throw InputError(fmt::format("{}: expected LO:STEP:HI (for example 0.4:0.001:0.8), got '{}'", what, text));
+  check_range(r, what, text);
+  return r;
+}
+
+void check_range(const UniformRange& r, const std::string& what) { check_range(r, what, r.to_string()); }
+
+void check_range(const UniformRange& r, const std::string& what, const std::string& text) {
   if (!std::isfinite(r.lo) || !std::isfinite(r.step) || !std::isfinite(r.hi))
     throw InputError(fmt::format("{}: values must be finite, got '{}'", what, text));
   if (!(r.step > 0)) throw InputError(fmt::format("{}: STEP must be positive, got '{}'", what, text));
   if (!(r.hi > r.lo)) throw InputError(fmt::format("{}: HI must exceed LO (an empty grid), got '{}'", what, text));
   if ((r.hi - r.lo) / r.step > 1e8) throw InputError(fmt::format("{}: more than 1e8 points in '{}'", what, text));
-  return r;
 }
 
 void StateGrid::add_continuous(const std::string& name, const UniformRange& range) {

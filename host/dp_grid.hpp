@@ -19,6 +19,10 @@ struct UniformRange {
 };
 // Parses "LO:STEP:HI"; throws InputError naming `what` (a field as {soc_grid}, or a JSON path).
 UniformRange parse_range(const std::string& text, const std::string& what);
+// The checks parse_range makes, for a range given as numbers: finite, STEP > 0,
+// HI > LO, at most 1e8 points; `text` is how the message shows the range.
+void check_range(const UniformRange& range, const std::string& what);
+void check_range(const UniformRange& range, const std::string& what, const std::string& text);
 
 struct StateDim {
   std::string name;

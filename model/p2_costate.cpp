@@ -65,13 +65,5 @@ std::vector<P2CostateSample> p2_costate_along(const dp::Problem& problem, const 
   return out;
 }
 
-std::string costate_csv(const std::vector<P2CostateSample>& samples) {
-  std::string out = "time_s,soc,costate_g_per_soc,curvature_g_per_soc2,engine_on_value_g\n";
-  const auto field = [](double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); };
-  for (const P2CostateSample& s : samples)
-    out += fmt::format("{},{},{},{},{}\n", s.time_s, s.soc, field(s.costate_g), field(s.curvature_g),
-                       field(s.engine_on_value_g));
-  return out;
-}
 
 }  // namespace hevdp

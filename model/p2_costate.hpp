@@ -27,7 +27,6 @@ P2CostateSample p2_costate_at(const dp::Problem& problem, const dp::Solution& so
 std::vector<P2CostateSample> p2_costate_along(const dp::Problem& problem, const dp::Solution& solution,
                                               const dp::ForwardResult& forward, double dt_s);
 
-// costate.csv: time_s,soc,costate_g_per_soc,curvature_g_per_soc2,engine_on_value_g (empty fields where undefined).
-std::string costate_csv(const std::vector<P2CostateSample>& samples);
+// costate.csv, its columns: app/report.hpp (costate_table).
 
 }  // namespace hevdp

@@ -164,9 +164,9 @@ ClippedStages refuse_or_clip_impossible_stages(dp::Problem& problem, const dp::M
                                                const std::string& mission, bool clip) {
   const std::vector<ImpossibleStage> impossible = find_impossible_stages(problem, model);
   if (!impossible.empty() && !clip)
-    throw InputError(fmt::format(
+    throw InputError(about_field("clip_infeasible"), fmt::format(
         "mission {}: {} step(s) ask for more than the powertrain can deliver, at any soc (no control is feasible "
-        "there, so no grid can solve the mission):{}\n--clip-infeasible drives them at the powertrain's limit instead",
+        "there, so no grid can solve the mission):{}\n{{clip_infeasible}} drives them at the powertrain's limit instead",
         mission, impossible.size(), describe_impossible_stages(impossible)));
   ClippedStages clipped;
   if (!impossible.empty()) {

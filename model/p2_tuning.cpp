@@ -75,7 +75,7 @@ Target Target::resolved(const P2Summary& fuel_optimal) const {
     t.relative = false;
     // Known only now: shifts below fuel_optimal - 2 where the fuel-optimal run shifts once a minute.
     if (const std::string why = unreachable_by_definition(t); !why.empty())
-      throw InputError(fmt::format("--target '{}': with the fuel-optimal run's {} = {}: {}", text, metric,
+      throw InputError(about_field("target"), fmt::format("{{target}} '{}': with the fuel-optimal run's {} = {}: {}", text, metric,
                                    summary_metric(fuel_optimal, metric), why));
   }
   return t;
@@ -119,7 +119,7 @@ Target parse_target(const std::string& text) {
     throw InputError(about_field("target"), fmt::format("{{target}} '{}': {} should be {} (its penalty pushes it that way)", text, t.metric,
                                  reserve ? "bounded below (> or >=)" : "bounded above (< or <=)"));
   if (const std::string why = unreachable_by_definition(t); !why.empty())
-    throw InputError(fmt::format("--target '{}': {}", text, why));
+    throw InputError(about_field("target"), fmt::format("{{target}} '{}': {}", text, why));
   return t;
 }
 
@@ -169,7 +169,7 @@ std::vector<Penalties> bisection_candidates(const Penalties& at, const Target& t
 
 TuneResult tune_penalties(const std::vector<Target>& given_targets, const SolveFn& solve, double first_guess_g,
                           double relative_tolerance, const Lookahead& lookahead) {
-  if (given_targets.empty()) throw InputError("tune: give at least one --target");
+  if (given_targets.empty()) throw InputError(about_field("target"), "tune: give at least one {target}");
   TuneResult r;
   std::vector<Target>& targets = r.targets;  // resolved once the fuel-optimal run is known
   auto run = [&](const Penalties& p) {

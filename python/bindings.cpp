@@ -1,17 +1,20 @@
-// hevdp._hevdp: the compiled part of the Python package (python/hevdp). The
-// solving commands parse their options with the CLI's own definition
-// (cli::CommandLine), so that Python takes the same options with the same
-// defaults, checks and messages, and return the files the CLI writes.
+// hevdp._hevdp: the compiled part of the Python package (python/hevdp). Its
+// commands build the application layer's typed requests (app/requests.hpp)
+// from keyword arguments, one keyword per field (keywords.hpp), run them and
+// return the results as they are in memory: dicts and numpy arrays, and the
+// result folder's files only when asked for (Result.save).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <iostream>
 #include <optional>
 
-#include "cli/command_line.hpp"
-#include "cli/output_dir.hpp"
+#include "app/run_requests.hpp"
+#include "app/vehicle_export.hpp"
 #include "host/opencl_device_info.hpp"
+#include "keywords.hpp"
 #include "model/builtin_cycles.hpp"
 #include "model/builtin_vehicles.hpp"
 #include "model/errors.hpp"
@@ -29,95 +32,146 @@ py::array_t<double> to_numpy(const std::vector<double>& values) {
   return py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
 }
 
-// The subcommand's options, with the Python layer writing the result folder
-// (Result.save) instead of --out.
-CLI::App* solving_command(cli::CommandLine& cl, const std::string& command, cli::MissionOptions*& options) {
-  const std::vector<std::pair<CLI::App*, cli::MissionOptions*>> commands = {
-      {cl.solve, &cl.solve_options}, {cl.study, &cl.study_options},
-      {cl.sweep, &cl.sweep_options}, {cl.tune, &cl.tune_options}};
-  for (const auto& [app, o] : commands)
-    if (app->get_name() == command) {
-      app->get_option("--out")->required(false);
-      options = o;
-      return app;
+// A JSON document as Python objects (dicts keep the document's order).
+py::object to_python(const nlohmann::ordered_json& j) {
+  switch (j.type()) {
+    case nlohmann::ordered_json::value_t::object: {
+      py::dict d;
+      for (const auto& [key, value] : j.items()) d[py::str(key)] = to_python(value);
+      return std::move(d);
     }
-  throw std::invalid_argument("not a solving command: " + command);
-}
-
-// A CLI11 message about the command's options with each --flag written as
-// the keyword that sets it (--soc-grid -> soc_grid), longest names first so
-// that --soc-final-min is not read as --soc-final.
-std::string in_keywords(std::string text, const CLI::App& app) {
-  std::vector<std::string> names;
-  for (const CLI::Option* o : app.get_options())
-    for (const std::string& n : o->get_lnames()) names.push_back(n);
-  std::sort(names.begin(), names.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
-  for (const std::string& n : names) {
-    std::string keyword = n;
-    std::replace(keyword.begin(), keyword.end(), '-', '_');
-    const std::string flag = "--" + n;
-    for (std::size_t at = text.find(flag); at != std::string::npos; at = text.find(flag, at + keyword.size()))
-      text.replace(at, flag.size(), keyword);
+    case nlohmann::ordered_json::value_t::array: {
+      py::list l;
+      for (const auto& value : j) l.append(to_python(value));
+      return std::move(l);
+    }
+    case nlohmann::ordered_json::value_t::string: return py::str(j.get<std::string>());
+    case nlohmann::ordered_json::value_t::boolean: return py::bool_(j.get<bool>());
+    case nlohmann::ordered_json::value_t::number_integer: return py::int_(j.get<long long>());
+    case nlohmann::ordered_json::value_t::number_unsigned: return py::int_(j.get<unsigned long long>());
+    case nlohmann::ordered_json::value_t::number_float: return py::float_(j.get<double>());
+    default: return py::none();
   }
-  return text;
 }
 
-// One of solve, study, sweep, tune with CLI arguments (without the command),
-// an optional vehicle and mission given as objects (instead of --vehicle and
-// --cycle or --mission) and a progress callback; returns the result folder's files.
-Files run_command(const std::string& command, std::vector<std::string> args, const std::optional<Vehicle>& vehicle,
-                  const std::optional<std::vector<Cycle>>& cycles, const py::object& progress) {
-  cli::CommandLine cl;
-  cli::MissionOptions* options = nullptr;
-  const CLI::App* app = solving_command(cl, command, options);
-  args.insert(args.begin(), command);
-  std::reverse(args.begin(), args.end());  // CLI11 takes a vector in reverse order
-  try {
-    cl.app.parse(args);
-  } catch (const CLI::ParseError& e) {
-    throw InputError(in_keywords(e.what(), *app));
-  }
-  if (cycles && !options->mission.empty())
-    throw InputError(about_field("mission"),
-                     "{mission} " + options->mission + ": not together with cycles given as objects");
-  if (cl.study_request.report_dir || !cl.study_request.sweep_dirs.empty())
-    throw InputError(about_field("report"), "{report}: not from Python; save() the study and run `hevdp plot` on its folder");
-  cli::ResultFiles files;
-  python::call_released(
-      [&](const python::ProgressHook& hook, const dp::StopFlag& stop) {
-        options->progress = hook;
-        options->stop = &stop;
-        auto group = cli::single_process();
-        if (command == "solve" && cl.model == "shev") {
-          if (vehicle || cycles) throw InputError("model='shev': its vehicle and cycle are the benchmark's");
-          files = cli::shev_solve_files(*options, cl.shev_request, cl.name, *group);
-          return;
-        }
-        const cli::Setup setup = cli::make_setup(*options, vehicle ? *vehicle : cli::load_vehicle(*options),
-                                                 cycles ? cli::join_mission(*cycles) : cli::load_mission(*options),
-                                                 *group);
-        if (command == "solve") files = cli::solve_files(*options, setup, cl.penalties, cl.name, *group);
-        if (command == "study") files = cli::study_files(*options, setup, cl.study_request, *group);
-        if (command == "sweep")
-          files = cli::sweep_files(*options, setup, cl.sweep_gear, cl.sweep_start, cl.sweep_reserve, *group);
-        if (command == "tune") files = cli::tune_files(*options, setup, cl.targets, *group);
-      },
-      progress);
-  return files.files;
-}
-
-// The command's options as the CLI defines them: name (without --), default
-// (as text; empty when none), description, and whether it is a flag.
-py::list command_options(const std::string& command) {
-  cli::CommandLine cl;
-  cli::MissionOptions* unused = nullptr;
-  py::list out;
-  for (const CLI::Option* o : solving_command(cl, command, unused)->get_options()) {
-    if (o->get_lnames().empty()) continue;  // --help has one; positional ones have none
-    out.append(py::dict(py::arg("name") = o->get_lnames().front(), py::arg("default") = o->get_default_str(),
-                        py::arg("description") = o->get_description(), py::arg("flag") = o->get_expected_min() == 0));
+// A table's columns as numpy arrays: float64, int64 or str.
+py::dict to_python(const app::Table& table) {
+  py::dict out;
+  const py::object array = py::module_::import("numpy").attr("array");
+  for (const app::Column& c : table.columns) {
+    switch (c.kind) {
+      case app::Column::Kind::real: out[py::str(c.name)] = to_numpy(c.reals); break;
+      case app::Column::Kind::integer:
+        out[py::str(c.name)] = py::array_t<long long>(static_cast<py::ssize_t>(c.integers.size()), c.integers.data());
+        break;
+      case app::Column::Kind::text: out[py::str(c.name)] = array(py::cast(c.texts), py::arg("dtype") = "str"); break;
+    }
   }
   return out;
+}
+
+std::string python_keyword(const std::string& field) {
+  if (field == "state_grid") return "soc_grid";
+  if (field == "control_grid") return "alpha_grid";
+  if (field == "device_list") return "hevdp.devices()";
+  if (field == "cycle_list") return "hevdp.builtin_cycles()";
+  return field;
+}
+
+// Notices on stderr in Python's words, warnings always, the rest unless
+// quiet; progress to the callback (through call_released's hook).
+class PythonListener : public app::RunListener {
+ public:
+  PythonListener(bool quiet, const python::ProgressHook& hook, const dp::StopFlag& stop_flag)
+      : quiet_(quiet), hook_(hook) {
+    stop = &stop_flag;
+  }
+  void notice(const std::string& text, bool warning) override {
+    if (quiet_ && !warning) return;
+    std::cerr << "hevdp: " << (warning ? "warning: " : "") << word_notice(text, python_keyword) << std::endl;
+  }
+  bool wants_progress() const override { return true; }
+  void progress(const std::string& solve, int done, int total) override { hook_(solve, done, total); }
+
+ private:
+  bool quiet_;
+  const python::ProgressHook& hook_;
+};
+
+// A result in memory, its main document, its tables and (when asked) its files.
+struct PyResult {
+  std::string command;
+  nlohmann::ordered_json document;
+  std::vector<std::pair<std::string, app::Table>> tables;  // trajectory / trajectory_<strategy>, costate...
+  std::function<app::ResultFiles()> files;
+};
+
+template <class Request, class Run>
+PyResult run_request(const std::string& command, const py::dict& keywords, bool quiet, const py::object& progress,
+                     Run run) {
+  Request request;
+  python::set_keywords(request, keywords, command);
+  PyResult out;
+  out.command = command;
+  python::call_released(
+      [&](const python::ProgressHook& hook, const dp::StopFlag& stop) {
+        PythonListener listener(quiet, hook, stop);
+        auto group = app::single_process();
+        out = run(request, listener, *group);
+        out.command = command;
+      },
+      progress);
+  return out;
+}
+
+PyResult run_command(const std::string& command, const py::dict& keywords, bool quiet, const py::object& progress) {
+  if (command == "solve" && keywords.contains("model") && py::str(keywords["model"]).cast<std::string>() == "shev") {
+    py::dict rest;
+    for (const auto& [k, v] : keywords)
+      if (py::str(k).cast<std::string>() != "model") rest[k] = v;
+    return run_request<app::ShevSolveRequest>(command, rest, quiet, progress, [](const app::ShevSolveRequest& r,
+                                                                                  app::RunListener& l, app::ProcessGroup&) {
+      auto result = std::make_shared<app::ShevSolveResult>(app::solve_shev(r, l));
+      return PyResult{"", app::shev_summary_json(*result), {{"trajectory", result->trajectory}},
+                      [result] { return app::shev_solve_files(*result); }};
+    });
+  }
+  if (command == "solve") {
+    py::dict rest;
+    for (const auto& [k, v] : keywords)
+      if (py::str(k).cast<std::string>() != "model" || py::str(v).cast<std::string>() != "p2") rest[k] = v;
+    return run_request<app::SolveRequest>(command, rest, quiet, progress, [](const app::SolveRequest& r,
+                                                                             app::RunListener& l, app::ProcessGroup& g) {
+      auto result = std::make_shared<app::SolveResult>(app::solve(r, l, g));
+      return PyResult{"", app::solve_summary_json(*result),
+                      {{"trajectory", result->solved.trajectory}, {"costate", result->solved.costate}},
+                      [result] { return app::solve_files(*result); }};
+    });
+  }
+  if (command == "study")
+    return run_request<app::StudyRequest>(command, keywords, quiet, progress, [](const app::StudyRequest& r,
+                                                                                 app::RunListener& l, app::ProcessGroup& g) {
+      auto result = std::make_shared<app::StudyResult>(app::study(r, l, g));
+      PyResult out{"", app::study_json(*result), {}, [result] { return app::study_files(*result); }};
+      for (const app::Solved& s : result->solved) {
+        out.tables.emplace_back("trajectory_" + s.summary.name, s.trajectory);
+        out.tables.emplace_back("costate_" + s.summary.name, s.costate);
+      }
+      return out;
+    });
+  if (command == "sweep")
+    return run_request<app::SweepRequest>(command, keywords, quiet, progress, [](const app::SweepRequest& r,
+                                                                                 app::RunListener& l, app::ProcessGroup& g) {
+      auto result = std::make_shared<app::SweepResult>(app::sweep(r, l, g));
+      return PyResult{"", app::sweep_json(*result), {}, [result] { return app::sweep_files(*result); }};
+    });
+  if (command == "tune")
+    return run_request<app::TuneRequest>(command, keywords, quiet, progress, [](const app::TuneRequest& r,
+                                                                                app::RunListener& l, app::ProcessGroup& g) {
+      auto result = std::make_shared<app::TuneRun>(app::tune(r, l, g));
+      return PyResult{"", app::tune_json(*result), {}, [result] { return app::tune_files(*result); }};
+    });
+  throw std::invalid_argument("not a solving command: " + command);
 }
 
 py::list opencl_devices() {
@@ -152,13 +206,6 @@ std::vector<std::string> builtin_mission_names() {
   return names;
 }
 
-std::string python_keyword(const std::string& field) {
-  if (field == "state_grid") return "soc_grid";
-  if (field == "control_grid") return "alpha_grid";
-  if (field == "device_list") return "hevdp.devices()";
-  return field;
-}
-
 }  // namespace
 
 PYBIND11_MODULE(_hevdp, m) {
@@ -179,7 +226,7 @@ PYBIND11_MODULE(_hevdp, m) {
       .def("to_json", [](const Vehicle& v) { return vehicle_to_json(v).dump(2) + "\n"; },
            "The vehicle file's text, as result folders hold it (vehicle.json)")
       .def("save", &save_vehicle_json, py::arg("path"), "Writes the vehicle JSON file")
-      .def("export", [](const Vehicle& v, const std::string& out) { cli::export_vehicle(v, v.name, out); },
+      .def("export", [](const Vehicle& v, const std::string& out) { app::export_vehicle(v, v.name, out); },
            py::arg("out_dir"), "vehicle.json and every map as CSV (maps/), as `hevdp vehicle export`")
       .def("__repr__", [](const Vehicle& v) { return "<hevdp.Vehicle '" + v.name + "'>"; });
   m.def("load_vehicle", &load_vehicle_json, py::arg("path"), "Reads and checks a vehicle JSON file");
@@ -226,12 +273,27 @@ PYBIND11_MODULE(_hevdp, m) {
   m.def("builtin_missions", &builtin_mission_names, "Names of the built-in missions (`hevdp cycle list`)");
   m.def("builtin_mission", &builtin_mission, py::arg("name") = std::string(kPaperMission),
         "A built-in mission or cycle by name, as `--mission NAME` (default: the paper's)");
-  m.def("join_mission", &cli::join_mission, py::arg("cycles"), "Cycles back to back, named with '+'");
+  m.def("join_mission", &app::join_mission, py::arg("cycles"), "Cycles back to back, named with '+'");
 
-  m.def("run_command", &run_command, py::arg("command"), py::arg("args"), py::arg("vehicle"), py::arg("cycles"),
-        py::arg("progress"));
-  m.def("command_options", &command_options, py::arg("command"));
-  m.def("write_files", [](const std::string& dir, const Files& files) { cli::ResultFiles{files}.write(dir); },
+  py::class_<PyResult>(m, "NativeResult", "A result in memory (hevdp.Result wraps it)")
+      .def_property_readonly("command", [](const PyResult& r) { return r.command; })
+      .def_property_readonly("document", [](const PyResult& r) { return to_python(r.document); },
+                             "The result's main document (summary.json, study.json, sweep.json, tune.json) as a dict")
+      .def_property_readonly("tables",
+                             [](const PyResult& r) {
+                               py::dict out;
+                               for (const auto& [name, table] : r.tables) out[py::str(name)] = to_python(table);
+                               return out;
+                             },
+                             "{name: {column: numpy array}}: trajectory and costate (solve), trajectory_<strategy> "
+                             "and costate_<strategy> (study)")
+      .def("files", [](const PyResult& r) { return r.files().files; }, "The result folder's files: [(name, text)]")
+      .def("save", [](const PyResult& r, const std::string& dir) { r.files().write(dir); }, py::arg("out_dir"),
+           "Writes the result folder as the CLI's --out does, completely or not at all");
+  m.def("run_command", &run_command, py::arg("command"), py::arg("keywords"), py::arg("quiet"), py::arg("progress"));
+  m.def("keywords", &python::keyword_table, py::arg("command"),
+        "The keywords of a command: name, default (None when unset) and type");
+  m.def("write_files", [](const std::string& dir, const Files& files) { app::ResultFiles{files}.write(dir); },
         py::arg("dir"), py::arg("files"), "Writes a result folder completely or not at all");
   m.def("opencl_devices", &opencl_devices, "OpenCL devices, numbered as --device takes them");
 }

@@ -191,7 +191,7 @@ TEST(Checkpoints, P2SolverUnderTheLimitGivesTheFullStoresRun) {
     for (bool stored_policy : {false, true}) {
       const std::string what = backend + (stored_policy ? ", stored policy" : "");
       SolveSettings full_settings;
-      full_settings.backend.kind = backend;
+      full_settings.backend.kind = hevdp::dp::parse_backend(backend);
       full_settings.stored_policy = stored_policy;
       full_settings.memory_limit_bytes = std::size_t(1) << 34;
       P2Solver full(parametric_vehicle(), urban, o, full_settings);
@@ -238,7 +238,7 @@ TEST(StageKinds, EachStageReportsItsKindAndBatch) {
 TEST(Checkpoints, AFullStoreSolveIsRefusedRatherThanCheckpointed) {
   const P2Options o = testing::coarse_p2_options();
   SolveSettings s;
-  s.backend.kind = "cpu";
+  s.backend.kind = hevdp::dp::Backend::cpu;
   s.full_store = true;
   const dp::MemoryEstimate full =
       p2_memory_estimate(parametric_vehicle(), testing::shared_artemis_urban(), o, s.backend);

@@ -14,10 +14,10 @@
 #include <sstream>
 
 #include "cli/command_line.hpp"
-#include "cli/dp_export_files.hpp"
-#include "cli/dp_export_reader.hpp"
-#include "cli/dp_export_size.hpp"
-#include "cli/report.hpp"
+#include "app/dp_export_files.hpp"
+#include "export/dp_export_reader.hpp"
+#include "export/dp_export_size.hpp"
+#include "app/report.hpp"
 #include "model/p2_problem.hpp"
 #include "test_support.hpp"
 
@@ -65,17 +65,18 @@ class DpExport : public hevdp::testing::ScratchDirTest {
   // for the problem `solve_args` describe.
   static std::string trajectory_from_file(const fs::path& h5, const std::string& solve_args, bool stored_policy) {
     Parsed p("solve " + solve_args + " --out unused");
-    const cli::MissionOptions& o = p.cl.solve_options;
-    auto group = cli::single_process();
-    cli::Setup setup = cli::make_setup(o, cli::load_vehicle(o), cli::load_mission(o), *group);
-    setup.options.penalties = p.cl.penalties;
+    const app::P2Request& o = p.cl.solve_request.p2;
+    auto group = app::single_process();
+    app::RunListener silent;
+    app::Setup setup = app::load_setup(o, silent, *group);
+    setup.options.penalties = p.cl.solve_request.penalties;
     const dp::Problem problem = build_p2_problem(setup.vehicle, setup.cycle, setup.options);
     const P2Model model;
-    const dp::Solution solution = cli::read_dp_export(h5.string(), problem);
+    const dp::Solution solution = hdf5_export::read_dp_export(h5.string(), problem);
     const std::vector<dp_real> x0 = p2_initial_state(setup.options);
     const dp::ForwardResult forward = stored_policy ? dp::forward_stored_policy(problem, model, solution, x0)
                                                     : dp::forward_value_based(problem, model, solution, x0);
-    return cli::trajectory_csv(describe_p2_run(setup.vehicle, setup.cycle, setup.options, problem, forward));
+    return app::trajectory_csv(describe_p2_run(setup.vehicle, setup.cycle, setup.options, problem, forward));
   }
 };
 
@@ -162,13 +163,14 @@ TEST_F(DpExport, FileSizeAndMemoryLimitsAreRefusedBeforeSolving) {
 
   // A memory limit the solve fits but the solve and the writing together do not.
   Parsed p("solve" + std::string(kMission) + "--out unused");
-  auto group = cli::single_process();
-  const cli::MissionOptions& o = p.cl.solve_options;
-  const cli::Setup setup = cli::make_setup(o, cli::load_vehicle(o), cli::load_mission(o), *group);
+  auto group = app::single_process();
+  app::RunListener silent;
+  const app::P2Request& o = p.cl.solve_request.p2;
+  const app::Setup setup = app::load_setup(o, silent, *group);
   const P2Solver solver(setup.vehicle, setup.cycle, setup.options, hevdp::testing::cpu_backend());
   const double limit_mib =
       (solver.memory_estimate().total() +
-       cli::estimate_dp_export(p2_problem_shape(setup.vehicle, setup.cycle, setup.options)).memory_bytes / 2) /
+       hdf5_export::estimate_dp_export(p2_problem_shape(setup.vehicle, setup.cycle, setup.options)).memory_bytes / 2) /
       1048576.0;
   const hevdp::testing::ProgramRun tight = hevdp("solve" + std::string(kLoud) + fmt::format("--memory-limit-mib {} ", limit_mib) +
                                           "--export-dp " + h5 + " --out " + (dir / "out").string());
@@ -181,13 +183,14 @@ TEST_F(DpExport, FileSizeAndMemoryLimitsAreRefusedBeforeSolving) {
 TEST_F(DpExport, AWriteThatFailsMidwayLeavesNoFile) {
   const std::string h5 = (dir / "dp.h5").string();
   Parsed p("solve" + std::string(kMission) + "--export-dp " + h5 + " --out unused");
-  auto group = cli::single_process();
-  const cli::MissionOptions& o = p.cl.solve_options;
-  const cli::Setup setup = cli::make_setup(o, cli::load_vehicle(o), cli::load_mission(o), *group);
+  auto group = app::single_process();
+  app::RunListener silent;
+  const app::P2Request& o = p.cl.solve_request.p2;
+  const app::Setup setup = app::load_setup(o, silent, *group);
   P2Solver solver(setup.vehicle, setup.cycle, setup.options, hevdp::testing::cpu_backend());
   std::string message;
   {
-    cli::DpExportFiles exports(o, setup, 1, *group);  // checked with no file-size limit yet
+    app::DpExportFiles exports(o, setup, 1, silent, *group);  // checked with no file-size limit yet
     // The disk fills up after the check: a file-size limit of 256 KiB from here on.
     rlimit before{};
     ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &before), 0);
@@ -196,7 +199,7 @@ TEST_F(DpExport, AWriteThatFailsMidwayLeavesNoFile) {
     ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
     const auto old_handler = signal(SIGXFSZ, SIG_IGN);  // the write fails instead of the process (as hevdp does)
     try {
-      solver.solve(p.cl.penalties, "solve", {}, exports.sink(""));
+      solver.solve(p.cl.solve_request.penalties, "solve", {}, exports.sink(""));
     } catch (const std::runtime_error& e) {
       message = e.what();
     }

@@ -77,18 +77,29 @@ Cycle artemis_urban() { return testing::shared_artemis_urban(); }
 enum class Against { reference, cpu_compared_with_the_reference };
 
 // lanes: of the line-form kernel (structure-aware only): 1 as on GPUs, 8 as on CPU devices.
-void expect_p2_identical(const P2Options& o, const std::vector<int>& local_sizes, bool structured,
-                         const std::vector<int>& lanes = {OpenClOptions::kAuto},
-                         Against against = Against::reference) {
-  const Vehicle v = parametric_vehicle();
-  const Cycle c = artemis_urban();
-  const Problem p = build_p2_problem(v, c, o);
+// One p2 problem and the solution and forward pass the OpenCL runs must give, solved once.
+struct P2Expected {
+  P2Options options;
+  Problem problem;
+  Solution solution;
+  ForwardResult forward;
+  P2Expected(const P2Options& o, Against against)
+      : options(o), problem(build_p2_problem(parametric_vehicle(), artemis_urban(), o)) {
+    const P2Model model;
+    solution = against == Against::reference ? reference(problem, model)
+                                             : solve_with(problem, model, *model.make_structure_aware_stage(problem));
+    forward = forward_value_based(problem, model, solution, p2_initial_state(o));
+  }
+};
+
+void expect_p2_identical(const P2Expected& e, const std::vector<int>& local_sizes, bool structured,
+                         const std::vector<int>& lanes = {OpenClOptions::kAuto}) {
+  const P2Options& o = e.options;
+  const Problem& p = e.problem;
   const P2Model model;
-  const Solution ref = against == Against::reference
-                           ? reference(p, model)
-                           : solve_with(p, model, *model.make_structure_aware_stage(p));
+  const Solution& ref = e.solution;
   const std::vector<dp_real> x0 = p2_initial_state(o);
-  const ForwardResult fref = forward_value_based(p, model, ref, x0);
+  const ForwardResult& fref = e.forward;
   const std::string what = fmt::format("penalties {}/{}/{} soc {} alpha {}", o.penalties.gear_g, o.penalties.start_g,
                                        o.penalties.reserve_g, o.soc_grid.to_string(), o.alpha_grid.to_string());
   for (int local : local_sizes) {
@@ -116,22 +127,22 @@ TEST(OpenCl, P2CoarseGridArtemisUrbanAllStrategies) {
   // (bits must not depend on them) with one strategy, the gear shift penalty.
   const std::vector<Penalties> strategies = four_strategies();
   for (size_t k = 0; k < strategies.size(); ++k) {
-    const P2Options o = coarse_p2_options(strategies[k]);
-    expect_p2_identical(o, k == 1 ? std::vector<int>{64, 0, 3} : std::vector<int>{0}, true, {1, 8});
-    expect_p2_identical(o, {64}, false);
+    const P2Expected expected(coarse_p2_options(strategies[k]), Against::reference);
+    expect_p2_identical(expected, k == 1 ? std::vector<int>{64, 0, 3} : std::vector<int>{0}, true, {1, 8});
+    expect_p2_identical(expected, {64}, false);
   }
 }
 
 TEST(OpenCl, P2DefaultGridArtemisUrbanAllStrategies) {
-  for (const Penalties& pen : four_strategies()) {
+  const std::vector<Penalties> strategies = four_strategies();
+  for (size_t k = 0; k < strategies.size(); ++k) {
     P2Options o;  // the default grid
-    o.penalties = pen;
+    o.penalties = strategies[k];
+    const P2Expected expected(o, Against::cpu_compared_with_the_reference);
     // 401 soc states: the last lanes of 8 are padding
-    expect_p2_identical(o, {2}, true, {1, 8}, Against::cpu_compared_with_the_reference);
+    expect_p2_identical(expected, {2}, true, {1, 8});
+    if (k == 1) expect_p2_identical(expected, {64}, false);  // the full-grid kernel once at the default grid
   }
-  P2Options o;  // the full-grid kernel once at the default grid
-  o.penalties = four_strategies()[1];
-  expect_p2_identical(o, {64}, false, {OpenClOptions::kAuto}, Against::cpu_compared_with_the_reference);
 }
 
 TEST(OpenCl, SummariesEqualThroughTheSolvePath) {
@@ -140,7 +151,7 @@ TEST(OpenCl, SummariesEqualThroughTheSolvePath) {
   const P2Options o = coarse_p2_options({0.3, 8, 1});
   const SolveSettings cpu = testing::cpu_backend();
   SolveSettings ocl;
-  ocl.backend.kind = "opencl";
+  ocl.backend.kind = hevdp::dp::Backend::opencl;
   const P2Run a = solve_p2(v, c, o, cpu, "x");
   const P2Run b = solve_p2(v, c, o, ocl, "x");
   EXPECT_EQ(a.summary.backend, "cpu");
@@ -160,7 +171,7 @@ TEST(OpenCl, OneSolverForManyPenaltiesGivesTheCpuBits) {
   const Vehicle v = parametric_vehicle();
   const Cycle c = artemis_urban();
   SolveSettings ocl;
-  ocl.backend.kind = "opencl";
+  ocl.backend.kind = hevdp::dp::Backend::opencl;
   P2Solver solver(v, c, coarse_p2_options(), ocl);
   for (const Penalties& pen : four_strategies()) {
     const P2Run on_device = solver.solve(pen, "x");

@@ -57,7 +57,7 @@ SolverAnswer solve(const hevdp_oracle::Scenario& s, double soc_step, const std::
   o.soc_final_min = s.soc_final_min;
   o.soc_final_max = s.soc_final_max;
   hevdp::SolveSettings settings;
-  settings.backend.kind = backend;
+  settings.backend.kind = hevdp::dp::parse_backend(backend);
   SolverAnswer a{hevdp::solve_p2(hevdp::load_vehicle_json(kVehicleFile),
                                  hevdp::cycle_from_samples("oracle", t, s.speed_kmh), o, settings, "oracle"),
                  {}};

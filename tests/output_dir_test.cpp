@@ -1,4 +1,4 @@
-// Result folders, complete or not at all (cli/output_dir): staged beside the
+// Result folders, complete or not at all (app/output_dir): staged beside the
 // target, one rename into place, nothing left after a failed write; output
 // locations checked before any work.
 #include <gtest/gtest.h>
@@ -10,13 +10,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/output_dir.hpp"
+#include "app/output_dir.hpp"
 #include "model/errors.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
 using hevdp::InputError;
-using hevdp::cli::OutputDir;
+using hevdp::app::OutputDir;
 
 namespace {
 
@@ -83,19 +83,20 @@ TEST_F(OutputDirTest, LocationsThatCannotBecomeAFolderAreRefusedUpFront) {
   std::ofstream(dir / "file") << "x";
   const auto refused = [](const std::string& path, const std::string& mention) {
     try {
-      hevdp::cli::check_output_location(path, "--out");
+      hevdp::app::check_output_location(path, "out");
       ADD_FAILURE() << path << " was accepted";
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(mention), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("--out"), std::string::npos) << e.what();
+      EXPECT_EQ(e.fields(), std::vector<std::string>{"out"}) << e.what();  // a front end words it (the CLI: --out)
+      EXPECT_EQ(std::string(e.what()).rfind("out ", 0), 0u) << e.what();
     }
   };
   refused("", "give a folder name");
   refused((dir / "file").string(), "exists and is not a folder");
   refused((dir / "file" / "sub").string(), "is not a folder");
   refused("/proc/hevdp_out", "cannot create a folder in '/proc'");
-  EXPECT_NO_THROW(hevdp::cli::check_output_location((dir / "new" / "deeper").string(), "--out"));
-  EXPECT_NO_THROW(hevdp::cli::check_output_location(dir.string(), "--out"));
+  EXPECT_NO_THROW(hevdp::app::check_output_location((dir / "new" / "deeper").string(), "out"));
+  EXPECT_NO_THROW(hevdp::app::check_output_location(dir.string(), "out"));
   EXPECT_EQ(names(dir), std::vector<std::string>{"file"});  // the probe leaves nothing
 }
 

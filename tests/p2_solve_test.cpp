@@ -83,23 +83,32 @@ TEST(P2Solve, DeterministicToTheBit) {
 
 // A sweep solves many points on one P2Solver: each must give the bits a fresh
 // solver gives, whatever was solved before (params_changed re-prepares the stage).
-void expect_reuse_matches_fresh(const std::string& backend) {
+// The reference backend runs the full state x control grid: a coarser grid
+// keeps its three solves short (the property does not depend on the grid).
+void expect_reuse_matches_fresh(const std::string& backend, dp::UniformRange soc_grid) {
   const Vehicle v = parametric_vehicle();
   const Cycle c = nedc();
   SolveSettings settings = cpu_backend();
-  settings.backend.kind = backend;
-  P2Solver solver(v, c, coarse(), settings);
+  settings.backend.kind = hevdp::dp::parse_backend(backend);
+  const auto options = [&](const Penalties& p) {
+    P2Options o = coarse(p);
+    o.soc_grid = soc_grid;
+    return o;
+  };
+  P2Solver solver(v, c, options({}), settings);
   solver.solve({2, 5, 1}, "before");
   const Penalties second{0.5, 0, 3};
   const P2Run reused = solver.solve(second, "x");
-  const P2Run fresh = solve_p2(v, c, coarse(second), settings, "x");
+  const P2Run fresh = solve_p2(v, c, options(second), settings, "x");
   EXPECT_TRUE(testing::same_step_bits(reused, fresh)) << backend;
   EXPECT_EQ(std::memcmp(&reused.summary.total_cost_g, &fresh.summary.total_cost_g, sizeof(double)), 0) << backend;
   EXPECT_EQ(reused.summary.penalties.reserve_g, 3);
 }
 
-TEST(P2Solve, OneSolverForManyPenaltiesGivesFreshBitsOnCpu) { expect_reuse_matches_fresh("cpu"); }
-TEST(P2Solve, OneSolverForManyPenaltiesGivesFreshBitsOnTheReference) { expect_reuse_matches_fresh("reference"); }
+TEST(P2Solve, OneSolverForManyPenaltiesGivesFreshBitsOnCpu) { expect_reuse_matches_fresh("cpu", coarse().soc_grid); }
+TEST(P2Solve, OneSolverForManyPenaltiesGivesFreshBitsOnTheReference) {
+  expect_reuse_matches_fresh("reference", {0.4, 0.005, 0.8});
+}
 
 TEST(P2Solve, EachPenaltyReducesItsMetricAndCostsFuel) {
   const Vehicle v = parametric_vehicle();

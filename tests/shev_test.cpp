@@ -189,7 +189,7 @@ TEST(ShevBits, TwoStateOnEveryBackend) {
 
 ShevRun solve_cpu(const ShevOptions& o) {
   ShevSettings settings;
-  settings.backend.kind = "cpu";
+  settings.backend.kind = hevdp::dp::Backend::cpu;
   ShevSolver solver(shared_data(), o, settings);
   return solver.solve("test");
 }
@@ -230,7 +230,7 @@ TEST(ShevCheckpoints, TwoStateCheckpointedGivesTheFullStoresTrajectory) {
   o.soc_grid = {0.4, 0.005, 0.8};
   for (const char* backend : {"cpu", "opencl"}) {
     ShevSettings full_settings;
-    full_settings.backend.kind = backend;
+    full_settings.backend.kind = hevdp::dp::parse_backend(backend);
     ShevSolver full_solver(shared_data(), o, full_settings);
     const dp::MemoryEstimate full_estimate = full_solver.memory_estimate();
     ASSERT_EQ(full_estimate.checkpoint_spacing, 0);

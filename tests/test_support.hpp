@@ -68,7 +68,7 @@ inline P2Summary point(double fuel_g, double shifts_per_min, double reserve) {
 // prove that every backend gives the scalar reference's bits.
 inline SolveSettings cpu_backend() {
   SolveSettings s;
-  s.backend.kind = "cpu";
+  s.backend.kind = hevdp::dp::Backend::cpu;
   return s;
 }
 

@@ -56,7 +56,7 @@ int main() {
     double first_total = 0;
     for (const char* kind : {"reference", "cpu", "opencl"}) {
       dp::BackendChoice choice;
-      choice.kind = kind;  // "opencl" fails (InputError) when no device with fp64 is there
+      choice.kind = hevdp::dp::parse_backend(kind);  // "opencl" fails (InputError) when no device with fp64 is there
       auto stage = dp::make_bellman_stage(problem, model, choice, [](const std::string& message, bool warning) {
         std::fprintf(stderr, "%s%s\n", warning ? "warning: " : "", message.c_str());
       });

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     const hevdp::Cycle mission = hevdp::concatenate(parts, "mission");
 
     hevdp::SolveSettings settings;
-    settings.backend.kind = "cpu";
+    settings.backend.kind = hevdp::dp::Backend::cpu;
     hevdp::P2Solver solver(vehicle, mission, options, settings);
     std::printf("%s on %s: %.0f s, %.2f km\n", vehicle.name.c_str(), mission.name.c_str(), mission.duration_s(),
                 mission.distance_m() / 1000);

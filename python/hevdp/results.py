@@ -1,50 +1,35 @@
-"""Result: what a solving command produced, as the files the CLI writes into
-its --out folder, read as plain dicts (the JSON) and numpy arrays (the
-trajectory columns)."""
+"""Result: what a solve, study, sweep or tune returned, from memory: its main
+document as a dict (what summary.json, study.json, sweep.json or tune.json
+hold) and its trajectories as numpy arrays; the result folder's files only
+when asked for (files, save)."""
 import io
-import json
 
-import numpy as np
-
-from . import _hevdp
-
-# The trajectory columns that hold integers (P2Step's int fields); the mode
-# column holds names; every other column is a float64.
-INTEGER_COLUMNS = {"gear", "engine_on"}
-TEXT_COLUMNS = {"mode"}
-
-_DOCUMENT = {"solve": "summary.json", "study": "study.json", "sweep": "sweep.json", "tune": "tune.json"}
-
-
-def trajectory_columns(csv_text):
-    """A trajectory CSV as {column: numpy array}; the floats are read back
-    exactly (the CSV holds each double's shortest round-trip text)."""
-    lines = csv_text.splitlines()
-    header = lines[0].split(",")
-    fields = list(zip(*(line.split(",") for line in lines[1:]))) or [()] * len(header)
-    columns = {}
-    for name, values in zip(header, fields):
-        if name in TEXT_COLUMNS:
-            columns[name] = np.array(values, dtype=str)
-        elif name in INTEGER_COLUMNS:
-            columns[name] = np.array([int(v) for v in values], dtype=np.int64)
-        else:
-            columns[name] = np.array([float(v) for v in values], dtype=np.float64)
-    return columns
 
 
 class Result:
-    """command: solve, study, sweep or tune. files: {file name: text}, the
-    result folder the CLI writes (save() writes it). data: its main JSON
-    (summary.json, study.json, sweep.json or tune.json) as a dict."""
+    """command: solve, study, sweep or tune. data: the main document as a dict."""
 
-    def __init__(self, command, files):
-        self.command = command
-        self.files = dict(files)
-        self.data = json.loads(self.files[_DOCUMENT[command]])
+    def __init__(self, native):
+        self._native = native
+        self.command = native.command
+        self.data = native.document
+        self._tables = None
 
     def __repr__(self):
-        return f"<hevdp.Result of {self.command}: {', '.join(self.files)}>"
+        return f"<hevdp.Result of {self.command}>"
+
+    @property
+    def tables(self):
+        """{name: {column: numpy array}}: solve: trajectory, costate; study:
+        trajectory_<strategy>, costate_<strategy>."""
+        if self._tables is None:
+            self._tables = self._native.tables
+        return self._tables
+
+    @property
+    def files(self):
+        """The result folder's files as the CLI writes them: {file name: text}."""
+        return dict(self._native.files())
 
     @property
     def summary(self):
@@ -63,18 +48,19 @@ class Result:
         """solve: the trajectory, {column: numpy array}."""
         if self.command != "solve":
             raise AttributeError(f"a {self.command} has trajectories (study) or none; see .trajectories")
-        return trajectory_columns(self.files["trajectory.csv"])
+        return self.tables["trajectory"]
+
+    @property
+    def costate(self):
+        """solve (p2): the DP costate along the trajectory, {column: numpy array}; NaN where undefined."""
+        return self.tables["costate"]
 
     @property
     def trajectories(self):
         """{strategy or solve name: {column: numpy array}}."""
-        out = {}
-        for name, text in self.files.items():
-            if name == "trajectory.csv":
-                out[self.data["name"]] = trajectory_columns(text)
-            elif name.startswith("trajectory_") and name.endswith(".csv"):
-                out[name[len("trajectory_"):-len(".csv")]] = trajectory_columns(text)
-        return out
+        if self.command == "solve":
+            return {self.data["name"]: self.trajectory}
+        return {name[len("trajectory_"):]: t for name, t in self.tables.items() if name.startswith("trajectory_")}
 
     def to_pandas(self, strategy=None):
         """A pandas DataFrame: solve: the trajectory; study: one row per
@@ -94,4 +80,4 @@ class Result:
 
     def save(self, out_dir):
         """Writes the result folder as the CLI's --out, completely or not at all."""
-        _hevdp.write_files(str(out_dir), list(self.files.items()))
+        self._native.save(str(out_dir))

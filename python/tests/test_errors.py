@@ -1,6 +1,7 @@
 """Errors arrive as Python exceptions with the CLI's messages in Python's
 words: where the CLI names a flag (--soc-grid) the module names the keyword
-(soc_grid); none crashes the interpreter."""
+(soc_grid); a keyword the command does not take, or a value of the wrong
+type, is a TypeError naming it; none crashes the interpreter."""
 import re
 
 import pytest
@@ -32,13 +33,14 @@ def test_a_missing_file_and_bad_options_raise_the_cli_messages(tmp_path):
     message = cli_error("solve", "--cycle", missing, "--out", tmp_path / "out")
     with pytest.raises(hevdp.InputError, match="no such file") as caught:
         hevdp.solve(cycle=str(missing))
-    assert message == "hevdp: error: " + str(caught.value)
+    what = f"{missing}: no such file, and no built-in cycle of that name"
+    assert message == f"hevdp: error: --cycle {what} (`hevdp cycle list`)"
+    assert str(caught.value) == f"cycle {what} (hevdp.builtin_cycles())"
     message = cli_error("solve", "--backend", "gpu", "--out", tmp_path / "out")
     with pytest.raises(hevdp.InputError) as caught:
         hevdp.solve(backend="gpu")
-    assert "--backend" in message and "gpu" in message
-    assert "backend" in str(caught.value) and "--" not in str(caught.value)
-    assert str(caught.value) == message.replace("--backend", "backend")
+    assert message == "hevdp: error: --backend gpu: expected auto, opencl, cpu or reference"
+    assert str(caught.value) == "backend gpu: expected auto, opencl, cpu or reference"
     message = cli_error("solve", "--soc-grid", "0.8:0.1:0.4", "--out", tmp_path / "out")
     with pytest.raises(hevdp.InputError) as caught:
         hevdp.solve(soc_grid="0.8:0.1:0.4")
@@ -46,6 +48,13 @@ def test_a_missing_file_and_bad_options_raise_the_cli_messages(tmp_path):
     assert str(caught.value) == "soc_grid: HI must exceed LO (an empty grid), got '0.8:0.1:0.4'"
     with pytest.raises(TypeError, match="soc_grd"):
         hevdp.solve(soc_grd="0.4:0.1:0.8")
+    with pytest.raises(TypeError, match="soc_init: expected float"):
+        hevdp.solve(soc_init="0.6")
+    with pytest.raises(hevdp.InputError, match=r"^soc_init: 'nan' is not a number within \[0, 1\]$"):
+        hevdp.solve(soc_init=float("nan"))
+    # a grid as numbers is checked as its text is
+    with pytest.raises(hevdp.InputError, match="^soc_grid: HI must exceed LO"):
+        hevdp.solve(soc_grid=(0.8, 0.1, 0.4))
 
 
 def test_an_unreachable_final_window_raises(urban, tmp_path):
@@ -58,7 +67,12 @@ def test_an_unreachable_final_window_raises(urban, tmp_path):
     message = cli_error("solve", "-q", "--cycle", short, *cli_arguments(options), "--out", tmp_path / "out")
     with pytest.raises(hevdp.InputError, match=r"final soc window \[0.79, 0.8\]") as caught:
         hevdp.solve(cycle=str(short), **options)
-    assert message == "hevdp: error: " + str(caught.value)
+    # the same text, each front end naming the fields its way
+    assert "lower soc_final_min, raise soc_init or widen soc_grid" in str(caught.value)
+    in_cli_words = str(caught.value)
+    for keyword in ("soc_final_min", "soc_init", "soc_grid"):
+        in_cli_words = in_cli_words.replace(keyword, "--" + keyword.replace("_", "-"))
+    assert message == "hevdp: error: " + in_cli_words
     message = cli_error("solve", "-q", "--cycle", urban, *cli_arguments(COARSE), "--initial-gear", "9",
                         "--out", tmp_path / "gear")
     assert re.fullmatch(r"hevdp: error: --initial-gear 9: the vehicle has gears 1 to \d", message), message

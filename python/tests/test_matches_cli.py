@@ -120,11 +120,11 @@ def test_mission_vehicle_and_constraint_options_equal_the_cli(tmp_path):
     # --mission, --vehicle NAME and the constraint handling's options, each
     # spelled as the CLI spells it in a CLI process, as keywords in the module.
     common = dict(COARSE, mission="artemis_urban", vehicle="p2-table1-parametric", soc_init=0.62)
-    for i, extra in enumerate([{"no_brake_blending": True}, {"final_soc_penalty": 50.0, "clip_infeasible": True}]):
+    cases = [({"brake_blending": False}, ["--no-brake-blending"]),
+             ({"final_soc_penalty": 50.0, "clip_infeasible": True}, ["--final-soc-penalty", "50.0", "--clip-infeasible"])]
+    for i, (extra, flags) in enumerate(cases):
         options = dict(common, **extra)
-        flags = ["--" + k.replace("_", "-") for k, v in options.items() if v is True]
-        cli = cli_solve(tmp_path, f"cli{i}", *cli_arguments({k: v for k, v in options.items() if v is not True}),
-                        *flags)
+        cli = cli_solve(tmp_path, f"cli{i}", *cli_arguments(common), *flags)
         result = hevdp.solve(**options)
         assert_same_trajectory(result.trajectory, cli / "trajectory.csv")
         assert without_timings(result.summary) == without_timings(read_json(cli / "summary.json"))

@@ -57,16 +57,20 @@ def test_nedc_and_missions():
     assert twice.duration_s == 2360 and [p["name"] for p in twice.phases] == [nedc.name, nedc.name]
 
 
-def test_options_are_the_cli_defaults():
+def test_options_are_the_requests_fields_with_the_cli_defaults():
+    # the defaults as the CLI states them in its help (README's usage), not as the module reports them
     solve = {o["name"]: o for o in hevdp.options("solve")}
-    assert solve["soc-grid"]["default"] == "0.4:0.001:0.8"  # README's usage
-    assert solve["backend"]["default"] == "auto"
-    assert solve["stored-policy"]["flag"] and "out" not in solve
-    assert {"vehicle", "cycle", "mission", "final-soc-penalty", "clip-infeasible"} <= set(solve)
-    assert solve["no-brake-blending"]["flag"] and solve["clip-infeasible"]["flag"]
+    assert solve["soc_grid"]["default"] == "0.4:0.001:0.8" and solve["alpha_grid"]["default"] == "0:0.05:2"
+    assert solve["backend"]["default"] == "auto" and solve["soc_init"]["default"] == 0.6
+    assert solve["stored_policy"]["default"] is False and solve["brake_blending"]["default"] is True
+    assert "out" not in solve and "quiet" not in solve
+    assert {"vehicle", "cycle", "mission", "final_soc_penalty", "clip_infeasible", "gear_penalty"} <= set(solve)
     study = {o["name"]: o for o in hevdp.options("study")}
     # no fixed default: the factors stored for the vehicle solved
-    assert "study_factors.json" in study["study-gear-penalty"]["description"]
+    assert study["study_gear_penalty"]["default"] is None and "gear_penalty" not in study
+    shev = {o["name"]: o for o in hevdp.options("solve", model="shev")}
+    assert shev["experiment"]["default"] == "base" and shev["temperature_grid"]["default"] is None
+    assert "alpha_grid" not in shev
 
 
 def test_backends_and_devices():

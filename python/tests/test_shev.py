@@ -36,5 +36,5 @@ def test_solve_equals_the_cli_process(tmp_path, experiment, extra):
 
 
 def test_p2_options_are_refused_for_shev():
-    with pytest.raises(ValueError, match="alpha"):
+    with pytest.raises(TypeError, match="alpha_grid"):
         hevdp.solve(model="shev", alpha_grid="0:0.5:2")

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/p2_setup.hpp"
 #include "cli/command_line.hpp"
 #include "host/dp_policy_store.hpp"
 
@@ -35,14 +36,15 @@ int main(int argc, char** argv) {
   const std::string prefix = argv[2];
   cli::CommandLine cl;
   cl.app.parse(argc - 2, argv + 2);  // "solve ARGS..." as the program's own argv after its name
-  const cli::MissionOptions& o = cl.solve_options;
-  auto group = cli::single_process();
-  const cli::Setup setup = cli::make_setup(o, cli::load_vehicle(o), cli::load_mission(o), *group);
-  SolveSettings settings = cli::solve_settings(o, *group);
+  const app::P2Request& o = cl.solve_request.p2;
+  auto group = app::single_process();
+  app::RunListener silent;
+  const app::Setup setup = app::load_setup(o, silent, *group);
+  SolveSettings settings = app::solve_settings(o, silent);
   settings.full_store = true;  // it reads a stage's rows from the sink
   P2Solver solver(setup.vehicle, setup.cycle, setup.options, settings);
   bool dumped = false;
-  solver.solve(cl.penalties, cl.name, {}, [&](const dp::Problem& problem, const dp::Solution& s, const P2Run&) {
+  solver.solve(cl.solve_request.penalties, cl.solve_request.name, {}, [&](const dp::Problem& problem, const dp::Solution& s, const P2Run&) {
     if (stage < 0 || stage > problem.n_stages - 1) throw std::runtime_error("stage out of range");
     const std::size_t n = static_cast<std::size_t>(s.n_states);
     write_raw(prefix + ".cost_to_go", s.cost_to_go_at(stage), n * sizeof(dp_real));

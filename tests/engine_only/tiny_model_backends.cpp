@@ -34,7 +34,7 @@ int main() {
     Solution reference;
     for (const char* kind : {"reference", "cpu", "opencl"}) {
       BackendChoice choice;
-      choice.kind = kind;
+      choice.kind = hevdp::dp::parse_backend(kind);
       auto stage = make_bellman_stage(problem, model, choice, [](const std::string&, bool) {});
       const Solution s = solve_backward(problem, model, *stage, std::size_t(1) << 30);
       if (std::string(kind) == "reference") {

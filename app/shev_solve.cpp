@@ -1,0 +1,205 @@
+// hevdp solve --model shev: the series-hybrid benchmark (docs/shev.md).
+#include <fmt/format.h>
+
+#include "app/build_info.hpp"
+#include "app/field_checks.hpp"
+#include "app/run_requests.hpp"
+#include "app/dp_export_files.hpp"
+#include "model/errors.hpp"
+#include "model/shev/shev_physics.h"
+#include "model/shev/shev_solve.hpp"
+
+namespace hevdp::app {
+namespace {
+
+shev::ShevOptions shev_options(const ShevSolveRequest& r) {
+  shev::ShevOptions s;
+  s.experiment = shev::parse_experiment(r.experiment, "experiment");
+  if (r.soc_grid) {
+    check_grid(*r.soc_grid, "soc_grid");
+    s.soc_grid = *r.soc_grid;
+  }
+  if (r.temperature_grid) {
+    if (!shev::has_temperature_state(s))
+      throw InputError(about_field("temperature_grid"), "{temperature_grid}: only the two-state experiment has a temperature state");
+    check_grid(*r.temperature_grid, "temperature_grid");
+    s.temperature_grid = *r.temperature_grid;
+  }
+  if (r.u_grid) {
+    check_grid(*r.u_grid, "u_grid");
+    s.u_grid = *r.u_grid;
+  }
+  s.current_limits = r.battery_current_limits;
+  if (r.published_ocv_quirk && shev::has_temperature_state(s))
+    throw InputError(about_field("published_ocv_quirk"),
+                     "{published_ocv_quirk}: the two-state experiment's published code has no such quirk");
+  s.published_ocv_quirk = r.published_ocv_quirk;
+  if (r.memory_limit_mib) check_number(*r.memory_limit_mib, 1, 1099511627776.0, "memory_limit_mib", "from 1 to 2^40 MiB");
+  check_backend_choice(r.backend);
+  return s;
+}
+
+nlohmann::ordered_json grid_json(const dp::UniformRange& r) { return r.to_string(); }
+
+nlohmann::ordered_json summary_json_of(const shev::ShevSummary& s, bool two_state) {
+  nlohmann::ordered_json j{{"hevdp", build_info_json()}};
+  j["model"] = "shev";
+  j["name"] = s.name;
+  j["experiment"] = shev::experiment_name(s.experiment);
+  j["data"] = s.data_source;
+  j["fuel_g"] = s.fuel_g;
+  j["soc_initial"] = s.soc_initial;
+  j["soc_final"] = s.soc_final;
+  j["soc_final_in_window"] = s.soc_final_in_window;
+  if (two_state) {
+    j["temperature_initial_C"] = s.temperature_initial_C;
+    j["temperature_final_C"] = s.temperature_final_C;
+    j["temperature_max_C"] = s.temperature_max_C;
+  }
+  j["published_evaluation"] = {{"method", "control sequence re-simulated with Kutta's 3/8 rule, fuel by the "
+                                          "trapezoidal rule with u = 0 appended (the thesis's shev_dynaprog.m)"},
+                               {"fuel_g", s.published_evaluation.fuel_g},
+                               {"soc_final", s.published_evaluation.soc_final}};
+  if (two_state) j["published_evaluation"]["temperature_final_C"] = s.published_evaluation.temperature_final_C;
+  j["battery_current"] = {{"limits_enforced", s.current_limits},
+                          {"limit_A", s.current_limit_A},
+                          {"max_A", s.battery_current_max_A},
+                          {"min_A", s.battery_current_min_A},
+                          {"steps_above_limit", s.steps_above_current_limit}};
+  j["feasible"] = s.feasible;
+  j["grid"] = {{"soc", grid_json(s.soc_grid)}, {"u", grid_json(s.u_grid)}};
+  if (two_state) j["grid"]["temperature_C"] = grid_json(s.temperature_grid);
+  j["n_states"] = s.n_states;
+  j["n_controls"] = s.n_controls;
+  j["n_stages"] = s.n_stages;
+  j["backend"] = s.backend;
+  j["device"] = s.device;
+  j["solve_seconds"] = s.solve_seconds;
+  j["memory_mode"] = s.checkpoint_spacing > 0 ? "checkpointed" : "full";
+  if (s.checkpoint_spacing > 0) {
+    j["checkpoints"] = s.checkpoints;
+    j["checkpoint_spacing"] = s.checkpoint_spacing;
+  }
+  return j;
+}
+
+Table trajectory_table(const shev::ShevRun& run) {
+  Table t;
+  const std::size_t n = run.steps.size();
+  const auto real = [&](const char* name, auto field) {
+    Column& c = t.add(name, Column::Kind::real);
+    for (std::size_t k = 0; k < n; ++k) c.reals.push_back(field(k, run.steps[k]));
+  };
+  Column& step = t.add("step", Column::Kind::integer);
+  for (std::size_t k = 0; k < n; ++k) step.integers.push_back(static_cast<long long>(k));
+  using S = shev::ShevStep;
+  real("time_s", [](std::size_t, const S& s) { return s.time_s; });
+  real("speed_m_per_s", [](std::size_t, const S& s) { return s.speed_mps; });
+  real("motor_power_W", [](std::size_t, const S& s) { return s.motor_power_W; });
+  real("u", [](std::size_t, const S& s) { return s.u; });
+  real("gen_power_W", [](std::size_t, const S& s) { return s.gen_power_W; });
+  real("battery_power_W", [](std::size_t, const S& s) { return s.battery_power_W; });
+  real("battery_current_A", [](std::size_t, const S& s) { return s.battery_current_A; });
+  real("soc", [](std::size_t, const S& s) { return s.soc; });
+  real("temperature_C", [](std::size_t, const S& s) { return s.temperature_C; });
+  real("fuel_g", [](std::size_t, const S& s) { return s.fuel_g; });
+  real("soc_next", [&](std::size_t k, const S&) { return k + 1 == n ? run.soc_end : run.steps[k + 1].soc; });
+  real("temperature_next_C", [&](std::size_t k, const S&) {
+    return k + 1 == n ? run.temperature_end_C : run.steps[k + 1].temperature_C;
+  });
+  return t;
+}
+
+hdf5_export::DpExportLabels shev_labels(bool two_state) {
+  hdf5_export::DpExportLabels l;
+  l.stage_inputs = {"motor_electric_power_W"};
+  l.cost_unit = "g";
+  l.violation_unit = two_state ? "soc or degC (the larger distance)" : "soc";
+  l.descriptions = {
+      {"/states/soc", "battery state of charge at the stage's start (fraction)"},
+      {"/controls/u", "gen-set electric power as a share of its maximum"},
+      {"/stage_inputs/motor_electric_power_W", "e-machine electric power at the stage's left node, W"},
+      {"/cost_to_go", "cost-to-go in g of fuel; the last row is the terminal cost"},
+      {"/violation", "level-set value of the constraints (grid bounds, final soc window): <= 0 where they can be "
+                     "met (docs/dp_engine.md); the last row is the terminal violation"},
+      {"/policy", "optimal control per stage and state as a flat index into /controls/u"},
+  };
+  if (two_state)
+    l.descriptions.emplace_back("/states/battery_temperature_C", "battery temperature at the stage's start, degC");
+  return l;
+}
+
+}  // namespace
+
+ShevSolveResult solve_shev(const ShevSolveRequest& r, RunListener& listener) {
+  const shev::ShevOptions options = shev_options(r);
+  shev::ShevData data = r.shev_data.empty() ? shev::builtin_shev_data() : shev::load_shev_data_dir(r.shev_data);
+  const bool two_state = shev::has_temperature_state(options);
+  shev::check_shev_options(data, options);
+  const auto group = single_process();
+  DpExportFiles exports(r.export_dp, r.memory_limit_mib, shev::shev_problem_shape(data, options),
+                        shev::shev_memory_estimate(data, options, r.backend), 1, listener, *group);
+  shev::ShevSettings settings;
+  if (r.memory_limit_mib) settings.memory_limit_bytes = static_cast<std::size_t>(*r.memory_limit_mib * 1024 * 1024);
+  settings.backend = r.backend;
+  settings.notice = [&listener](const std::string& message, bool warning) { listener.notice(message, warning); };
+  settings.stop = listener.stop;
+  settings.full_store = exports.enabled();
+  const std::string& name = r.name;
+  if (listener.wants_progress())
+    settings.progress = [&listener, &name](int done, int total) { listener.progress(name, done, total); };
+  listener.notice(fmt::format("series hybrid, experiment {}, data {}: {} stages, {} states x {} controls",
+                              r.experiment, data.source, data.cycle_time_s.size() - 1,
+                              shev::shev_problem_shape(data, options).n_states(), options.u_grid.count()),
+                  false);
+  shev::ShevSolver solver(std::move(data), options, settings);
+  if (listener.wants_progress()) listener.progress(name, 0, solver.problem().n_stages);
+  shev::ShevSolutionSink sink;
+  if (exports.enabled())
+    sink = [&](const dp::Problem& problem, const dp::Solution& solution, const shev::ShevRun& run) {
+      exports.write("", problem, solution, shev_labels(two_state),
+                    {{"hevdp_version", std::string(hevdp_version())},
+                     {"hevdp_revision", std::string(hevdp_revision())},
+                     {"model", std::string("shev")},
+                     {"experiment", r.experiment},
+                     {"data", run.summary.data_source},
+                     {"soc_grid", options.soc_grid.to_string()},
+                     {"u_grid", options.u_grid.to_string()},
+                     {"temperature_grid", two_state ? options.temperature_grid.to_string() : std::string("none")},
+                     {"current_limits", static_cast<long long>(options.current_limits)},
+                     {"forward_pass", std::string("value_based")},
+                     {"backend", run.summary.backend},
+                     {"device", run.summary.device}});
+    };
+  const shev::ShevRun run = solver.solve(name, sink);
+  if (!run.summary.feasible)
+    throw std::runtime_error(fmt::format(
+        "{}: the forward pass reaches a state with no feasible control at step {} of {}; a finer grid may help", name,
+        run.summary.first_infeasible_step, run.steps.size()));
+  if (!run.summary.soc_final_in_window)
+    listener.notice(fmt::format("{}: final soc {:.6f} lies outside the final window [{}, {}]", name,
+                                run.summary.soc_final, solver.data().soc_final_window[0],
+                                solver.data().soc_final_window[1]),
+                    true);
+  exports.commit();
+  ShevSolveResult result;
+  result.options = options;
+  result.data_json = shev::shev_data_json_text(solver.data());
+  result.summary = run.summary;
+  result.trajectory = trajectory_table(run);
+  return result;
+}
+
+nlohmann::ordered_json shev_summary_json(const ShevSolveResult& result) {
+  return summary_json_of(result.summary, shev::has_temperature_state(result.options));
+}
+
+ResultFiles shev_solve_files(const ShevSolveResult& result) {
+  ResultFiles files;
+  files.add("summary.json", shev_summary_json(result).dump(2) + "\n");
+  files.add("trajectory.csv", table_csv(result.trajectory));
+  files.add("shev_data.json", result.data_json);
+  return files;
+}
+
+}  // namespace hevdp::app

@@ -1,9 +1,0 @@
-#include "cli/build_info.hpp"
-
-namespace hevdp::cli {
-
-std::string version_text() { return std::string("hevdp ") + hevdp_version() + " (revision " + hevdp_revision() + ")"; }
-
-nlohmann::ordered_json build_info_json() { return {{"version", hevdp_version()}, {"revision", hevdp_revision()}}; }
-
-}  // namespace hevdp::cli
