@@ -10,6 +10,14 @@ endif()
 
 # Bit identity with the OpenCL kernels: no contraction into FMA, no fast-math.
 add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
+# The glue around the numerics (the application layer, the CLI, the export,
+# the Python bindings, the test programs' own files) runs no hot loop: -O1
+# compiles it in about half the time of -O3. The engine, the models and
+# their stages stay at the build type's level. The bits do not depend on it:
+# no contraction and SSE2 arithmetic at every level (README, Floating point).
+function(hevdp_glue target)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+endfunction()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
@@ -147,18 +155,21 @@ target_link_libraries(hevdp_export PUBLIC hevdp_dp)
 target_include_directories(hevdp_export PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(hevdp_export PRIVATE ${HDF5_DEFINITIONS})
 target_link_libraries(hevdp_export PUBLIC ${HDF5_LIBRARIES})
+hevdp_glue(hevdp_export)
 # The application layer: typed requests in, results in memory out (app/run_requests.hpp),
 # for every front end.
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 list(FILTER APP_SOURCES EXCLUDE REGEX ".*/process_group_mpi\\.cpp$")
 add_library(hevdp_app STATIC ${APP_SOURCES} ${CMAKE_BINARY_DIR}/build_info.cpp)
 target_link_libraries(hevdp_app PUBLIC hevdp_model hevdp_export)
+hevdp_glue(hevdp_app)
 # The command line: CLI11 options bound to the requests, files and tables written.
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 list(FILTER CLI_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(hevdp_cli STATIC ${CLI_SOURCES})
 set_target_properties(hevdp_dp hevdp_model hevdp_export hevdp_app hevdp_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(hevdp_cli PUBLIC hevdp_app CLI11::CLI11)
+hevdp_glue(hevdp_cli)
 target_compile_definitions(hevdp_cli PRIVATE
   HEVDP_PYTHON="${plot_python}" HEVDP_PLOT_SCRIPT="${CMAKE_SOURCE_DIR}/plot/hevdp_plot.py")
 add_executable(hevdp cli/main.cpp)

@@ -21,6 +21,7 @@ set(HEVDP_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/hevdp)
 # NO_EXTRAS: no link-time optimization (slow on CI, and the libraries are plain objects anyway).
 pybind11_add_module(_hevdp MODULE NO_EXTRAS bindings.cpp keywords.cpp released_call.cpp)
 target_link_libraries(_hevdp PRIVATE hevdp_app)
+hevdp_glue(_hevdp)
 set_target_properties(_hevdp PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${HEVDP_PYTHON_PACKAGE_DIR})
 
 # The package's Python files beside the compiled part, so that the build tree

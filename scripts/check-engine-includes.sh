@@ -29,8 +29,10 @@ cp tests/integrator_model.h tests/integrator_problem.hpp tests/engine_only/tiny_
 kernel_files=("$src"/kernels/*)
 cmake "-DOUT=$src/embedded_kernels.cpp" "-DFILES=$(IFS='|'; echo "${kernel_files[*]}")" -P cmake/embed_sources.cmake
 cmake "-DOUT=$src/embedded_test_models.cpp" "-DFILES=$src/tests/integrator_model.h" -P cmake/embed_sources.cmake
-# The engine's flags (CMakeLists.txt): bit identity needs no contraction and no fast-math.
-flags=(-std=c++17 -O2 -ffp-contract=off -fno-fast-math -fopenmp
+# The engine's flags (CMakeLists.txt): bit identity needs no contraction and no
+# fast-math. No optimization: this checks what the engine includes and links,
+# and -O0 compiles it in a fraction of the time (the bits do not depend on it).
+flags=(-std=c++17 -O0 -ffp-contract=off -fno-fast-math -fopenmp
        -DCL_HPP_TARGET_OPENCL_VERSION=120 -DCL_HPP_MINIMUM_OPENCL_VERSION=120 -DCL_HPP_ENABLE_EXCEPTIONS
        -I"$src" -I"$src/kernels" -I"$src/include")
 sources=("$src"/host/*.cpp "$src/embedded_kernels.cpp")

@@ -5,8 +5,9 @@
 #
 # What runs here, to fit CI's time: cycle_test, vehicle_io_test,
 # dp_engine_test and ownership_test (P2Solver built from temporaries) whole; structure_aware_test and opencl_test on the tiny model
-# (the OpenCL tests on PoCL: batched transfers, work-group sizes, fallbacks,
-# refusals); the index and shape tests of memory_estimate_test. What does not:
+# (the OpenCL tests on PoCL: batched transfers, work-group sizes, the engine's
+# device fallback, refusals); the index and shape tests of memory_estimate_test. What does not:
+# the fallbacks through the program (OpenCl.NoPlatform*, UnknownDevice*),
 # the p2 comparisons of the fast stages with the full-grid reference (minutes
 # under the sanitizers), the CLI, study, tuning and p2 solve suites and the
 # peak-RSS tests (the sanitizers' own memory would fail those); the release
@@ -17,10 +18,14 @@ cd "$(dirname "$0")/.."
 # program:gtest filter
 runs=(cycle_test:'*' vehicle_io_test:'*' dp_engine_test:'*' ownership_test:'*'
       structure_aware_test:'*Tiny*:*Ties*'
-      opencl_test:'*Tiny*:*DeviceWith*:*NoPlatform*:*UnknownDevice*:*GridTooLarge*'
+      opencl_test:'*Tiny*:*DeviceWith*:*InTheEngine*:*GridTooLarge*'
       memory_estimate_test:'IndexRange.*:ProblemShape.*')
 flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all"
+# Without the program (HEVDP_TESTS_BUILD_PROGRAM=OFF): the tests run here run
+# the engine and the loaders in process, so the build compiles the engine, the
+# models and these tests, not the application layer and the CLI.
 CC=clang CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DHEVDP_MPI=OFF -DHEVDP_BUILD_BENCH=OFF \
+  -DHEVDP_PYTHON_MODULE=OFF -DHEVDP_TESTS_BUILD_PROGRAM=$([ "${1:-}" = "--all" ] && echo ON || echo OFF) \
   "-DCMAKE_CXX_FLAGS=$flags" > /dev/null
 if [ "${1:-}" = "--all" ]; then
   cmake --build build-asan -j "$(nproc)"

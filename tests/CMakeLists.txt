@@ -23,17 +23,32 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/plane_model_lanes.cpp PR
 add_library(hevdp_oracle STATIC ${CMAKE_CURRENT_SOURCE_DIR}/oracle/p2_brute_force.cpp)
 target_link_libraries(hevdp_oracle PRIVATE nlohmann_json::nlohmann_json)
 
+# The test programs of the application layer and the CLI link those; the
+# others link the models and the engine alone (so that the sanitizer's build,
+# scripts/sanitize.sh, compiles no more than what it runs).
+set(tests_of_the_application cli_test dp_export_test input_error_test output_dir_test report_test)
+# Off in the sanitizer's build: it runs none of the tests that run the program.
+option(HEVDP_TESTS_BUILD_PROGRAM "Build the hevdp program with the test programs (some run it)" ON)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE hevdp_cli hevdp_test_models GTest::gtest_main)
+  if(name IN_LIST tests_of_the_application)
+    target_link_libraries(${name} PRIVATE hevdp_cli)
+  endif()
+  target_link_libraries(${name} PRIVATE hevdp_model hevdp_test_models GTest::gtest_main)
+  # Its model's stages are compiled in its own file, and it solves large grids with them.
+  if(NOT name STREQUAL "analytic_optimum_test")
+    hevdp_glue(${name})
+  endif()
   target_compile_definitions(${name} PRIVATE
     HEVDP_SHARED_DATA="${HEVDP_SHARED_DATA}"
     HEVDP_BINARY="$<TARGET_FILE:hevdp>"
     HEVDP_MAKE_VEHICLES="$<TARGET_FILE:hevdp-make-vehicles>"
     HEVDP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  add_dependencies(${name} hevdp hevdp-make-vehicles)
+  if(HEVDP_TESTS_BUILD_PROGRAM)
+    add_dependencies(${name} hevdp hevdp-make-vehicles)
+  endif()
   if(name STREQUAL "cli_test" AND HEVDP_WITH_MPI)
     target_compile_definitions(${name} PRIVATE HEVDP_WITH_MPI)  # the hevdp binary runs under mpirun
   endif()

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "host/backend.hpp"
 #include "host/opencl_stage.hpp"
 #include "integrator_problem.hpp"
 #include "model/builtin_vehicles.hpp"
@@ -71,9 +72,10 @@ using testing::coarse_p2_options;
 Cycle artemis_urban() { return testing::shared_artemis_urban(); }
 
 // Which bits the OpenCL runs are compared with: the scalar reference's, or
-// the cpu structure-aware stage's where structure_aware_test has compared
-// that one with the reference on the same problems (the default grid, where
-// the reference alone takes most of this test's time).
+// the cpu structure-aware stage's (the default grid, where the reference
+// alone would take most of this test's time): structure_aware_test compares
+// that one with the reference there for the fuel-optimal strategy and the
+// gear penalty, and for every strategy on the coarse grid.
 enum class Against { reference, cpu_compared_with_the_reference };
 
 // lanes: of the line-form kernel (structure-aware only): 1 as on GPUs, 8 as on CPU devices.
@@ -214,6 +216,29 @@ TEST(OpenCl, UnknownDeviceFallsBackWithAutoAndFailsWithOpencl) {
   EXPECT_NE(a.stderr_text.find("--device 99"), std::string::npos) << a.stderr_text;
   const testing::ProgramRun o = hevdp_with_env("", "solve --backend opencl --device 99");
   EXPECT_EQ(o.exit_code, 2) << o.stderr_text;
+}
+
+// The same choice in the engine itself, as a library user makes it (and the
+// sanitizer's run, which does not run the program, checks it).
+TEST(OpenCl, UnknownDeviceFallsBackWithAutoAndFailsWithOpenclInTheEngine) {
+  const Problem p = integrator_problem({1, -1}, 0);
+  const IntegratorModel model;
+  BackendChoice choice;
+  choice.device = 99;
+  std::vector<std::pair<std::string, bool>> notices;
+  const auto notice = [&](const std::string& text, bool warning) { notices.emplace_back(text, warning); };
+  const std::unique_ptr<BellmanStage> fallback = make_bellman_stage(p, model, choice, notice);
+  EXPECT_EQ(fallback->kind(), StageKind::structure_aware);
+  ASSERT_EQ(notices.size(), 1u);
+  EXPECT_TRUE(notices[0].second);  // a warning, named with the field's id for the front end to word
+  EXPECT_NE(notices[0].first.find("{device} 99"), std::string::npos) << notices[0].first;
+  choice.kind = Backend::opencl;
+  try {
+    make_bellman_stage(p, model, choice, notice);
+    ADD_FAILURE() << "an unknown device was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.fields().front(), "backend") << e.what();
+  }
 }
 
 TEST(OpenCl, GridTooLargeForTheDeviceIsRefused) {

@@ -3,6 +3,8 @@
 // model and on the p2 problem (coarse and default grids, all four strategies).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <omp.h>
 
 #include <cstring>
@@ -36,11 +38,14 @@ TEST(StructureAware, TinyModelIdenticalToTheFullGrid) {
     expect_identical(integrator_problem({1, -2, 0, 2, 1, -1, 1, 1, -2, 0, 1}, switch_cost), model, "integrator");
 }
 
-void expect_p2_identical(const dp::UniformRange& soc, const dp::UniformRange& alpha) {
+// `strategies`: how many of the paper's four, in order (fuel-optimal first).
+void expect_p2_identical(const dp::UniformRange& soc, const dp::UniformRange& alpha, std::size_t strategies = 4) {
   const Cycle urban = testing::shared_artemis_urban();
   const Vehicle v = parametric_vehicle();
   const P2Model model;
-  for (const Strategy& s : paper_strategies(stored_study_factors(v.name))) {
+  std::vector<Strategy> all = paper_strategies(stored_study_factors(v.name));
+  all.resize(std::min(strategies, all.size()));
+  for (const Strategy& s : all) {
     P2Options o;
     o.soc_grid = soc;
     o.alpha_grid = alpha;
@@ -59,7 +64,13 @@ Problem urban_coarse_problem() {
   return build_p2_problem(parametric_vehicle(), testing::shared_artemis_urban(), testing::coarse_p2_options({0.3, 8, 1}));
 }
 
-TEST(StructureAware, P2DefaultGridIdenticalToTheFullGrid) { expect_p2_identical({0.4, 0.001, 0.8}, {0.0, 0.05, 2.0}); }
+// The default grid (401 soc states: the last lanes are padding) with the
+// fuel-optimal strategy and the gear penalty, a memory dimension's penalty;
+// every penalty is compared on the coarse grid above, where the reference
+// takes a quarter of the time.
+TEST(StructureAware, P2DefaultGridIdenticalToTheFullGrid) {
+  expect_p2_identical({0.4, 0.001, 0.8}, {0.0, 0.05, 2.0}, 2);
+}
 
 TEST(StructureAware, P2IdenticalOnEveryInstructionSet) {
   // The vectorized loops exist once per instruction set: every build this

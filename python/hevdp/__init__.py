@@ -5,8 +5,10 @@ electric vehicles under driveability constraints (docs/python.md).
     r = hevdp.solve(mission="artemis", vehicle="p2-table1-em4hev", backend="cpu")
     r.summary["fuel_l_per_100km"], r.trajectory["soc"]
 
-solve, study, sweep and tune take the options of the CLI's commands of the
-same name, with the same defaults (hevdp.options("solve") lists them).
+solve, study, sweep and tune run the application layer's requests in this
+process: one keyword per request field, with the defaults and checks the CLI's
+options of the same name have (hevdp.options("solve") lists them); results
+come from memory as dicts and numpy arrays.
 """
 from ._hevdp import (
     Cycle,
