@@ -181,6 +181,9 @@ if(HEVDP_WITH_MPI)
   target_link_libraries(hevdp_mpi PUBLIC hevdp_app MPI::MPI_CXX)
   target_compile_definitions(hevdp_mpi PUBLIC HEVDP_WITH_MPI)
   target_link_libraries(hevdp PRIVATE hevdp_mpi)
+  # The program as a build without MPI makes it (scripts/check-without-mpi.sh).
+  add_executable(hevdp-single-process cli/main.cpp)
+  target_link_libraries(hevdp-single-process PRIVATE hevdp_cli)
 endif()
 # Writes model/vehicles/*.json from the generators and ../shared/data.
 add_executable(hevdp-make-vehicles tools/make_vehicles.cpp)
@@ -188,7 +191,12 @@ target_link_libraries(hevdp-make-vehicles PRIVATE hevdp_model)
 # Writes model/shev/shev-wltp3.json from ../shared/data/shev.
 add_executable(hevdp-make-shev-data tools/make_shev_data.cpp)
 target_link_libraries(hevdp-make-shev-data PRIVATE hevdp_model)
-message(STATUS "hevdp ${PROJECT_VERSION} (revision ${hevdp_revision}): MPI ${HEVDP_WITH_MPI}, plot interpreter ${plot_python}")
+if(HEVDP_WITH_MPI)
+  set(mpi_state ON)
+else()
+  set(mpi_state OFF)
+endif()
+message(STATUS "hevdp ${PROJECT_VERSION} (revision ${hevdp_revision}): MPI ${mpi_state}, plot interpreter ${plot_python}")
 
 include(cmake/install.cmake)
 

@@ -125,6 +125,11 @@ PyResult run_request(const std::string& command, const py::dict& keywords, bool 
 }
 
 PyResult run_command(const std::string& command, const py::dict& keywords, bool quiet, const py::object& progress) {
+  if (command == "solve" && keywords.contains("model")) {
+    const std::string model = py::str(keywords["model"]).cast<std::string>();
+    if (model != "p2" && model != "shev")
+      throw InputError(about_field("model"), "{model} " + model + ": expected p2 or shev");
+  }
   if (command == "solve" && keywords.contains("model") && py::str(keywords["model"]).cast<std::string>() == "shev") {
     py::dict rest;
     for (const auto& [k, v] : keywords)

@@ -25,10 +25,9 @@ main_packages=(
 # (HEVDP_MPI=ON), h5py and Octave to read the HDF5 export back, the Python
 # module's build and pytest suite (HEVDP_PYTHON_MODULE=ON), clang with its
 # sanitizer and libFuzzer runtimes (sanitize.sh, fuzz.sh), `script` for the
-# terminal progress test, GNU time for the benchmarks, and ccache, with which
-# the test command's second build (without MPI) reuses the first's objects.
+# terminal progress test and GNU time for the benchmarks.
 test_packages=(
-  bsdutils time ccache
+  bsdutils time
   libgtest-dev libbenchmark-dev
   pocl-opencl-icd clinfo
   libopenmpi-dev openmpi-bin

@@ -9,12 +9,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh all  # the main job's packages and the tests'
-# The build without MPI (check-without-mpi.sh) compiles the engine, model and
-# CLI files with the same flags as this one: a compiler cache gives it this
-# build's objects (CMake reads the launcher from the environment when it
-# first configures a build folder).
-export CCACHE_DIR=${CCACHE_DIR:-$PWD/build-cache}
-export CMAKE_CXX_COMPILER_LAUNCHER=ccache CMAKE_C_COMPILER_LAUNCHER=ccache
 # Every part on (the main job may have configured build/ without them).
 bash scripts/build.sh -DHEVDP_MPI=ON -DHEVDP_PYTHON_MODULE=ON -DHEVDP_BUILD_TESTS=ON -DHEVDP_BUILD_BENCH=ON
 ctest --test-dir build --output-on-failure -j 2

@@ -26,7 +26,7 @@ target_link_libraries(hevdp_oracle PRIVATE nlohmann_json::nlohmann_json)
 # The test programs of the application layer and the CLI link those; the
 # others link the models and the engine alone (so that the sanitizer's build,
 # scripts/sanitize.sh, compiles no more than what it runs).
-set(tests_of_the_application cli_test dp_export_test input_error_test output_dir_test report_test)
+set(tests_of_the_application app_request_test cli_test dp_export_test input_error_test output_dir_test report_test)
 # Off in the sanitizer's build: it runs none of the tests that run the program.
 option(HEVDP_TESTS_BUILD_PROGRAM "Build the hevdp program with the test programs (some run it)" ON)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
