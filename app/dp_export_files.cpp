@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "app/build_info.hpp"
+#include "app/field_checks.hpp"
 #include "export/dp_export_size.hpp"
 #include "export/dp_export_writer.hpp"
 #include "app/report.hpp"
@@ -124,7 +125,7 @@ DpExportFiles::DpExportFiles(const std::optional<std::string>& export_dp, const 
   if (!export_dp) return;
   check_location(path_);
   const hdf5_export::DpExportSize size = hdf5_export::estimate_dp_export(shape);
-  const std::size_t limit = memory_limit_mib ? static_cast<std::size_t>(*memory_limit_mib * 1048576.0)
+  const std::size_t limit = memory_limit_mib ? memory_limit_bytes(memory_limit_mib)
                                                : dp::available_memory_bytes();
   if (solve.total() > limit)  // without the export the solve would run checkpointed, in bounded memory
     throw InputError({{"export_dp", "memory_limit_mib"}, {}, 0},

@@ -21,6 +21,14 @@ void check_grid(const dp::UniformRange& range, const std::string& field) {
   }
 }
 
+void check_memory_limit(const std::optional<double>& mib) {
+  if (mib) check_number(*mib, 1, 1099511627776.0, "memory_limit_mib", "from 1 to 2^40 MiB");
+}
+
+std::size_t memory_limit_bytes(const std::optional<double>& mib) {
+  return mib ? static_cast<std::size_t>(*mib * 1048576.0) : 0;
+}
+
 void check_backend_choice(const dp::BackendChoice& choice) {
   const int local = choice.opencl.local_size;
   if (local != dp::OpenClOptions::kAuto && local < 0)

@@ -48,8 +48,7 @@ void check_p2_request(const P2Request& r) {
   if (r.soc_final_min) check_number(*r.soc_final_min, 0, 1, "soc_final_min", "within [0, 1]");
   if (r.soc_final_max) check_number(*r.soc_final_max, 0, 1, "soc_final_max", "within [0, 1]");
   if (r.final_soc_penalty) check_number(*r.final_soc_penalty, 0, 1e12, "final_soc_penalty", "from 0 to 1e12 g");
-  // From 1 MiB (less cannot hold a solve) to 2^40 MiB (beyond, bytes overflow 64 bits).
-  if (r.memory_limit_mib) check_number(*r.memory_limit_mib, 1, 1099511627776.0, "memory_limit_mib", "from 1 to 2^40 MiB");
+  check_memory_limit(r.memory_limit_mib);
   if (!r.cycle.empty() && !r.mission.empty())
     throw InputError({{"cycle", "mission"}, {}, 0}, "{cycle} and {mission}: one or the other, not both");
   if (r.cycle_given && (!r.cycle.empty() || !r.mission.empty()))
@@ -134,7 +133,7 @@ ResultFiles setup_files(const Setup& setup) {
 
 SolveSettings solve_settings(const P2Request& r, RunListener& listener) {
   SolveSettings s;
-  if (r.memory_limit_mib) s.memory_limit_bytes = static_cast<std::size_t>(*r.memory_limit_mib * 1024 * 1024);
+  s.memory_limit_bytes = memory_limit_bytes(r.memory_limit_mib);
   s.stored_policy = r.stored_policy;
   s.full_store = r.export_dp.has_value();  // the export reads every stage's rows
   s.backend = r.backend;

@@ -34,7 +34,7 @@ shev::ShevOptions shev_options(const ShevSolveRequest& r) {
     throw InputError(about_field("published_ocv_quirk"),
                      "{published_ocv_quirk}: the two-state experiment's published code has no such quirk");
   s.published_ocv_quirk = r.published_ocv_quirk;
-  if (r.memory_limit_mib) check_number(*r.memory_limit_mib, 1, 1099511627776.0, "memory_limit_mib", "from 1 to 2^40 MiB");
+  check_memory_limit(r.memory_limit_mib);
   check_backend_choice(r.backend);
   return s;
 }
@@ -137,10 +137,11 @@ ShevSolveResult solve_shev(const ShevSolveRequest& r, RunListener& listener) {
   const bool two_state = shev::has_temperature_state(options);
   shev::check_shev_options(data, options);
   const auto group = single_process();
-  DpExportFiles exports(r.export_dp, r.memory_limit_mib, shev::shev_problem_shape(data, options),
+  const dp::ProblemShape shape = shev::shev_problem_shape(data, options);
+  DpExportFiles exports(r.export_dp, r.memory_limit_mib, shape,
                         shev::shev_memory_estimate(data, options, r.backend), 1, listener, *group);
   shev::ShevSettings settings;
-  if (r.memory_limit_mib) settings.memory_limit_bytes = static_cast<std::size_t>(*r.memory_limit_mib * 1024 * 1024);
+  settings.memory_limit_bytes = memory_limit_bytes(r.memory_limit_mib);
   settings.backend = r.backend;
   settings.notice = [&listener](const std::string& message, bool warning) { listener.notice(message, warning); };
   settings.stop = listener.stop;
@@ -150,7 +151,7 @@ ShevSolveResult solve_shev(const ShevSolveRequest& r, RunListener& listener) {
     settings.progress = [&listener, &name](int done, int total) { listener.progress(name, done, total); };
   listener.notice(fmt::format("series hybrid, experiment {}, data {}: {} stages, {} states x {} controls",
                               r.experiment, data.source, data.cycle_time_s.size() - 1,
-                              shev::shev_problem_shape(data, options).n_states(), options.u_grid.count()),
+                              shape.n_states(), options.u_grid.count()),
                   false);
   shev::ShevSolver solver(std::move(data), options, settings);
   if (listener.wants_progress()) listener.progress(name, 0, solver.problem().n_stages);

@@ -125,15 +125,14 @@ PyResult run_request(const std::string& command, const py::dict& keywords, bool 
 }
 
 PyResult run_command(const std::string& command, const py::dict& keywords, bool quiet, const py::object& progress) {
-  if (command == "solve" && keywords.contains("model")) {
-    const std::string model = py::str(keywords["model"]).cast<std::string>();
-    if (model != "p2" && model != "shev")
-      throw InputError(about_field("model"), "{model} " + model + ": expected p2 or shev");
-  }
-  if (command == "solve" && keywords.contains("model") && py::str(keywords["model"]).cast<std::string>() == "shev") {
-    py::dict rest;
-    for (const auto& [k, v] : keywords)
-      if (py::str(k).cast<std::string>() != "model") rest[k] = v;
+  // solve's model keyword picks the request; the request's keywords are the rest.
+  const std::string model = keywords.contains("model") ? py::str(keywords["model"]).cast<std::string>() : "p2";
+  py::dict rest;
+  for (const auto& [k, v] : keywords)
+    if (command != "solve" || py::str(k).cast<std::string>() != "model") rest[k] = v;
+  if (command == "solve" && model != "p2" && model != "shev")
+    throw InputError(about_field("model"), "{model} " + model + ": expected p2 or shev");
+  if (command == "solve" && model == "shev") {
     return run_request<app::ShevSolveRequest>(command, rest, quiet, progress, [](const app::ShevSolveRequest& r,
                                                                                   app::RunListener& l, app::ProcessGroup&) {
       auto result = std::make_shared<app::ShevSolveResult>(app::solve_shev(r, l));
@@ -141,10 +140,7 @@ PyResult run_command(const std::string& command, const py::dict& keywords, bool 
                       [result] { return app::shev_solve_files(*result); }};
     });
   }
-  if (command == "solve") {
-    py::dict rest;
-    for (const auto& [k, v] : keywords)
-      if (py::str(k).cast<std::string>() != "model" || py::str(v).cast<std::string>() != "p2") rest[k] = v;
+  if (command == "solve")
     return run_request<app::SolveRequest>(command, rest, quiet, progress, [](const app::SolveRequest& r,
                                                                              app::RunListener& l, app::ProcessGroup& g) {
       auto result = std::make_shared<app::SolveResult>(app::solve(r, l, g));
@@ -152,7 +148,6 @@ PyResult run_command(const std::string& command, const py::dict& keywords, bool 
                       {{"trajectory", result->solved.trajectory}, {"costate", result->solved.costate}},
                       [result] { return app::solve_files(*result); }};
     });
-  }
   if (command == "study")
     return run_request<app::StudyRequest>(command, keywords, quiet, progress, [](const app::StudyRequest& r,
                                                                                  app::RunListener& l, app::ProcessGroup& g) {
