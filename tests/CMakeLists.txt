@@ -27,6 +27,11 @@ target_link_libraries(hevdp_oracle PRIVATE nlohmann_json::nlohmann_json)
 # others link the models and the engine alone (so that the sanitizer's build,
 # scripts/sanitize.sh, compiles no more than what it runs).
 set(tests_of_the_application app_request_test cli_test dp_export_test input_error_test output_dir_test report_test)
+# Test programs whose own files instantiate the stages' templates and run
+# them on real grids (the full-grid reference above all): -O0 would take
+# them from about 4 to 10 minutes of the suite; -O1 runs them as fast as -O3.
+set(tests_that_instantiate_stages checkpoint_test impossible_stages_test opencl_test p2_solve_test plane_stage_test
+    shev_test structure_aware_test)
 # Off in the sanitizer's build: it runs none of the tests that run the program.
 option(HEVDP_TESTS_BUILD_PROGRAM "Build the hevdp program with the test programs (some run it)" ON)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
@@ -37,9 +42,13 @@ foreach(src ${TEST_SOURCES})
     target_link_libraries(${name} PRIVATE hevdp_cli)
   endif()
   target_link_libraries(${name} PRIVATE hevdp_model hevdp_test_models GTest::gtest_main)
-  # Its model's stages are compiled in its own file, and it solves large grids with them.
-  if(NOT name STREQUAL "analytic_optimum_test")
+  # analytic_optimum_test's model and stages are compiled in its own file, and
+  # it solves large grids with them: the build type's level.
+  if(name STREQUAL "analytic_optimum_test")
+  elseif(name IN_LIST tests_that_instantiate_stages)
     hevdp_glue(${name})
+  else()
+    hevdp_test_program(${name})
   endif()
   target_compile_definitions(${name} PRIVATE
     HEVDP_SHARED_DATA="${HEVDP_SHARED_DATA}"
@@ -71,7 +80,7 @@ endforeach()
 add_executable(engine_only_tiny_model ${CMAKE_CURRENT_SOURCE_DIR}/engine_only/tiny_model_backends.cpp)
 target_include_directories(engine_only_tiny_model PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(engine_only_tiny_model PRIVATE hevdp_test_models)
-hevdp_glue(engine_only_tiny_model)
+hevdp_test_program(engine_only_tiny_model)
 add_test(NAME engine_only_tiny_model COMMAND engine_only_tiny_model)
 
 set(controller_fixture ${CMAKE_CURRENT_BINARY_DIR}/controller_fixture)

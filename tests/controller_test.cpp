@@ -82,7 +82,7 @@ TEST(EcmsController, ChoosesTheBruteForceMinimumOfTheHamiltonian) {
               set_p2_penalties(pk.params, pen);
               const dp_real x[3] = {soc, (dp_real)prev_gear, (dp_real)prev_on};
               P2StageChoices choices;
-              p2_stage_choices(pk, k, x, 0.4, 0.8, choices);
+              p2_stage_choices(pk, pk.controls.flat_values(), k, x, 0.4, 0.8, choices);
               P2ControllerInput in;
               in.speed_mps = pk.exo_at(k)[P2_EXO_SPEED_MPS];
               in.soc = soc;

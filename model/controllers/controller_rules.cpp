@@ -275,7 +275,7 @@ namespace {
 
 // Reads a rules file's fields, naming the file and the field's path in
 // every complaint.
-struct Reader {
+struct RulesReader {
   std::string source;
   [[noreturn]] void fail(const std::string& path, const std::string& what) const {
     throw InputError(fmt::format("{}: field '{}': {}", source, path, what));
@@ -354,7 +354,7 @@ struct Reader {
 }  // namespace
 
 RuleSet rules_from_json(const Json& j, const std::string& source, const Vehicle& vehicle) {
-  const Reader r{source};
+  const RulesReader r{source};
   if (!j.is_object()) r.fail("", "expected a JSON object");
   if (r.text(j, "", "format") != "hevdp-controller-rules") r.fail("format", "expected \"hevdp-controller-rules\"");
   if (r.number(j, "", "format_version") != 1) r.fail("format_version", "this hevdp reads version 1");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 
 namespace hevdp {
 
@@ -19,6 +20,27 @@ EcmsTrial try_ecms(const EcmsSettings& e, const Vehicle& vehicle, const std::vec
   return t;
 }
 
+// The candidates are independent simulations, so they run side by side; each
+// trial's arithmetic is the same whichever thread runs it, and a failure is
+// reported as the first failing candidate's, as in a serial loop.
+std::vector<EcmsTrial> try_ecms_each(const std::vector<EcmsSettings>& candidates, const Vehicle& vehicle,
+                                     const std::vector<Cycle>& missions, const P2Options& options) {
+  const int n = static_cast<int>(candidates.size());
+  std::vector<EcmsTrial> trials(candidates.size());
+  std::vector<std::exception_ptr> failures(candidates.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int i = 0; i < n; ++i) {
+    try {
+      trials[i] = try_ecms(candidates[i], vehicle, missions, options);
+    } catch (...) {
+      failures[i] = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& f : failures)
+    if (f) std::rethrow_exception(f);
+  return trials;
+}
+
 EcmsCalibrationResult calibrate_a_ecms(StrategyRules& rules, const Vehicle& vehicle, const std::vector<Cycle>& missions,
                                        const P2Options& options_in, const EcmsCalibration& cal) {
   P2Options options = options_in;
@@ -26,16 +48,24 @@ EcmsCalibrationResult calibrate_a_ecms(StrategyRules& rules, const Vehicle& vehi
   const Battery& b = vehicle.battery;
   const double battery_J_per_soc = 3600.0 * b.capacity_Ah * b.nominal_voltage_V;
   const double kinetic_per_fraction = 0.5 * vehicle.body.mass_kg / battery_J_per_soc;
-  std::vector<EcmsCalibrationResult> all;
+  std::vector<EcmsSettings> candidates;
+  std::vector<double> fractions;
   for (double kp : cal.kp_g_per_soc2)
     for (double fraction : cal.kinetic_fraction) {
       EcmsSettings e = rules.ecms;
       e.kp_g_per_soc2 = kp;
       e.kinetic_soc_per_mps2 = fraction * kinetic_per_fraction;
-      const EcmsTrial t = try_ecms(e, vehicle, missions, options);
-      all.push_back({kp, fraction, e.kinetic_soc_per_mps2, t.inside && t.worst_soc_error <= cal.soc_band,
-                     t.worst_soc_error, t.cost_corrected_g, 0});
+      candidates.push_back(e);
+      fractions.push_back(fraction);
     }
+  const std::vector<EcmsTrial> trials = try_ecms_each(candidates, vehicle, missions, options);
+  std::vector<EcmsCalibrationResult> all;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    const EcmsSettings& e = candidates[i];
+    const EcmsTrial& t = trials[i];
+    all.push_back({e.kp_g_per_soc2, fractions[i], e.kinetic_soc_per_mps2,
+                   t.inside && t.worst_soc_error <= cal.soc_band, t.worst_soc_error, t.cost_corrected_g, 0});
+  }
   // The least cost in the band, then the strongest feedback within
   // cost_margin of it: the training missions cannot tell the gains that
   // cost (nearly) nothing apart, and on a mission they did not see the
@@ -77,12 +107,18 @@ StartAmortizationResult calibrate_start_amortization(StrategyRules& rules, const
     const double T = f * rules.dp_engine_on_run_median_s;
     if (T > r.candidates_s.back()) r.candidates_s.push_back(T);
   }
-  r.cost_corrected_g = INFINITY;
+  std::vector<EcmsSettings> candidates;
   for (double T : r.candidates_s) {
     EcmsSettings e = rules.ecms;
     e.kp_g_per_soc2 = e.kinetic_soc_per_mps2 = 0;
     e.start_amortization_s = T;
-    const EcmsTrial t = try_ecms(e, vehicle, missions, options);
+    candidates.push_back(e);
+  }
+  const std::vector<EcmsTrial> trials = try_ecms_each(candidates, vehicle, missions, options);
+  r.cost_corrected_g = INFINITY;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    const double T = r.candidates_s[i];
+    const EcmsTrial& t = trials[i];
     r.costs_g.push_back(t.inside ? t.cost_corrected_g : NAN);
     if (t.inside && t.cost_corrected_g < r.cost_corrected_g) {
       r.cost_corrected_g = t.cost_corrected_g;

@@ -36,6 +36,9 @@ struct EcmsTrial {
 
 EcmsTrial try_ecms(const EcmsSettings& settings, const Vehicle& vehicle, const std::vector<Cycle>& missions,
                    const P2Options& options);
+// try_ecms of each candidate, in their order (run in parallel).
+std::vector<EcmsTrial> try_ecms_each(const std::vector<EcmsSettings>& candidates, const Vehicle& vehicle,
+                                     const std::vector<Cycle>& missions, const P2Options& options);
 
 struct EcmsCalibrationResult {
   double kp_g_per_soc2 = 0, kinetic_fraction = 0, kinetic_soc_per_mps2 = 0;

@@ -9,11 +9,10 @@
 
 namespace hevdp {
 
-void p2_stage_choices(const dp::Problem& problem, int stage, const dp_real* x, double soc_lo, double soc_hi,
-                      P2StageChoices& c) {
+void p2_stage_choices(const dp::Problem& problem, const std::vector<dp_real>& u, int stage, const dp_real* x,
+                      double soc_lo, double soc_hi, P2StageChoices& c) {
   const dp_real* p = problem.params.data();
   const dp_real* exo = problem.exo_at(stage);
-  const std::vector<dp_real> u = problem.controls.flat_values();
   const int nu = problem.controls.n_dims();
   c.n_controls = static_cast<int>(problem.controls.n_controls());
   c.n_gears = problem.controls.dims()[P2_U_GEAR].values.size();
@@ -86,9 +85,10 @@ P2Run simulate_p2_controller(const Vehicle& vehicle, const Cycle& cycle, const P
   f.n_dims = 3;
   f.states = p2_initial_state(options);
   P2StageChoices choices;
+  const std::vector<dp_real> flat_controls = problem.controls.flat_values();
   for (int k = 0; k < problem.n_stages; ++k) {
     const dp_real x[3] = {f.states[3 * k], f.states[3 * k + 1], f.states[3 * k + 2]};
-    p2_stage_choices(problem, k, x, soc_lo, soc_hi, choices);
+    p2_stage_choices(problem, flat_controls, k, x, soc_lo, soc_hi, choices);
     P2ControllerInput in;
     in.stage = k;
     in.speed_mps = problem.exo_at(k)[P2_EXO_SPEED_MPS];

@@ -59,9 +59,10 @@ P2Run simulate_p2_controller(const Vehicle& vehicle, const Cycle& cycle, const P
                              const P2Controller& controller, const P2SimulationSettings& settings);
 
 // The stage's choices at a state, through the shared header (p2_prepare_control,
-// p2_prepare_state, p2_line_cost, p2_line_next, p2_line_memory, p2_memory_penalty).
-void p2_stage_choices(const dp::Problem& problem, int stage, const dp_real* x, double soc_lo, double soc_hi,
-                      P2StageChoices& out);
+// p2_prepare_state, p2_line_cost, p2_line_next, p2_line_memory, p2_memory_penalty);
+// flat_controls is problem.controls.flat_values(), made once per run.
+void p2_stage_choices(const dp::Problem& problem, const std::vector<dp_real>& flat_controls, int stage,
+                      const dp_real* x, double soc_lo, double soc_hi, P2StageChoices& out);
 
 // Of the admissible controls, the one minimizing key(u); ties to the lowest
 // index. Without an admissible one, the feasible one least outside the soc

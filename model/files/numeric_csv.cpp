@@ -24,7 +24,7 @@ namespace hevdp {
 namespace {
 
 template <unsigned N>
-using Reader = io::CSVReader<N, io::trim_chars<' ', '\t'>, io::no_quote_escape<','>, io::throw_on_overflow,
+using FccpReader = io::CSVReader<N, io::trim_chars<' ', '\t'>, io::no_quote_escape<','>, io::throw_on_overflow,
                              io::empty_line_comment>;
 
 std::string joined(const std::vector<std::string>& columns) {
@@ -53,7 +53,7 @@ std::string describe(const io::error::base& e, const std::vector<std::string>& c
 template <unsigned N>
 unsigned read_n(const std::string& text, const std::string& path, const std::vector<std::string>& columns,
                 CsvHeader header, const CsvRow& row) {
-  Reader<N> csv(path, text.data(), text.data() + text.size());
+  FccpReader<N> csv(path, text.data(), text.data() + text.size());
   const io::ignore_column policy = header == CsvHeader::exactly ? io::ignore_no_column : io::ignore_extra_column;
   std::array<std::string, N> names;
   std::copy(columns.begin(), columns.end(), names.begin());

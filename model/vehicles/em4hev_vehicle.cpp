@@ -23,8 +23,6 @@ namespace {
 // Table 1's ratings.
 constexpr double kEngineRatedPower_W = 52e3;
 constexpr double kEngineDisplacement_l = 0.9;
-constexpr double kEmRatedPower_W = 30e3;
-constexpr double kEmMaxTorque_Nm = 200.0;
 constexpr double kBatteryCapacity_Ah = 5.3;
 constexpr double kBatteryNominalVoltage_V = 295.0;
 constexpr double kEmPowerCapStep_rad_s = 10.0;
@@ -127,7 +125,7 @@ Curve over_whole_soc_range(const Curve& c) {
 // and every 10 rad/s above it, so that the solver's linear interpolation
 // follows the hyperbola to 0.1 % (its chord overshoots P by (dw)^2 / (4 w1 w2)).
 Curve capped_torque_limit(const Curve& data, double k, double power_W, double sign) {
-  const double corner = power_W / kEmMaxTorque_Nm;
+  const double corner = power_W / kTable1EmMaxTorque_Nm;
   std::vector<double> speeds(data.x.data(), data.x.data() + data.x.size());
   for (double w = corner; w < data.x[data.x.size() - 1]; w += kEmPowerCapStep_rad_s) speeds.push_back(w);
   std::sort(speeds.begin(), speeds.end());
@@ -165,8 +163,8 @@ EMachine make_e_machine(const DataSet& d, double k) {
   EMachine m;
   m.coupler_ratio = 1.0;
   m.speed_max_rad_s = d.scalar("mot.maxSpd");
-  m.torque_max_Nm = capped_torque_limit(d.curve("mot_maxTrq.csv", "speed_rad_s", "torque_max_Nm"), k, kEmRatedPower_W, 1);
-  m.torque_min_Nm = capped_torque_limit(d.curve("mot_minTrq.csv", "speed_rad_s", "torque_min_Nm"), k, kEmRatedPower_W, -1);
+  m.torque_max_Nm = capped_torque_limit(d.curve("mot_maxTrq.csv", "speed_rad_s", "torque_max_Nm"), k, kTable1EmRatedPower_W, 1);
+  m.torque_min_Nm = capped_torque_limit(d.curve("mot_minTrq.csv", "speed_rad_s", "torque_min_Nm"), k, kTable1EmRatedPower_W, -1);
   m.efficiency = d.map("mot_effMap.csv", "efficiency");
   m.efficiency.y *= k;
   return m;
@@ -192,7 +190,7 @@ Vehicle em4hev_table1_vehicle(const std::string& data_dir) {
   const DataSet d(data_dir);
   const double engine_k = kEngineRatedPower_W / d.scalar("eng.maxPwr");
   const Curve em_data_max = d.curve("mot_maxTrq.csv", "speed_rad_s", "torque_max_Nm");
-  const double em_k = kEmMaxTorque_Nm / em_data_max.y.maxCoeff();
+  const double em_k = kTable1EmMaxTorque_Nm / em_data_max.y.maxCoeff();
   const double data_voltage_V = d.scalar("batt.nomEnergy") / d.scalar("batt.nomCap");
   const double parallel = kBatteryCapacity_Ah / d.scalar("batt.nomCap");
   const double series = kBatteryNominalVoltage_V / data_voltage_V;

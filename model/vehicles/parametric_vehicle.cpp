@@ -84,10 +84,7 @@ Engine make_engine() {
 }
 
 // ---- E-machine: permanent-magnet synchronous, 30 kW, 200 Nm ----
-constexpr double kEmRatedPower_W = 30e3;
-constexpr double kEmMaxTorque_Nm = 200.0;
-
-double em_torque_limit(double w) { return std::min(kEmMaxTorque_Nm, kEmRatedPower_W / std::max(w, 1e-9)); }
+double em_torque_limit(double w) { return std::min(kTable1EmMaxTorque_Nm, kTable1EmRatedPower_W / std::max(w, 1e-9)); }
 
 // Loss model: copper (k_c T^2), iron (k_i w^1.5), windage (k_w w^3) and a
 // constant part; calibrated to a 94 % peak. Efficiency is floored at 50 %

@@ -194,9 +194,9 @@ const std::map<std::string, std::vector<std::string>>& schema_keys() {
 // Reading: presence and types. The values themselves are the Validator's, so
 // that a hand-built Vehicle is held to the same rules.
 
-class Reader : PathWalker {
+class VehicleReader : PathWalker {
  public:
-  Reader(const Json& root, std::string source) : source_(std::move(source)), node_(&root) {
+  VehicleReader(const Json& root, std::string source) : source_(std::move(source)), node_(&root) {
     if (!root.is_object()) fail(source_, "", fmt::format("expected a JSON object at the top level, got {}", root.type_name()));
     reject_unknown_keys();
   }
@@ -569,7 +569,7 @@ Json vehicle_to_json(const Vehicle& vehicle) {
 
 Vehicle vehicle_from_json(const Json& json, const std::string& source_name) {
   Vehicle vehicle;
-  Reader reader(json, source_name);
+  VehicleReader reader(json, source_name);
   walk_schema(reader, vehicle);
   validate_vehicle(vehicle, source_name);
   return vehicle;
