@@ -3,5 +3,5 @@
 # (e.g. -DHEVDP_MPI=OFF).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@"
+cmake $(bash scripts/cmake-generator.sh build) -S . -B build -DCMAKE_BUILD_TYPE=Release "$@"
 cmake --build build -j "$(nproc)"

@@ -9,11 +9,17 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 bash scripts/install.sh "$tmp/prefix" > /dev/null
 data=$root/../shared/data
+build_example() {
+  cmake -S "examples/$1" -B "$tmp/build-$1" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$tmp/prefix" > /dev/null
+  cmake --build "$tmp/build-$1" > /dev/null
+}
+# Side by side: each is a small project whose configure step runs on one core.
+pids=()
 for example in p2_study own_model app_solve; do
-  cmake -S examples/$example -B "$tmp/build-$example" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$tmp/prefix" \
-    > /dev/null
-  cmake --build "$tmp/build-$example" -j "$(nproc)" > /dev/null
+  build_example "$example" &
+  pids+=($!)
 done
+for pid in "${pids[@]}"; do wait "$pid"; done
 "$tmp/build-own_model/own_model"
 "$tmp/build-app_solve/app_solve" 0.4:0.002:0.8
 "$tmp/build-p2_study/p2_study" "$root/model/vehicles/p2-table1-parametric.json" "$data/cycles/artemis_urban.csv" \

@@ -8,9 +8,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
-CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug -DHEVDP_BUILD_FUZZ=ON -DHEVDP_BUILD_TESTS=OFF \
+CXX=clang++ cmake $(bash scripts/cmake-generator.sh build-fuzz) -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug -DHEVDP_BUILD_FUZZ=ON -DHEVDP_BUILD_TESTS=OFF \
   -DHEVDP_BUILD_BENCH=OFF -DHEVDP_MPI=OFF > /dev/null
-cmake --build build-fuzz -j "$(nproc)" --target cycle_csv_fuzz vehicle_json_fuzz
+cmake --build build-fuzz -j "$(nproc)" --target fuzzers
 run() {  # target, seed folders...
   local target=$1
   shift
@@ -28,6 +28,13 @@ run() {  # target, seed folders...
     return "$status"
   fi
 }
-run cycle_csv_fuzz "$PWD/tests/fuzz/cycle_seeds"
-run vehicle_json_fuzz "$PWD/tests/fuzz/vehicle_seeds" "$PWD/model/vehicles"
+# Side by side: each fuzzer runs on one core.
+run cycle_csv_fuzz "$PWD/tests/fuzz/cycle_seeds" &
+cycle=$!
+run vehicle_json_fuzz "$PWD/tests/fuzz/vehicle_seeds" "$PWD/model/vehicles" &
+vehicle=$!
+status=0
+wait "$cycle" || status=$?
+wait "$vehicle" || status=$?
+[ "$status" -eq 0 ] || exit "$status"
 echo "fuzz: both loaders ran ${seconds} s each without a crash"

@@ -14,7 +14,7 @@ set -euo pipefail
 # figures and writes the report. No OpenCL driver: `--backend auto` runs on
 # the CPU backend (same bits) where no device is installed.
 main_packages=(
-  g++ cmake make git
+  g++ cmake make ninja-build git
   libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev libfccp-dev
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers
   libhdf5-dev

@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh main
 # Only what the program needs (none of the test-only packages is installed):
 # no tests, benchmarks, Python module, Octave MEX or MPI.
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DHEVDP_BUILD_TESTS=OFF -DHEVDP_BUILD_BENCH=OFF \
+cmake $(bash scripts/cmake-generator.sh build) -S . -B build -DCMAKE_BUILD_TYPE=Release -DHEVDP_BUILD_TESTS=OFF -DHEVDP_BUILD_BENCH=OFF \
   -DHEVDP_PYTHON_MODULE=OFF -DHEVDP_OCTAVE_MEX=OFF -DHEVDP_MPI=OFF > /dev/null
 cmake --build build -j "$(nproc)" --target hevdp
 hevdp=./build/hevdp

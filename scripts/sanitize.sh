@@ -23,19 +23,19 @@ runs=(cycle_test:'*' vehicle_io_test:'*' dp_engine_test:'*' ownership_test:'*'
 # -O0: every access stays in the code for the sanitizers to see, and the
 # build takes about 200 s here against 340 s at -O1; the tests run here are
 # small enough that the slower code costs less than the compiler saves.
-flags="-O0 -g -fno-omit-frame-pointer -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all"
+flags="-O0 -gline-tables-only -fno-omit-frame-pointer -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all"
 # Without the program (HEVDP_TESTS_BUILD_PROGRAM=OFF): the tests run here run
 # the engine and the loaders in process, so the build compiles the engine, the
 # models and these tests, not the application layer and the CLI.
-CC=clang CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DHEVDP_MPI=OFF -DHEVDP_BUILD_BENCH=OFF \
+CC=clang CXX=clang++ cmake $(bash scripts/cmake-generator.sh build-asan) -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DHEVDP_MPI=OFF -DHEVDP_BUILD_BENCH=OFF \
   -DHEVDP_PYTHON_MODULE=OFF -DHEVDP_OCTAVE_MEX=OFF -DHEVDP_TESTS_BUILD_PROGRAM=$([ "${1:-}" = "--all" ] && echo ON || echo OFF) \
-  "-DCMAKE_CXX_FLAGS=$flags" > /dev/null
+  "-DHEVDP_TEST_PROGRAM_SET=$(IFS=';'; echo "${runs[*]%%:*}")" "-DCMAKE_CXX_FLAGS=$flags" > /dev/null
 if [ "${1:-}" = "--all" ]; then
   cmake --build build-asan -j "$(nproc)"
   mapfile -t runs < <(cd build-asan/tests && find . -maxdepth 1 -name '*_test' -type f -printf '%f:-MemoryEstimate.*\n' |
                       sort)
 else
-  cmake --build build-asan -j "$(nproc)" --target "${runs[@]%%:*}"
+  cmake --build build-asan -j "$(nproc)" --target test_program_set
 fi
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"

@@ -74,6 +74,15 @@ foreach(src ${TEST_SOURCES})
   endif()
 endforeach()
 
+# One target for a chosen set of test programs, so that one build compiles
+# them side by side (`cmake --build --target a b` builds one target after
+# the other): scripts/sanitize.sh names the ones it runs.
+set(HEVDP_TEST_PROGRAM_SET "" CACHE STRING "The test programs the target test_program_set builds")
+if(HEVDP_TEST_PROGRAM_SET)
+  add_custom_target(test_program_set)
+  add_dependencies(test_program_set ${HEVDP_TEST_PROGRAM_SET})
+endif()
+
 # The tiny model through every backend (reference, cpu, opencl: the same
 # bits), linked against the engine alone: hevdp_dp and the tests' models,
 # whose include paths hold no room above the engine's (CMakeLists.txt).

@@ -14,3 +14,6 @@ foreach(loader cycle_csv vehicle_json)
   target_compile_options(${loader}_fuzz PRIVATE ${fuzz_flags})
   target_link_options(${loader}_fuzz PRIVATE ${fuzz_flags})
 endforeach()
+# Both in one build, side by side (scripts/fuzz.sh).
+add_custom_target(fuzzers)
+add_dependencies(fuzzers cycle_csv_fuzz vehicle_json_fuzz)
