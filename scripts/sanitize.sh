@@ -22,7 +22,9 @@ runs=(cycle_test:'*' vehicle_io_test:'*' dp_engine_test:'*' ownership_test:'*'
       memory_estimate_test:'IndexRange.*:ProblemShape.*')
 # -O0: every access stays in the code for the sanitizers to see, and the
 # build takes about 200 s here against 340 s at -O1; the tests run here are
-# small enough that the slower code costs less than the compiler saves.
+# small enough that the slower code costs less than the compiler saves. Line
+# tables are all the reports' stack traces need (about 100 s in all with the
+# unity build, Ninja and the programs built side by side).
 flags="-O0 -gline-tables-only -fno-omit-frame-pointer -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all"
 # Without the program (HEVDP_TESTS_BUILD_PROGRAM=OFF): the tests run here run
 # the engine and the loaders in process, so the build compiles the engine, the
