@@ -38,7 +38,6 @@ TEST(StructureAware, TinyModelIdenticalToTheFullGrid) {
     expect_identical(integrator_problem({1, -2, 0, 2, 1, -1, 1, 1, -2, 0, 1}, switch_cost), model, "integrator");
 }
 
-// `strategies`: how many of the paper's four, in order (fuel-optimal first).
 // The paper's strategies `which` (0: fuel-optimal, 1-3: one penalty each).
 void expect_p2_identical(const dp::UniformRange& soc, const dp::UniformRange& alpha,
                          const std::vector<std::size_t>& which = {0, 1, 2, 3}) {
