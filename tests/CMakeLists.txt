@@ -28,8 +28,8 @@ target_link_libraries(hevdp_oracle PRIVATE nlohmann_json::nlohmann_json)
 # scripts/sanitize.sh, compiles no more than what it runs).
 set(tests_of_the_application app_request_test cli_test dp_export_test input_error_test output_dir_test report_test)
 # Test programs whose own files instantiate the stages' templates and run
-# them on real grids (the full-grid reference above all): -O0 would take
-# them from about 4 to 10 minutes of the suite; -O1 runs them as fast as -O3.
+# them on real grids (the full-grid reference above all): at -O0 the whole
+# suite took 12 minutes instead of 6.7 on 2 cores; -O1 runs them as fast as -O3.
 set(tests_that_instantiate_stages checkpoint_test impossible_stages_test opencl_test p2_solve_test plane_stage_test
     shev_test structure_aware_test)
 # Off in the sanitizer's build: it runs none of the tests that run the program.
