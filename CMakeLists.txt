@@ -104,8 +104,17 @@ hevdp_embed_sources(${CMAKE_BINARY_DIR}/embedded_vehicles.cpp
   ${CMAKE_SOURCE_DIR}/model/vehicles/p2-table1-em4hev.json
   ${CMAKE_SOURCE_DIR}/model/vehicles/p2-table1-parametric.json
   ${CMAKE_SOURCE_DIR}/model/vehicles/study_factors.json)
-add_library(hevdp_model STATIC ${MODEL_SOURCES} ${CMAKE_BINARY_DIR}/embedded_p2_headers.cpp
-  ${CMAKE_BINARY_DIR}/embedded_shev.cpp
+# The models' files and data (vehicles, cycles, file helpers, the studies'
+# orchestration, the rules' and the series hybrid's data I/O) run no hot
+# loop but are most of the models' build (nlohmann/json at -O3): compiled as
+# glue, into the same library.
+set(MODEL_GLUE_SOURCES ${MODEL_SOURCES})
+list(FILTER MODEL_GLUE_SOURCES INCLUDE REGEX
+     "/model/(vehicles|cycles|files|studies)/|/controller_rules\\.cpp$|/shev_data\\.cpp$")
+list(REMOVE_ITEM MODEL_SOURCES ${MODEL_GLUE_SOURCES})
+add_library(hevdp_model_glue OBJECT ${MODEL_GLUE_SOURCES})
+add_library(hevdp_model STATIC ${MODEL_SOURCES} $<TARGET_OBJECTS:hevdp_model_glue>
+  ${CMAKE_BINARY_DIR}/embedded_p2_headers.cpp ${CMAKE_BINARY_DIR}/embedded_shev.cpp
   ${CMAKE_BINARY_DIR}/embedded_cycles.cpp ${CMAKE_BINARY_DIR}/embedded_vehicles.cpp)
 # The vectorized stage loops (fallback/line_lanes.hpp) need GCC to turn the
 # shared headers' selects into vector blends: no errno from sqrt, no
@@ -120,6 +129,9 @@ set_source_files_properties(model/p2/p2_line_lanes.cpp model/shev/shev_lanes.cpp
                             PROPERTIES COMPILE_OPTIONS "${HEVDP_LINE_LANES_FLAGS}")
 hevdp_room(hevdp_model model)
 target_link_libraries(hevdp_model PUBLIC hevdp_dp Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
+target_include_directories(hevdp_model_glue PRIVATE ${HEVDP_ROOMS_DIR}/model)
+target_link_libraries(hevdp_model_glue PRIVATE hevdp_dp Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt)
+hevdp_glue(hevdp_model_glue)
 
 # MPI spreads sweeps, tunings and studies over processes (mpirun -n N hevdp ...);
 # without it hevdp builds and runs as a single process.
@@ -199,7 +211,7 @@ hevdp_glue(hevdp_app)
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 list(FILTER CLI_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(hevdp_cli STATIC ${CLI_SOURCES})
-set_target_properties(hevdp_dp hevdp_model hevdp_export hevdp_app hevdp_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(hevdp_dp hevdp_model hevdp_model_glue hevdp_export hevdp_app hevdp_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(hevdp_cli PUBLIC hevdp_app CLI11::CLI11)
 hevdp_room(hevdp_cli cli)
 hevdp_glue(hevdp_cli)

@@ -31,11 +31,14 @@ class ProgressRelay {
   void publish(int done) noexcept { done_.store(done, std::memory_order_relaxed); }
 
   // After the parallel region: stops the thread, reports the final count on
-  // the calling thread and rethrows what the callback threw, if anything.
+  // the calling thread (unless the relay's last call said it already: the
+  // counts a callback sees rise strictly) and rethrows what the callback
+  // threw, if anything.
   void finish() {
     stop();
     if (failure_) std::rethrow_exception(failure_);
-    if (progress_) progress_(done_.load(std::memory_order_relaxed), total_);
+    const int done = done_.load(std::memory_order_relaxed);
+    if (progress_ && (done != reported_ || done == 0)) progress_(done, total_);
   }
 
  private:
@@ -43,12 +46,11 @@ class ProgressRelay {
   static constexpr std::chrono::milliseconds kInterval{100};
 
   void relay() {
-    int reported = 0;
     std::unique_lock<std::mutex> lock(mutex_);
     while (!cv_.wait_for(lock, kInterval, [this] { return stopping_; })) {
       const int done = done_.load(std::memory_order_relaxed);
-      if (done == reported) continue;
-      reported = done;
+      if (done == reported_) continue;
+      reported_ = done;
       lock.unlock();  // stop() must not wait for a slow callback to take the lock
       try {
         progress_(done, total_);
@@ -73,6 +75,7 @@ class ProgressRelay {
   const Progress& progress_;
   const int total_;
   std::atomic<int> done_{0};
+  int reported_ = 0;  // the relay thread's last count; finish() reads it after the join
   std::exception_ptr failure_;
   std::mutex mutex_;
   std::condition_variable cv_;

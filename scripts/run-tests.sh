@@ -11,7 +11,10 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh all  # the main job's packages and the tests'
 # Every part on (the main job may have configured build/ without them).
 bash scripts/build.sh -DHEVDP_MPI=ON -DHEVDP_PYTHON_MODULE=ON -DHEVDP_OCTAVE_MEX=ON -DHEVDP_BUILD_TESTS=ON -DHEVDP_BUILD_BENCH=ON
-ctest --test-dir build --output-on-failure -j 2
+# Two test programs side by side run four OpenMP threads on two cores: threads
+# that wait at a barrier sleep instead of spinning (the default), which took
+# about an eighth off ctest here. The results do not depend on it.
+OMP_WAIT_POLICY=PASSIVE ctest --test-dir build --output-on-failure -j 2
 # Which vector builds of the cpu backend the bit-identity test compared on this
 # CPU (the others cannot run here): said in the CI log, not skipped silently.
 grep -h '^\[ instruction sets \]' build/Testing/Temporary/LastTest.log ||

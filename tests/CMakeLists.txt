@@ -34,6 +34,40 @@ set(tests_that_instantiate_stages checkpoint_test impossible_stages_test opencl_
     shev_test structure_aware_test)
 # Off in the sanitizer's build: it runs none of the tests that run the program.
 option(HEVDP_TESTS_BUILD_PROGRAM "Build the hevdp program with the test programs (some run it)" ON)
+
+# What a test program's own files are compiled with: the libraries, where the
+# data and the programs are, and the optimisation level (`level`: glue or
+# test_program, CMakeLists.txt).
+function(hevdp_test_settings target level)
+  target_link_libraries(${target} PRIVATE hevdp_model hevdp_test_models GTest::gtest_main)
+  if(level STREQUAL "glue")
+    hevdp_glue(${target})
+  else()
+    hevdp_test_program(${target})
+  endif()
+  target_compile_definitions(${target} PRIVATE
+    HEVDP_SHARED_DATA="${HEVDP_SHARED_DATA}"
+    HEVDP_BINARY="$<TARGET_FILE:hevdp>"
+    HEVDP_MAKE_VEHICLES="$<TARGET_FILE:hevdp-make-vehicles>"
+    HEVDP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  # A precompiled header that does not fit (other flags) is parsed as text: say so.
+  target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Winvalid-pch>)
+endfunction()
+
+# The headers of tests/test_pch.hpp, precompiled once per level and reused by
+# every test program of that level: they took more than half of each
+# program's build. (The levels differ in Release builds only.)
+set(test_levels test_program)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  list(APPEND test_levels glue)
+endif()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp CONTENT "// The owner of the tests' precompiled header.\n")
+foreach(level ${test_levels})
+  add_library(hevdp_${level}_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp)
+  hevdp_test_settings(hevdp_${level}_pch ${level})
+  target_precompile_headers(hevdp_${level}_pch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test_pch.hpp)
+endforeach()
+
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -41,20 +75,18 @@ foreach(src ${TEST_SOURCES})
   if(name IN_LIST tests_of_the_application)
     target_link_libraries(${name} PRIVATE hevdp_cli)
   endif()
-  target_link_libraries(${name} PRIVATE hevdp_model hevdp_test_models GTest::gtest_main)
   # analytic_optimum_test's model and stages are compiled in its own file, and
   # it solves large grids with them: the build type's level.
   if(name STREQUAL "analytic_optimum_test")
-  elseif(name IN_LIST tests_that_instantiate_stages)
-    hevdp_glue(${name})
+    target_link_libraries(${name} PRIVATE hevdp_model hevdp_test_models GTest::gtest_main)
   else()
-    hevdp_test_program(${name})
+    set(level test_program)
+    if(name IN_LIST tests_that_instantiate_stages AND "glue" IN_LIST test_levels)
+      set(level glue)
+    endif()
+    hevdp_test_settings(${name} ${level})
+    target_precompile_headers(${name} REUSE_FROM hevdp_${level}_pch)
   endif()
-  target_compile_definitions(${name} PRIVATE
-    HEVDP_SHARED_DATA="${HEVDP_SHARED_DATA}"
-    HEVDP_BINARY="$<TARGET_FILE:hevdp>"
-    HEVDP_MAKE_VEHICLES="$<TARGET_FILE:hevdp-make-vehicles>"
-    HEVDP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   if(HEVDP_TESTS_BUILD_PROGRAM)
     add_dependencies(${name} hevdp hevdp-make-vehicles)
   endif()
@@ -113,6 +145,7 @@ set_tests_properties(bad_input_corpus PROPERTIES TIMEOUT 600 ENVIRONMENT "PYTHON
 # tests/dp_export/check_h5py.py, with dp_export_dump writing the solver's own arrays of one stage.
 add_executable(dp_export_dump ${CMAKE_CURRENT_SOURCE_DIR}/dp_export/dump_stage.cpp)
 target_link_libraries(dp_export_dump PRIVATE hevdp_cli)
+hevdp_test_program(dp_export_dump)
 add_test(NAME dp_export_h5py COMMAND ${plot_python} ${CMAKE_CURRENT_SOURCE_DIR}/dp_export/check_h5py.py -v)
 set_tests_properties(dp_export_h5py PROPERTIES TIMEOUT 300 ENVIRONMENT
   "PYTHONDONTWRITEBYTECODE=1;HEVDP_BINARY=$<TARGET_FILE:hevdp>;DP_EXPORT_DUMP=$<TARGET_FILE:dp_export_dump>;HEVDP_SOURCE_DIR=${CMAKE_SOURCE_DIR}")

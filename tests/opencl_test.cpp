@@ -145,9 +145,11 @@ TEST(OpenCl, P2DefaultGridArtemisUrbanAllStrategies) {
     P2Options o;  // the default grid
     o.penalties = strategies[k];
     const P2Expected expected(o, Against::cpu_compared_with_the_reference);
-    // 401 soc states: the last lanes of 8 are padding
+    // 401 soc states: the last lanes of 8 are padding. (The full-grid
+    // kernel, one work item per state whatever the grid, is compared on the
+    // coarse grid above, at three work-group sizes: here it took three
+    // quarters of this test's time.)
     expect_p2_identical(expected, {2}, true, {1, 8});
-    if (k == 1) expect_p2_identical(expected, {64}, false);  // the full-grid kernel once at the default grid
   }
 }
 
