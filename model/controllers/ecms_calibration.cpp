@@ -6,11 +6,10 @@
 
 namespace hevdp {
 
-EcmsTrial try_ecms(const EcmsSettings& e, const Vehicle& vehicle, const std::vector<Cycle>& missions,
-                   const P2Options& options) {
+EcmsTrial try_ecms(const EcmsSettings& e, const std::vector<P2ControllerMission>& missions) {
   EcmsTrial t;
-  for (const Cycle& m : missions) {
-    const P2Run run = simulate_p2_controller(vehicle, m, options, ecms_controller(e), {"calibration", "", ""});
+  for (const P2ControllerMission& m : missions) {
+    const P2Run run = simulate_p2_controller(m, ecms_controller(e), {"calibration", "", ""});
     const P2Summary& s = run.summary;
     const double dsoc = s.soc_final - s.soc_initial;
     t.worst_soc_error = std::max(t.worst_soc_error, std::abs(dsoc));
@@ -25,13 +24,15 @@ EcmsTrial try_ecms(const EcmsSettings& e, const Vehicle& vehicle, const std::vec
 // reported as the first failing candidate's, as in a serial loop.
 std::vector<EcmsTrial> try_ecms_each(const std::vector<EcmsSettings>& candidates, const Vehicle& vehicle,
                                      const std::vector<Cycle>& missions, const P2Options& options) {
+  std::vector<P2ControllerMission> prepared;  // once for all candidates
+  for (const Cycle& m : missions) prepared.push_back(prepare_p2_controller_mission(vehicle, m, options));
   const int n = static_cast<int>(candidates.size());
   std::vector<EcmsTrial> trials(candidates.size());
   std::vector<std::exception_ptr> failures(candidates.size());
 #pragma omp parallel for schedule(dynamic, 1)
   for (int i = 0; i < n; ++i) {
     try {
-      trials[i] = try_ecms(candidates[i], vehicle, missions, options);
+      trials[i] = try_ecms(candidates[i], prepared);
     } catch (...) {
       failures[i] = std::current_exception();
     }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "model/controllers/controller_rules.hpp"
+#include "model/controllers/p2_controller_sim.hpp"
 #include "model/cycles/cycle.hpp"
 #include "model/p2/p2_problem.hpp"
 
@@ -34,9 +35,9 @@ struct EcmsTrial {
   double cost_corrected_g = 0;  // sum of fuel + penalties - s0 (soc_final - soc_initial)
 };
 
-EcmsTrial try_ecms(const EcmsSettings& settings, const Vehicle& vehicle, const std::vector<Cycle>& missions,
-                   const P2Options& options);
-// try_ecms of each candidate, in their order (run in parallel).
+EcmsTrial try_ecms(const EcmsSettings& settings, const std::vector<P2ControllerMission>& missions);
+// try_ecms of each candidate, in their order (run in parallel), on the
+// missions prepared once.
 std::vector<EcmsTrial> try_ecms_each(const std::vector<EcmsSettings>& candidates, const Vehicle& vehicle,
                                      const std::vector<Cycle>& missions, const P2Options& options);
 

@@ -9,8 +9,23 @@
 
 namespace hevdp {
 
+void p2_prepare_stage_controls(const dp::Problem& problem, const std::vector<dp_real>& u, int stage, dp_real* inter) {
+  const int nu = problem.controls.n_dims();
+  const long long n = problem.controls.n_controls();
+  for (long long i = 0; i < n; ++i)
+    p2_prepare_control(problem.params.data(), problem.exo_at(stage), &u[static_cast<size_t>(i) * nu],
+                       &inter[static_cast<size_t>(i) * P2_N_INTERMEDIATE]);
+}
+
 void p2_stage_choices(const dp::Problem& problem, const std::vector<dp_real>& u, int stage, const dp_real* x,
                       double soc_lo, double soc_hi, P2StageChoices& c) {
+  std::vector<dp_real> inter(static_cast<size_t>(problem.controls.n_controls()) * P2_N_INTERMEDIATE);
+  p2_prepare_stage_controls(problem, u, stage, inter.data());
+  p2_stage_choices(problem, u, inter.data(), stage, x, soc_lo, soc_hi, c);
+}
+
+void p2_stage_choices(const dp::Problem& problem, const std::vector<dp_real>& u, const dp_real* stage_inter, int stage,
+                      const dp_real* x, double soc_lo, double soc_hi, P2StageChoices& c) {
   const dp_real* p = problem.params.data();
   const dp_real* exo = problem.exo_at(stage);
   const int nu = problem.controls.n_dims();
@@ -27,8 +42,7 @@ void p2_stage_choices(const dp::Problem& problem, const std::vector<dp_real>& u,
   p2_prepare_state(p, x, sinter);
   for (int i = 0; i < c.n_controls; ++i) {
     const dp_real* ui = &u[static_cast<size_t>(i) * nu];
-    dp_real inter[P2_N_INTERMEDIATE];
-    p2_prepare_control(p, exo, ui, inter);
+    const dp_real* inter = &stage_inter[static_cast<size_t>(i) * P2_N_INTERMEDIATE];
     c.alpha[i] = ui[P2_U_ALPHA];
     c.gear[i] = (int)ui[P2_U_GEAR];
     c.engine_on[i] = (int)inter[P2_INTER_ENGINE_ON];
@@ -70,13 +84,34 @@ int p2_best_control(const P2StageChoices& c, const std::function<double(int u)>&
   return best;
 }
 
+P2ControllerMission prepare_p2_controller_mission(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options) {
+  P2ControllerMission m{vehicle, cycle, options, build_p2_problem(vehicle, cycle, options), {}, {}, {}};
+  m.clipped = refuse_or_clip_impossible_stages(m.problem, P2Model(), cycle.name, options.clip_impossible_stages);
+  m.flat_controls = m.problem.controls.flat_values();
+  const size_t per_stage = static_cast<size_t>(m.problem.controls.n_controls()) * P2_N_INTERMEDIATE;
+  m.control_intermediates.resize(per_stage * static_cast<size_t>(m.problem.n_stages));
+  for (int k = 0; k < m.problem.n_stages; ++k)
+    p2_prepare_stage_controls(m.problem, m.flat_controls, k, &m.control_intermediates[per_stage * k]);
+  return m;
+}
+
 P2Run simulate_p2_controller(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options,
                              const P2Controller& controller, const P2SimulationSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
-  dp::Problem problem = build_p2_problem(vehicle, cycle, options);
-  P2Model model;
-  const ClippedStages clipped =
-      refuse_or_clip_impossible_stages(problem, model, cycle.name, options.clip_impossible_stages);
+  P2Run run = simulate_p2_controller(prepare_p2_controller_mission(vehicle, cycle, options), controller, settings);
+  run.summary.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+P2Run simulate_p2_controller(const P2ControllerMission& mission, const P2Controller& controller,
+                             const P2SimulationSettings& settings) {
+  const auto start = std::chrono::steady_clock::now();
+  const Vehicle& vehicle = mission.vehicle;
+  const Cycle& cycle = mission.cycle;
+  const P2Options& options = mission.options;
+  const dp::Problem& problem = mission.problem;
+  const ClippedStages& clipped = mission.clipped;
+  const std::vector<dp_real>& flat_controls = mission.flat_controls;
 
   const double soc_lo = options.soc_grid.lo;
   const double soc_hi = options.soc_grid.values().back();
@@ -85,10 +120,9 @@ P2Run simulate_p2_controller(const Vehicle& vehicle, const Cycle& cycle, const P
   f.n_dims = 3;
   f.states = p2_initial_state(options);
   P2StageChoices choices;
-  const std::vector<dp_real> flat_controls = problem.controls.flat_values();
   for (int k = 0; k < problem.n_stages; ++k) {
     const dp_real x[3] = {f.states[3 * k], f.states[3 * k + 1], f.states[3 * k + 2]};
-    p2_stage_choices(problem, flat_controls, k, x, soc_lo, soc_hi, choices);
+    p2_stage_choices(problem, flat_controls, mission.stage_intermediates(k), k, x, soc_lo, soc_hi, choices);
     P2ControllerInput in;
     in.stage = k;
     in.speed_mps = problem.exo_at(k)[P2_EXO_SPEED_MPS];

@@ -9,6 +9,7 @@
 #include <functional>
 #include <string>
 
+#include "model/p2/p2_impossible_stages.hpp"
 #include "model/p2/p2_model.hpp"
 #include "model/p2/p2_problem.hpp"
 #include "model/p2/p2_results.hpp"
@@ -53,8 +54,32 @@ struct P2SimulationSettings {
   std::string device;   // recorded as the summary's device, e.g. the controller kind
 };
 
+// A mission made ready for controller runs: its problem built and its
+// impossible stages refused or clipped once (that check took a third of a
+// calibration's many runs on the same missions). Read-only afterwards, so
+// runs on it may go side by side.
+struct P2ControllerMission {
+  const Vehicle& vehicle;
+  Cycle cycle;
+  P2Options options;
+  dp::Problem problem;
+  ClippedStages clipped;
+  std::vector<dp_real> flat_controls;  // problem.controls.flat_values()
+  // p2_prepare_control of every (stage, control): it depends on neither the
+  // state nor the penalties, and was most of every run's time.
+  std::vector<dp_real> control_intermediates;  // n_stages x n_controls x P2_N_INTERMEDIATE
+  const dp_real* stage_intermediates(int stage) const {
+    return &control_intermediates[static_cast<size_t>(stage) * problem.controls.n_controls() * P2_N_INTERMEDIATE];
+  }
+};
 // Throws InputError when some stage cannot be driven at any soc, unless
-// options.clip_impossible_stages (as a solve does).
+// options.clip_impossible_stages (as a solve does). The mission keeps a
+// reference to the vehicle.
+P2ControllerMission prepare_p2_controller_mission(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options);
+
+P2Run simulate_p2_controller(const P2ControllerMission& mission, const P2Controller& controller,
+                             const P2SimulationSettings& settings);
+// prepare_p2_controller_mission, then one run.
 P2Run simulate_p2_controller(const Vehicle& vehicle, const Cycle& cycle, const P2Options& options,
                              const P2Controller& controller, const P2SimulationSettings& settings);
 
@@ -63,6 +88,13 @@ P2Run simulate_p2_controller(const Vehicle& vehicle, const Cycle& cycle, const P
 // flat_controls is problem.controls.flat_values(), made once per run.
 void p2_stage_choices(const dp::Problem& problem, const std::vector<dp_real>& flat_controls, int stage,
                       const dp_real* x, double soc_lo, double soc_hi, P2StageChoices& out);
+// The same from the stage's p2_prepare_control intermediates, made once
+// (P2_N_INTERMEDIATE per control, p2_prepare_stage_controls).
+void p2_stage_choices(const dp::Problem& problem, const std::vector<dp_real>& flat_controls,
+                      const dp_real* stage_intermediates, int stage, const dp_real* x, double soc_lo, double soc_hi,
+                      P2StageChoices& out);
+void p2_prepare_stage_controls(const dp::Problem& problem, const std::vector<dp_real>& flat_controls, int stage,
+                               dp_real* intermediates);
 
 // Of the admissible controls, the one minimizing key(u); ties to the lowest
 // index. Without an admissible one, the feasible one least outside the soc
