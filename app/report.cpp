@@ -54,6 +54,7 @@ nlohmann::ordered_json summary_json(const P2Summary& s) {
     j["memory_mode"] = "checkpointed";
     j["checkpoints"] = s.checkpoints;
     j["checkpoint_spacing"] = s.checkpoint_spacing;
+    j["recomputed"] = recompute_json(s.recomputed);
   }
   return j;
 }
@@ -99,8 +100,27 @@ P2Summary summary_from_json(const nlohmann::ordered_json& j) {
   if (j.contains("memory_mode")) {
     s.checkpoints = j.at("checkpoints").get<int>();
     s.checkpoint_spacing = j.at("checkpoint_spacing").get<int>();
+    if (j.contains("recomputed")) s.recomputed = recompute_counts_from_json(j.at("recomputed"));
   }
   return s;
+}
+
+nlohmann::ordered_json recompute_json(const dp::RecomputeCounts& c) {
+  return {{"whole_segments", c.whole_segments},
+          {"whole_segment_seconds", c.whole_segment_seconds},
+          {"cones", c.cones},
+          {"cone_state_stages", c.cone_state_stages},
+          {"cone_seconds", c.cone_seconds}};
+}
+
+dp::RecomputeCounts recompute_counts_from_json(const nlohmann::ordered_json& j) {
+  dp::RecomputeCounts c;
+  c.whole_segments = j.at("whole_segments").get<int>();
+  c.whole_segment_seconds = j.at("whole_segment_seconds").get<double>();
+  c.cones = j.at("cones").get<int>();
+  c.cone_state_stages = j.at("cone_state_stages").get<long long>();
+  c.cone_seconds = j.at("cone_seconds").get<double>();
+  return c;
 }
 
 nlohmann::ordered_json penalties_json(const Penalties& p) {

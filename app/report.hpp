@@ -27,6 +27,10 @@ std::string trajectory_csv(const P2Run& run);
 Table costate_table(const std::vector<P2CostateSample>& samples);
 std::string costate_csv(const std::vector<P2CostateSample>& samples);
 
+// What a checkpointed forward pass recomputed ({whole_segments,
+// whole_segment_seconds, cones, cone_state_stages, cone_seconds}), and back.
+nlohmann::ordered_json recompute_json(const dp::RecomputeCounts& counts);
+dp::RecomputeCounts recompute_counts_from_json(const nlohmann::ordered_json& j);
 nlohmann::ordered_json penalties_json(const Penalties& penalties);  // {gear, start, reserve} in g
 Penalties penalties_from_json(const nlohmann::ordered_json& json);
 // A resolved target as tune.json and study.json hold it: text, metric, op, value.

@@ -3,6 +3,7 @@
 
 #include "app/build_info.hpp"
 #include "app/field_checks.hpp"
+#include "app/report.hpp"
 #include "app/run_requests.hpp"
 #include "app/dp_export_files.hpp"
 #include "host/input_error.hpp"
@@ -79,6 +80,7 @@ nlohmann::ordered_json summary_json_of(const shev::ShevSummary& s, bool two_stat
   if (s.checkpoint_spacing > 0) {
     j["checkpoints"] = s.checkpoints;
     j["checkpoint_spacing"] = s.checkpoint_spacing;
+    j["recomputed"] = recompute_json(s.recomputed);
   }
   return j;
 }

@@ -43,6 +43,8 @@ for b in $backends; do
   run "small battery, published quirk, $b" "small_quirk_$b" --model shev --experiment small-battery --published-ocv-quirk --backend "$b"
   run "base, +-108 A enforced, $b" "limits_$b" --model shev --experiment base --battery-current-limits --backend "$b"
   run "two states, $b" "two_$b" --model shev --experiment two-state --backend "$b"
+  run "two states, --memory-limit-mib 1500, $b" "two_bounded_$b" --model shev --experiment two-state \
+    --memory-limit-mib 1500 --backend "$b"
   run "p2 paper workload, $b" "p2_$b" --vehicle p2-table1-parametric --soc-grid 0.4:0.001:0.8 --alpha-grid 0:0.05:2 --backend "$b"
 done
 [ "$convergence" = "--no-convergence" ] && exit 0

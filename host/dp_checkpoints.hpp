@@ -1,16 +1,22 @@
 // Bounded memory for the backward pass's result: the value rows of every
 // `spacing`-th stage only (the checkpoints), and the rows of one segment of
 // stages between two checkpoints at a time. The backward pass runs segment by
-// segment, last to first, keeping each segment's first row as a checkpoint;
-// the forward pass reads stages in increasing order, and each segment it
-// enters is recomputed from the checkpoint after it, by the same stage, so
+// segment, last to first, keeping each segment's first row as a checkpoint.
+// The forward pass reads stages in increasing order. The value-based one
+// says which nodes it reads (rows_on): the rows of the segment it enters are
+// then recomputed only where it can still read them, on the boxes of a
+// ReachCone (host/dp_reach_cone.hpp) from there, which on short segments is
+// a small part of the grid. Every other read (rows_at,
+// policy_at), and a cone that would take longer than the segment, recomputes
+// the whole segment from the checkpoint after it, by the same stage, so
 // with the same bits (BellmanStage::run_backward gives run()'s bits whatever
-// the range). Time: one more backward pass, less the first segment, which the
+// the range): one more backward pass, less the first segment, which the
 // backward pass leaves in memory. Memory: (checkpoints + spacing) rows of
 // each value function instead of n_stages + 1 (docs/dp_engine.md).
 #pragma once
 
 #include "host/dp_policy_store.hpp"
+#include "host/dp_reach_cone.hpp"
 #include "host/dp_solver.hpp"
 #include "host/dp_value_array.hpp"
 
@@ -18,8 +24,9 @@ namespace hevdp::dp {
 
 class Checkpoints {
  public:
-  // The stage must outlive this, its params unchanged. spacing >= 1 (capped at n_stages).
-  Checkpoints(BellmanStage& stage, int n_stages, long long n_states, long long n_controls, int spacing);
+  // The problem, model and stage must outlive this, the params unchanged.
+  // spacing >= 1 (capped at n_stages).
+  Checkpoints(const Problem& problem, const Model& model, BellmanStage& stage, int spacing);
 
   int spacing() const { return spacing_; }
   int count() const { return n_segments_; }  // checkpoint rows kept: stages spacing, 2 spacing, ..., n_stages
@@ -30,6 +37,19 @@ class Checkpoints {
 
   Solution::ValueRows rows_at(int stage);
   uint32_t policy_at(int stage, long long state);
+  // Solution::rows_on.
+  Solution::ValueRows rows_on(int stage, const NodeBox& nodes);
+
+  void set_recompute(CheckpointRecompute r) { recompute_ = r; }
+  // The nodes of stage k whose rows are in memory now (whole for a
+  // checkpoint or the segment in memory; a cone's box; else none).
+  NodeBox nodes_in_memory(int k) const;
+  // What the forward passes recomputed so far: whole segments, cones built
+  // and the states they computed (one per stage).
+  int segments_recomputed() const { return recomputed_.whole_segments; }
+  // The whole segments and the cones' times (Solution::recompute_counts adds the cones' counts).
+  const RecomputeCounts& recompute_counts() const { return recomputed_; }
+  const ReachCone& cone() const { return cone_; }
 
  private:
   int segment_first(int j) const { return j * spacing_; }
@@ -40,8 +60,17 @@ class Checkpoints {
   // The range of segment j into the segment arrays, from the checkpoint after it.
   StageRange segment_range(int j);
   void load(int j);  // recomputes segment j unless it is in memory
+  bool build_cone(int stage, const NodeBox& nodes);
+  // A cone that takes more than this share of its whole segment's time ends
+  // the cones of an automatic solve.
+  static constexpr double kConeShareWorthIt = 0.75;
 
   BellmanStage& stage_;
+  dp_state_grid grid_;
+  ReachCone cone_;  // valid while not empty; shares the segment's rows
+  CheckpointRecompute recompute_ = CheckpointRecompute::automatic;
+  double backward_seconds_per_stage_ = 0;  // measured by run_backward
+  RecomputeCounts recomputed_;
   int n_stages_;
   long long n_states_;
   int spacing_;
@@ -51,7 +80,7 @@ class Checkpoints {
   ValueArray cost_to_go_;  // spacing_ rows: those of segment resident_
   ValueArray violation_;
   PolicyStore policy_;  // resident_'s
-  int resident_ = -1;
+  int resident_ = -1;  // the whole segment in memory
 };
 
 }  // namespace hevdp::dp

@@ -125,8 +125,24 @@ MemoryEstimate plan_memory(const ProblemShape& shape, const Model& model, const 
                            std::size_t limit_bytes) {
   const MemoryEstimate full = estimate_memory(shape, model, stage);
   if (full.total() <= limit_bytes) return full;
-  const MemoryEstimate bounded = estimate_memory(shape, model, stage, least_rows_checkpoint_spacing(shape.n_stages));
+  const int least_rows = least_rows_checkpoint_spacing(shape.n_stages);
+  const MemoryEstimate bounded = estimate_memory(shape, model, stage, least_rows);
   check_memory(bounded.total() < full.total() ? bounded : full, limit_bytes);  // a few stages: no gain
+  // Without memory dimensions, shorter segments where half of what the limit
+  // leaves above the fewest rows holds their checkpoints (the other half
+  // stays free): the cones the forward pass recomputes there
+  // (host/dp_checkpoints.hpp) shrink with the square of their length. With
+  // memory dimensions a cone evaluates each pair once per memory value,
+  // which the structure-aware stages do not, so the forward pass recomputes
+  // whole segments, and short ones only add a fixed cost per segment
+  // (docs/dp_engine.md). Below least_rows the rows grow as the spacing
+  // shrinks, so the first that fits is the shortest.
+  if (shape.n_groups() > 1) return bounded;
+  const std::size_t room = bounded.total() + (limit_bytes - bounded.total()) / 2;
+  for (int spacing = 1; spacing < least_rows; ++spacing) {
+    const MemoryEstimate shorter = estimate_memory(shape, model, stage, spacing);
+    if (shorter.total() <= room) return shorter;
+  }
   return bounded;
 }
 

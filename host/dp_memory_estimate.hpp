@@ -81,8 +81,11 @@ MemoryEstimate estimate_memory(const ProblemShape& shape, const Model& model, co
 // checkpoints + spacing rows (their sum is least where the two are equal).
 int least_rows_checkpoint_spacing(int n_stages);
 // The memory mode a solve runs in: the full store where it fits the limit,
-// else checkpointed at least_rows_checkpoint_spacing; throws check_memory's
-// InputError (with the checkpointed breakdown) when neither fits.
+// else checkpointed at least_rows_checkpoint_spacing or, without memory
+// dimensions, at the shortest spacing whose estimate fits half of what the
+// limit leaves above that one's; throws
+// check_memory's InputError (with the checkpointed breakdown) when neither
+// mode fits.
 MemoryEstimate plan_memory(const ProblemShape& shape, const Model& model, const StageBytes& stage,
                            std::size_t limit_bytes);
 

@@ -8,6 +8,7 @@
 
 #include "host/dp_checkpoints.hpp"
 #include "host/dp_memory_layout.hpp"
+#include "host/dp_state_bellman.hpp"
 #include "host/input_error.hpp"
 
 namespace hevdp::dp {
@@ -21,7 +22,7 @@ Solution solve_backward(const Problem& problem, const Model& model, BellmanStage
   return solve_backward_with(problem, model, stage, plan.checkpoint_spacing, progress);
 }
 
-Solution solve_backward_with(const Problem& problem, const Model&, BellmanStage& stage, int checkpoint_spacing,
+Solution solve_backward_with(const Problem& problem, const Model& model, BellmanStage& stage, int checkpoint_spacing,
                              const Progress& progress) {
   problem.check();
   Solution sol;
@@ -34,8 +35,7 @@ Solution solve_backward_with(const Problem& problem, const Model&, BellmanStage&
     terminal_violation = zero_violation.data();
   }
   if (checkpoint_spacing > 0) {
-    sol.checkpoints = std::make_shared<Checkpoints>(stage, sol.n_stages, sol.n_states, problem.controls.n_controls(),
-                                                    checkpoint_spacing);
+    sol.checkpoints = std::make_shared<Checkpoints>(problem, model, stage, checkpoint_spacing);
     sol.checkpoints->run_backward(problem.terminal_cost.data(), terminal_violation, progress);
     return sol;
   }
@@ -66,6 +66,23 @@ StageRange Solution::all_stages(int first, int last) {
 Solution::ValueRows Solution::rows_at(int stage) const {
   if (checkpoints) return checkpoints->rows_at(stage);
   return {cost_to_go_at(stage), violation_at(stage)};
+}
+
+Solution::ValueRows Solution::rows_on(int stage, const NodeBox& nodes) const {
+  if (checkpoints) return checkpoints->rows_on(stage, nodes);
+  return rows_at(stage);
+}
+
+void Solution::set_checkpoint_recompute(CheckpointRecompute how) const {
+  if (checkpoints) checkpoints->set_recompute(how);
+}
+
+RecomputeCounts Solution::recompute_counts() const {
+  if (!checkpoints) return {};
+  RecomputeCounts c = checkpoints->recompute_counts();
+  c.cones = checkpoints->cone().builds();
+  c.cone_state_stages = checkpoints->cone().state_stages();
+  return c;
 }
 
 uint32_t Solution::policy_at(int stage, long long state) const {
@@ -173,24 +190,17 @@ ForwardResult simulate(const Problem& problem, const Model& model, const Solutio
 ForwardResult forward_value_based(const Problem& problem, const Model& model, const Solution& solution,
                                   const std::vector<dp_real>& x0, const StepObserver& after_step) {
   const dp_state_grid grid = problem.states.to_shared();
-  const int nu = problem.controls.n_dims();
-  const int nc = static_cast<int>(problem.controls.n_controls());
-  const int ni = model.n_intermediate();
-  std::vector<dp_real> x_next(problem.states.n_dims());
   return simulate(problem, model, solution, x0, after_step, [&](int k, const dp_real* x, const dp_real* sinter,
                                                                 const dp_real* u, const dp_real* inter) {
-    const Solution::ValueRows next = solution.rows_at(k + 1);
-    dp_candidate best = dp_no_candidate();
-    for (int c = 0; c < nc; ++c) {
-      const dp_real cost =
-          model.transition(problem.params.data(), problem.exo_at(k), inter + c * ni, sinter, x, u + c * nu, x_next.data());
-      dp_real violation;
-      const dp_real before =
-          dp_evaluate_pair(cost, &grid, next.cost_to_go, next.violation, x_next.data(), &violation);
-      if (!(before < INFINITY)) continue;  // an infinite total never wins (dp_better); most controls at most stages
-      dp_offer_candidate(&best, violation, before, c, model.memory_penalty(problem.params.data(), x, x_next.data()));
+    const StagePairs pairs{problem, model, grid, k, u, inter};
+    NodeBox reads = NodeBox::empty(grid.n_dims);
+    if (!solution.full_store()) {
+      include_loads(pairs, x, sinter, reads);
+      reads.widen(grid, Solution::kReadMarginNodes);
     }
-    return best.total < INFINITY ? static_cast<long long>(best.control) : -1LL;
+    const Solution::ValueRows next = solution.rows_on(k + 1, reads);
+    const StateBest b = bellman_at_state(pairs, x, sinter, next.cost_to_go, next.violation);
+    return b.best.total < INFINITY ? static_cast<long long>(b.best.control) : -1LL;
   });
 }
 

@@ -10,6 +10,7 @@
 
 #include "host/dp_memory_estimate.hpp"
 #include "host/dp_model.hpp"
+#include "host/dp_node_box.hpp"
 #include "host/dp_policy_store.hpp"
 #include "host/dp_problem.hpp"
 #include "host/dp_stop.hpp"
@@ -87,6 +88,22 @@ class BellmanStage {
 
 class Checkpoints;
 
+// How a checkpointed forward pass recomputes a segment (host/dp_checkpoints.hpp):
+// automatic, the default, on the cone of what it can reach (host/dp_reach_cone.hpp)
+// until a cone takes most of its whole segment's time, then whole segments;
+// reachable, always on cones; whole_segments, never on cones. The bits are the
+// same in each.
+enum class CheckpointRecompute { automatic, reachable, whole_segments };
+
+// What a checkpointed solution's forward passes recomputed so far.
+struct RecomputeCounts {
+  int whole_segments = 0;
+  double whole_segment_seconds = 0;
+  int cones = 0;                    // built (ReachCone::build), a rebuild counted again
+  long long cone_state_stages = 0;  // states the cones computed, once per stage
+  double cone_seconds = 0;          // with the cones that gave up
+};
+
 // The backward pass's result. Full store: the rows of every stage and the
 // policy. Checkpointed (bounded memory): the rows of every `spacing`-th
 // stage, each segment between two recomputed from the later one when the
@@ -117,6 +134,16 @@ struct Solution {
   };
   ValueRows rows_at(int stage) const;
   uint32_t policy_at(int stage, long long state) const;
+  // The rows of `stage`, valid at least on `nodes` (a checkpointed solution
+  // recomputes only there and on what the states there can reach in the
+  // rest of the segment, host/dp_reach_cone.hpp; the full store's rows are
+  // whole). The forward pass reads the loads of its state's pairs
+  // (include_loads) widened by kReadMarginNodes.
+  ValueRows rows_on(int stage, const NodeBox& nodes) const;
+  // Checkpointed only (else nothing): how the forward pass recomputes.
+  void set_checkpoint_recompute(CheckpointRecompute how) const;
+  RecomputeCounts recompute_counts() const;  // all zero for the full store
+  static constexpr int kReadMarginNodes = 1;
 };
 
 // Refuses what will not fit (the estimate of host/dp_memory_estimate.hpp, which

@@ -184,6 +184,7 @@ DP_INLINE int dp_is_index(dp_real x, int size) {
 typedef struct {
   int valid;
   int base;
+  int index[DP_MAX_DIMS]; /* per dimension: its (lowest) node, which base sums */
   int n_cont;
   int cont_stride[DP_MAX_DIMS];
   dp_real cont_weight[DP_MAX_DIMS];
@@ -201,6 +202,7 @@ DP_INLINE void dp_locate(const dp_state_grid* g, const dp_real* x, dp_location* 
         loc->valid = 0;
         return;
       }
+      loc->index[d] = (int)x[d];
       loc->base += (int)x[d] * g->stride[d];
     } else {
       dp_real weight;
@@ -211,6 +213,7 @@ DP_INLINE void dp_locate(const dp_state_grid* g, const dp_real* x, dp_location* 
         loc->valid = 0;
         return;
       }
+      loc->index[d] = i0;
       loc->base += i0 * g->stride[d];
       loc->cont_stride[loc->n_cont] = g->stride[d];
       loc->cont_weight[loc->n_cont] = weight;

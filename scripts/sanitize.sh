@@ -6,7 +6,9 @@
 # What runs here, to fit CI's time: cycle_test, vehicle_io_test,
 # dp_engine_test and ownership_test (P2Solver built from temporaries) whole; structure_aware_test and opencl_test on the tiny model
 # (the OpenCL tests on PoCL: batched transfers, work-group sizes, the engine's
-# device fallback, refusals); the index and shape tests of memory_estimate_test. What does not:
+# device fallback, refusals); the index and shape tests of memory_estimate_test; the
+# checkpointed solves' cones (checkpoint_test) on the tiny and plane models, p2's costate on
+# them and the spacing rule. What does not:
 # the fallbacks through the program (OpenCl.NoPlatform*, UnknownDevice*),
 # the p2 comparisons of the fast stages with the full-grid reference (minutes
 # under the sanitizers), the CLI, study, tuning and p2 solve suites and the
@@ -19,7 +21,8 @@ cd "$(dirname "$0")/.."
 runs=(cycle_test:'*' vehicle_io_test:'*' dp_engine_test:'*' ownership_test:'*'
       structure_aware_test:'*Tiny*:*Ties*'
       opencl_test:'*Tiny*:*DeviceWith*:*InTheEngine*:*GridTooLarge*'
-      memory_estimate_test:'IndexRange.*:ProblemShape.*')
+      memory_estimate_test:'IndexRange.*:ProblemShape.*'
+      checkpoint_test:'*Tiny*:*Plane*:*Costate*:*HalfThe*')
 # -O0: every access stays in the code for the sanitizers to see, and the
 # build takes about 200 s here against 340 s at -O1; the tests run here are
 # small enough that the slower code costs less than the compiler saves. Line

@@ -7,14 +7,19 @@
 // at most once, all but the first, which the backward pass leaves in memory.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include "host/dp_checkpoints.hpp"
 #include "host/dp_memory_estimate.hpp"
+#include "host/dp_state_bellman.hpp"
 #include "host/input_error.hpp"
 #include "host/opencl_stage.hpp"
 #include "integrator_problem.hpp"
+#include "plane_problem.hpp"
+#include "model/p2/p2_costate.hpp"
 #include "model/p2/p2_model.hpp"
 #include "model/p2/p2_problem.hpp"
 #include "model/p2/p2_solve.hpp"
@@ -74,6 +79,67 @@ long long expected_stages_run(int n_stages, int spacing) {
   return stages;
 }
 
+// What the value-based forward pass reads at step k from state x: every
+// node a pair loads, one node more along the continuous dimensions.
+NodeBox reads_of_step(const Problem& p, const Model& model, int k, const dp_real* x) {
+  const dp_state_grid grid = p.states.to_shared();
+  const std::vector<dp_real> u = p.controls.flat_values();
+  const int nc = static_cast<int>(p.controls.n_controls()), nu = p.controls.n_dims(), ni = model.n_intermediate();
+  std::vector<dp_real> inter(static_cast<std::size_t>(nc * ni));
+  for (int c = 0; c < nc; ++c) model.prepare_control(p.params.data(), p.exo_at(k), &u[c * nu], &inter[c * ni]);
+  std::vector<dp_real> sinter(DP_MAX_STATE_INTERMEDIATE);
+  model.prepare_state(p.params.data(), x, sinter.data());
+  NodeBox reads = NodeBox::empty(grid.n_dims);
+  include_loads({p, model, grid, k, u.data(), inter.data()}, x, sinter.data(), reads);
+  reads.widen(grid, Solution::kReadMarginNodes);
+  return reads;
+}
+
+// The value-based forward pass of a checkpointed solve that recomputes only
+// the cones of what it can reach (host/dp_reach_cone.hpp): the full store's
+// trajectory without running the stage again, and on every box a cone
+// claims, the full store's rows; recomputing whole segments instead runs
+// the stage as expected_stages_run counts.
+void expect_cones_give_the_full_store(const Problem& p, const Model& model, BellmanStage& stage, int spacing,
+                                      const std::vector<dp_real>& x0, const Solution& full,
+                                      const ForwardResult& full_value, const std::string& where) {
+  const int n = p.n_stages;
+  const dp_state_grid grid = p.states.to_shared();
+  {
+    CountingStage counting(stage);
+    const Solution bounded = solve_backward_with(p, model, counting, spacing);
+    bounded.checkpoints->set_recompute(CheckpointRecompute::reachable);
+    const long long backward = counting.stages_run;
+    EXPECT_TRUE(same_trajectory(forward_value_based(p, model, bounded, x0), full_value)) << where;
+    EXPECT_EQ(counting.stages_run, backward) << where;
+    EXPECT_EQ(bounded.checkpoints->segments_recomputed(), 0) << where;
+    // A segment holds a stage the cone serves when it has one besides its
+    // checkpoint, past the first segment (in memory).
+    bool some_cone = false;
+    for (int first = std::min(spacing, n); first < n; first += spacing) some_cone |= std::min(spacing, n - first) > 1;
+    EXPECT_EQ(bounded.checkpoints->cone().builds() > 0, some_cone) << where;
+    // Along the trajectory, every node of each box the cone holds.
+    for (int k = 0; k < n; ++k) {
+      const Solution::ValueRows rows = bounded.rows_on(k + 1, reads_of_step(p, model, k, full_value.state_at(k)));
+      const NodeBox box = bounded.checkpoints->nodes_in_memory(k + 1);
+      ASSERT_FALSE(box.is_empty()) << where << " stage " << k + 1;
+      for (long long i = 0; i < box.n_states(); ++i) {
+        const long long s = box.flat_state(grid, i);
+        ASSERT_TRUE(same_bits(rows.cost_to_go + s, full.cost_to_go_at(k + 1) + s, 1)) << where << " stage " << k + 1;
+        ASSERT_TRUE(same_bits(rows.violation + s, full.violation_at(k + 1) + s, 1)) << where << " stage " << k + 1;
+      }
+    }
+  }
+  {
+    CountingStage counting(stage);
+    const Solution bounded = solve_backward_with(p, model, counting, spacing);
+    bounded.checkpoints->set_recompute(CheckpointRecompute::whole_segments);
+    EXPECT_TRUE(same_trajectory(forward_value_based(p, model, bounded, x0), full_value)) << where;
+    EXPECT_EQ(counting.stages_run, expected_stages_run(n, spacing)) << where;
+    EXPECT_EQ(bounded.checkpoints->cone().builds(), 0) << where;
+  }
+}
+
 // Every spacing against the full store of the same stage, with x0 on the grid.
 void expect_checkpointed_equals_full(const Problem& p, const Model& model, BellmanStage& stage,
                                      const std::vector<dp_real>& x0, const std::string& what) {
@@ -99,6 +165,7 @@ void expect_checkpointed_equals_full(const Problem& p, const Model& model, Bellm
         ASSERT_EQ(bounded.policy_at(k, s), full.policy.get(k, s)) << where << " stage " << k << " state " << s;
     EXPECT_TRUE(same_trajectory(forward_value_based(p, model, bounded, x0), full_value)) << where;
     EXPECT_TRUE(same_trajectory(forward_stored_policy(p, model, bounded, x0), full_policy)) << where;
+    expect_cones_give_the_full_store(p, model, stage, spacing, x0, full, full_value, where);
   }
 }
 
@@ -127,6 +194,16 @@ TEST(Checkpoints, TinyModelOnOpenCl) {
     OpenClStage stage(p, model, select_opencl_device(-1), options);
     expect_checkpointed_equals_full(p, model, stage, {0.0, 0.0}, "integrator opencl batch " + std::to_string(batch));
   }
+}
+
+// Two continuous dimensions, no memory dimension: the plane stage's cones.
+TEST(Checkpoints, PlaneModelOnTheCpuAndOpenCl) {
+  const CellModel model;
+  const Problem p = cell_problem(41, 21, {0.3, 0.5, 0.1, -0.2, 0.4, 0.6, 0.0, 0.2, 0.5, -0.1, 0.3});
+  auto cpu = model.make_structure_aware_stage(p);
+  expect_checkpointed_equals_full(p, model, *cpu, {0.5, -10.0}, "cell cpu");
+  OpenClStage opencl(p, model, select_opencl_device(-1), OpenClOptions{});
+  expect_checkpointed_equals_full(p, model, opencl, {0.5, -10.0}, "cell opencl");
 }
 
 // The first seconds of Artemis Urban on the coarse grid, every penalty on:
@@ -165,8 +242,39 @@ TEST(Checkpoints, P2OnOpenCl) {
   }
 }
 
+// p2's costate reads around the trajectory's states (p2_costate.cpp): on
+// the cones of a checkpointed solve, within their margin, the full store's
+// bits at every step.
+TEST(Checkpoints, P2CostateOnTheConesIsTheFullStores) {
+  const Problem p = short_p2_problem();
+  const P2Model model;
+  auto stage = model.make_structure_aware_stage(p);
+  const Solution full = solve_backward_with(p, model, *stage, 0);
+  const Solution bounded = solve_backward_with(p, model, *stage, 7);
+  bounded.checkpoints->set_recompute(CheckpointRecompute::reachable);
+  const auto costate_along = [&](const Solution& solution) {
+    std::vector<P2CostateSample> samples;
+    forward_value_based(p, model, solution, p2_x0(), [&](int k, const ForwardResult& so_far) {
+      samples.push_back(p2_costate_at(p, solution, so_far, k, 1.0));
+    });
+    return samples;
+  };
+  const std::vector<P2CostateSample> a = costate_along(full), b = costate_along(bounded);
+  EXPECT_GT(bounded.checkpoints->cone().builds(), 0);
+  ASSERT_EQ(a.size(), b.size());
+  int finite = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(std::memcmp(&a[k].costate_g, &b[k].costate_g, sizeof(double)), 0) << "step " << k;
+    ASSERT_EQ(std::memcmp(&a[k].curvature_g, &b[k].curvature_g, sizeof(double)), 0) << "step " << k;
+    ASSERT_EQ(std::memcmp(&a[k].engine_on_value_g, &b[k].engine_on_value_g, sizeof(double)), 0) << "step " << k;
+    finite += std::isfinite(a[k].costate_g) && std::isfinite(a[k].engine_on_value_g);
+  }
+  EXPECT_GT(finite, 40);  // of 60 steps: the comparison covers real values
+}
+
 // The estimate picks the mode: the full store where it fits, else
-// checkpoints every ceil(sqrt(stages)) stages, and refuses when neither fits.
+// checkpoints every ceil(sqrt(stages)) stages (half the limit holds no
+// shorter spacing here), and refuses when neither fits.
 TEST(Checkpoints, TheEstimatePicksTheMode) {
   const Problem p = short_p2_problem();  // 60 stages: spacing 8, 8 checkpoints (7 x 8 + 4)
   const P2Model model;
@@ -181,6 +289,34 @@ TEST(Checkpoints, TheEstimatePicksTheMode) {
   EXPECT_EQ(full.cost_to_go_bytes - bounded.cost_to_go_bytes, (61 - 16) * row);
   EXPECT_THROW(plan_memory(shape, model, structure_aware_stage_bytes(shape, model), bounded.total() - 1),
                hevdp::InputError);
+}
+
+// Without memory dimensions, where half of what the limit leaves above the
+// estimate at ceil(sqrt(stages)) (30 for 900 stages, 30 + 30 rows) holds more
+// checkpoints, the segments are the shortest that fit there: a limit that
+// leaves twice the estimate at spacing 10 (90 + 10 rows) less that one's
+// holds spacing 10, not 9 (100 + 9), and one byte less only spacing 11;
+// just under the full store's (901 rows of each value function, 900 of
+// policy) that half holds 450 + 2 rows, not 900 + 1. p2 (memory
+// dimensions) keeps 30.
+TEST(Checkpoints, HalfTheLimitHoldsTheShortestSegmentsThatFit) {
+  const CellModel model;
+  const ProblemShape shape = shape_of(cell_problem(401, 61, std::vector<dp_real>(900, 0.3)));
+  const StageBytes stage = structure_aware_stage_bytes(shape, model);
+  const std::size_t ten = estimate_memory(shape, model, stage, 10).total();
+  const std::size_t least = estimate_memory(shape, model, stage, 30).total();
+  const std::size_t full = estimate_memory(shape, model, stage).total();
+  ASSERT_LT(2 * ten - least, full);
+  EXPECT_EQ(plan_memory(shape, model, stage, 2 * ten - least).checkpoint_spacing, 10);
+  EXPECT_EQ(plan_memory(shape, model, stage, 2 * ten - least - 1).checkpoint_spacing, 11);
+  EXPECT_EQ(plan_memory(shape, model, stage, full - 1).checkpoint_spacing, 2);
+  const Problem p2 = short_p2_problem(900);
+  const P2Model p2_model;
+  const ProblemShape p2_shape = shape_of(p2);
+  const StageBytes p2_stage = structure_aware_stage_bytes(p2_shape, p2_model);
+  EXPECT_EQ(plan_memory(p2_shape, p2_model, p2_stage, estimate_memory(p2_shape, p2_model, p2_stage).total() - 1)
+                .checkpoint_spacing,
+            30);
 }
 
 // A P2Solver under a limit the full store does not fit: checkpointed, with

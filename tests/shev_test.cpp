@@ -236,27 +236,42 @@ TEST(ShevSummary, FinalSocInWindowIsTheWindowsTestNotTheInterpolatedViolation) {
   EXPECT_TRUE(s.soc_final_in_window);
 }
 
-// Bounded memory (host/dp_checkpoints.hpp) through the plane stage: a limit
-// below the full store's runs checkpointed, with the full store's trajectory.
-TEST(ShevCheckpoints, TwoStateCheckpointedGivesTheFullStoresTrajectory) {
-  ShevOptions o = coarse(Experiment::two_state);
-  o.soc_grid = {0.4, 0.005, 0.8};
-  for (const char* backend : {"cpu", "opencl"}) {
-    ShevSettings full_settings;
-    full_settings.backend.kind = hevdp::dp::parse_backend(backend);
-    ShevSolver full_solver(shared_data(), o, full_settings);
-    const dp::MemoryEstimate full_estimate = full_solver.memory_estimate();
-    ASSERT_EQ(full_estimate.checkpoint_spacing, 0);
-    ShevSettings bounded = full_settings;
-    bounded.memory_limit_bytes = full_estimate.total() - full_estimate.cost_to_go_bytes / 2;
-    ShevSolver bounded_solver(shared_data(), o, bounded);
-    ASSERT_GT(bounded_solver.memory_estimate().checkpoint_spacing, 0) << backend;
-    const ShevRun a = full_solver.solve("full"), b = bounded_solver.solve("bounded");
-    ASSERT_EQ(a.steps.size(), b.steps.size());
-    EXPECT_EQ(std::memcmp(a.steps.data(), b.steps.data(), a.steps.size() * sizeof(ShevStep)), 0) << backend;
-    EXPECT_EQ(a.summary.fuel_g, b.summary.fuel_g);
-    EXPECT_EQ(b.summary.checkpoint_spacing, bounded_solver.memory_estimate().checkpoint_spacing);
-  }
+// Bounded memory (host/dp_checkpoints.hpp) through the plane stage and the
+// line stage: a limit below the full store's runs checkpointed, with the
+// full store's trajectory, however the forward pass recomputes (cones of
+// what it reaches, whole segments, or the clock's choice). The base
+// experiment with the published quirk runs its forward pass on another
+// problem than its backward pass (the true open-circuit voltage): the cones
+// must hold what that one reads.
+TEST(ShevCheckpoints, CheckpointedGivesTheFullStoresTrajectory) {
+  ShevOptions two = coarse(Experiment::two_state);
+  two.soc_grid = {0.4, 0.005, 0.8};
+  ShevOptions quirk = coarse(Experiment::base);
+  quirk.published_ocv_quirk = true;
+  for (const ShevOptions& o : {two, quirk})
+    for (const char* backend : {"cpu", "opencl"}) {
+      ShevSettings full_settings;
+      full_settings.backend.kind = hevdp::dp::parse_backend(backend);
+      ShevSolver full_solver(shared_data(), o, full_settings);
+      const dp::MemoryEstimate full_estimate = full_solver.memory_estimate();
+      ASSERT_EQ(full_estimate.checkpoint_spacing, 0);
+      const ShevRun a = full_solver.solve("full");
+      for (auto how : {dp::CheckpointRecompute::automatic, dp::CheckpointRecompute::reachable,
+                       dp::CheckpointRecompute::whole_segments}) {
+        const std::string what = std::string(backend) + (o.published_ocv_quirk ? ", quirk" : ", two states") +
+                                 ", recompute " + std::to_string(static_cast<int>(how));
+        ShevSettings bounded = full_settings;
+        bounded.memory_limit_bytes = full_estimate.total() - full_estimate.cost_to_go_bytes / 2;
+        bounded.checkpoint_recompute = how;
+        ShevSolver bounded_solver(shared_data(), o, bounded);
+        ASSERT_GT(bounded_solver.memory_estimate().checkpoint_spacing, 0) << what;
+        const ShevRun b = bounded_solver.solve("bounded");
+        ASSERT_EQ(a.steps.size(), b.steps.size()) << what;
+        EXPECT_EQ(std::memcmp(a.steps.data(), b.steps.data(), a.steps.size() * sizeof(ShevStep)), 0) << what;
+        EXPECT_EQ(std::memcmp(&a.summary.fuel_g, &b.summary.fuel_g, sizeof(double)), 0) << what;
+        EXPECT_EQ(b.summary.checkpoint_spacing, bounded_solver.memory_estimate().checkpoint_spacing) << what;
+      }
+    }
 }
 
 TEST(ShevCli, SolvesAndRefusesTheOtherModelsOptions) {

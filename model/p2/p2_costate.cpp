@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -17,7 +18,15 @@ P2CostateSample p2_costate_at(const dp::Problem& problem, const dp::Solution& so
   const double hi = lo + (grid.size[P2_X_SOC] - 1) * step;
   const double h = kCostateStencilSteps * step;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const dp::Solution::ValueRows next = solution.rows_at(k + 1);
+  // The stencil reads within 2 h of the state step k reaches (it slides
+  // inward near an edge), one node more for its cell and one for rounding;
+  // both engine states.
+  constexpr int kMarginNodes = 2 * kCostateStencilSteps + 2;
+  dp::NodeBox reads = dp::NodeBox::whole(grid);
+  const int node = static_cast<int>(std::floor((forward.state_at(k + 1)[P2_X_SOC] - lo) / step));
+  reads.lo[P2_X_SOC] = reads.hi[P2_X_SOC] = std::max(0, std::min(node, grid.size[P2_X_SOC] - 1));
+  reads.widen(grid, kMarginNodes);
+  const dp::Solution::ValueRows next = solution.rows_on(k + 1, reads);
   const dp_real* J = next.cost_to_go;
   const dp_real* V = next.violation;
   P2CostateSample s;

@@ -78,6 +78,7 @@ struct P2Summary {
   // stage's value rows; else checkpointed. summary.json names it only then.
   int checkpoint_spacing = 0;
   int checkpoints = 0;
+  dp::RecomputeCounts recomputed;  // checkpointed: what the forward pass recomputed
 };
 
 // The DP's costate along a trajectory, one sample per step (model/p2/p2_costate.hpp).

@@ -91,6 +91,7 @@ P2Run P2Solver::solve(const Penalties& penalties, const std::string& name, const
   // The mode the estimate picked; its check came before the problem was built.
   const dp::Solution solution = dp::solve_backward_with(problem_, model_, *stage_, estimate_.checkpoint_spacing,
                                                         progress ? progress : settings_.progress);
+  solution.set_checkpoint_recompute(settings_.checkpoint_recompute);
   const std::vector<dp_real> x0 = p2_initial_state(options_);
   // The costate as the forward pass goes, while each step's rows are at hand:
   // a checkpointed solution would recompute every segment for a second pass.
@@ -109,6 +110,7 @@ P2Run P2Solver::solve(const Penalties& penalties, const std::string& name, const
   run.summary.clipped_steps = clipped_stages_;
   run.summary.checkpoint_spacing = estimate_.checkpoint_spacing;
   run.summary.checkpoints = estimate_.checkpoints;
+  run.summary.recomputed = solution.recompute_counts();
   run.summary.wheel_energy_missed_kJ = wheel_energy_missed_J_ / 1000.0;
   run.summary.solve_seconds = seconds_since(start);
   if (sink) sink(problem_, solution, run);

@@ -22,6 +22,7 @@ struct SolveSettings {
   dp::BackendChoice backend;
   std::function<void(const std::string& message, bool warning)> notice;  // which backend runs, fallbacks
   const dp::StopFlag* stop = nullptr;  // once set, a backward pass throws dp::Stopped (host/dp_stop.hpp); null: never
+  dp::CheckpointRecompute checkpoint_recompute = dp::CheckpointRecompute::automatic;  // when checkpointed
 };
 
 // Sees a solve's problem and whole solution (cost-to-go, violation and policy

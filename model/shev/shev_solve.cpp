@@ -58,6 +58,7 @@ ShevRun ShevSolver::solve(const std::string& name, const ShevSolutionSink& sink)
   const auto start = std::chrono::steady_clock::now();
   const dp::Solution solution =
       dp::solve_backward_with(problem_, model_, *stage_, estimate_.checkpoint_spacing, settings_.progress);
+  solution.set_checkpoint_recompute(settings_.checkpoint_recompute);
   // The forward pass evaluates the open-circuit voltage at the true soc,
   // also where the backward pass reproduces the published code's quirk.
   const std::vector<dp_real> x0 = shev_initial_state(data_, options_);
@@ -77,6 +78,7 @@ ShevRun ShevSolver::solve(const std::string& name, const ShevSolutionSink& sink)
   run.summary.device = stage_->device_name();
   run.summary.checkpoint_spacing = estimate_.checkpoint_spacing;
   run.summary.checkpoints = estimate_.checkpoints;
+  run.summary.recomputed = solution.recompute_counts();
   run.summary.solve_seconds = seconds_since(start) + setup_seconds_;
   setup_seconds_ = 0;  // counted once
   if (sink) sink(problem_, solution, run);

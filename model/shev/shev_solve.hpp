@@ -23,6 +23,7 @@ struct ShevSettings {
   std::function<void(const std::string& message, bool warning)> notice;
   const dp::StopFlag* stop = nullptr;  // once set, a backward pass throws dp::Stopped (host/dp_stop.hpp)
   bool full_store = false;  // keep every stage's value rows (an export reads them); else checkpointed where they do not fit
+  dp::CheckpointRecompute checkpoint_recompute = dp::CheckpointRecompute::automatic;  // when checkpointed
 };
 
 // One DP step: the state at its start, the control and what it did.
@@ -72,6 +73,7 @@ struct ShevSummary {
   double solve_seconds = 0;
   std::string backend, device;
   int checkpoint_spacing = 0, checkpoints = 0;  // 0: the full store (host/dp_checkpoints.hpp)
+  dp::RecomputeCounts recomputed;                // checkpointed: what the forward pass recomputed
 };
 
 struct ShevRun {
