@@ -4,6 +4,7 @@
 // before anything proportional is allocated; flat indices are refused at the
 // 32-bit boundary.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -131,6 +132,13 @@ void expect_checkpointed_within(const std::string& backend, const fs::path& dir)
   const std::string summary = hevdp::testing::file_text(dir / "bounded" / "summary.json");
   EXPECT_NE(summary.find("\"memory_mode\": \"checkpointed\""), std::string::npos) << summary;
   EXPECT_EQ(hevdp::testing::file_text(dir / "full" / "summary.json").find("memory_mode"), std::string::npos);
+  // What the forward pass recomputed: 993 stages in several segments, so a
+  // cone or a whole segment at least, each whole one counted with its time.
+  const auto recomputed = nlohmann::json::parse(summary).at("recomputed");
+  const int whole = recomputed.at("whole_segments").get<int>(), cones = recomputed.at("cones").get<int>();
+  EXPECT_GE(whole + cones, 1) << summary;
+  EXPECT_EQ(whole > 0, recomputed.at("whole_segment_seconds").get<double>() > 0) << summary;
+  EXPECT_EQ(cones > 0, recomputed.at("cone_seconds").get<double>() > 0) << summary;
 }
 
 TEST_F(MemoryEstimate, CheckpointedSolveOnTheCpuStaysWithinItsEstimate) { expect_checkpointed_within("cpu", dir); }
