@@ -47,8 +47,12 @@ class Checkpoints {
   // What the forward passes recomputed so far: whole segments, cones built
   // and the states they computed (one per stage).
   int segments_recomputed() const { return recomputed_.whole_segments; }
-  // The whole segments and the cones' times (Solution::recompute_counts adds the cones' counts).
-  const RecomputeCounts& recompute_counts() const { return recomputed_; }
+  RecomputeCounts recompute_counts() const {
+    RecomputeCounts c = recomputed_;
+    c.cones = cone_.builds();
+    c.cone_state_stages = cone_.state_stages();
+    return c;
+  }
   const ReachCone& cone() const { return cone_; }
 
  private:
@@ -70,7 +74,7 @@ class Checkpoints {
   ReachCone cone_;  // valid while not empty; shares the segment's rows
   CheckpointRecompute recompute_ = CheckpointRecompute::automatic;
   double backward_seconds_per_stage_ = 0;  // measured by run_backward
-  RecomputeCounts recomputed_;
+  RecomputeCounts recomputed_;  // the whole segments' count and time, the cones' time
   int n_stages_;
   long long n_states_;
   int spacing_;

@@ -78,11 +78,7 @@ void Solution::set_checkpoint_recompute(CheckpointRecompute how) const {
 }
 
 RecomputeCounts Solution::recompute_counts() const {
-  if (!checkpoints) return {};
-  RecomputeCounts c = checkpoints->recompute_counts();
-  c.cones = checkpoints->cone().builds();
-  c.cone_state_stages = checkpoints->cone().state_stages();
-  return c;
+  return checkpoints ? checkpoints->recompute_counts() : RecomputeCounts{};
 }
 
 uint32_t Solution::policy_at(int stage, long long state) const {
