@@ -33,10 +33,7 @@ class ReferenceStage : public BellmanStage {
         controls_(problem.controls),
         states_(static_cast<std::size_t>(grid_.n_states) * DP_MAX_DIMS),
         sinter_(static_cast<std::size_t>(grid_.n_states) * Functions::kStateIntermediate) {
-    for (int s = 0; s < grid_.n_states; ++s) {
-      dp_real* x = &states_[static_cast<std::size_t>(s) * DP_MAX_DIMS];
-      for (int d = 0; d < grid_.n_dims; ++d) x[d] = dp_state_value(&grid_, d, dp_state_index(&grid_, s, d));
-    }
+    for (int s = 0; s < grid_.n_states; ++s) dp_state_values(&grid_, s, &states_[static_cast<std::size_t>(s) * DP_MAX_DIMS]);
     params_changed();
   }
 

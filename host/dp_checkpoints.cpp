@@ -67,7 +67,6 @@ void Checkpoints::run_backward(const dp_real* terminal_cost, const dp_real* term
     }
   }
   resident_ = 0;
-  cone_.clear();
   backward_seconds_per_stage_ =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / std::max(1, n_stages_);
 }
@@ -121,9 +120,9 @@ NodeBox Checkpoints::nodes_in_memory(int k) const {
 
 Solution::ValueRows Checkpoints::rows_on(int stage, const NodeBox& nodes) {
   const int j = stage / spacing_;
-  const bool from_cone = checkpoint_of(stage) < 0 && j != resident_ &&
-                         (cone_.covers(stage, nodes) ||
-                          (recompute_ != CheckpointRecompute::whole_segments && build_cone(stage, nodes)));
+  // Once cones are off, readers no longer find their nodes (rows_on_reads_nodes).
+  const bool from_cone = recomputes_on_nodes() && checkpoint_of(stage) < 0 && j != resident_ &&
+                         (cone_.covers(stage, nodes) || build_cone(stage, nodes));
   if (!from_cone) return rows_at(stage);
   const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(stage - segment_first(j)) * n_states_;
   return {cost_to_go_.data() + at, violation_.data() + at};

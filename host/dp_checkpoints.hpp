@@ -44,16 +44,16 @@ class Checkpoints {
   // The nodes of stage k whose rows are in memory now (whole for a
   // checkpoint or the segment in memory; a cone's box; else none).
   NodeBox nodes_in_memory(int k) const;
-  // What the forward passes recomputed so far: whole segments, cones built
-  // and the states they computed (one per stage).
-  int segments_recomputed() const { return recomputed_.whole_segments; }
+  // Whether rows_on recomputes only on the nodes asked for (else whole
+  // segments, and the nodes need not be found).
+  bool recomputes_on_nodes() const { return recompute_ != CheckpointRecompute::whole_segments; }
+  // What the forward passes recomputed so far.
   RecomputeCounts recompute_counts() const {
     RecomputeCounts c = recomputed_;
     c.cones = cone_.builds();
     c.cone_state_stages = cone_.state_stages();
     return c;
   }
-  const ReachCone& cone() const { return cone_; }
 
  private:
   int segment_first(int j) const { return j * spacing_; }

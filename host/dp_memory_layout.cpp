@@ -25,8 +25,9 @@ MemoryLayout::MemoryLayout(const StateGrid& grid) {
     for (int k : dims) base = base && dp_state_index(&g, s, k) == 0;
     if (!base) continue;
     base_states.push_back(s);
-    for (int k = 0; k < DP_MAX_DIMS; ++k)
-      base_values.push_back(k < g.n_dims ? dp_state_value(&g, k, dp_state_index(&g, s, k)) : 0);
+    dp_real x[DP_MAX_DIMS];
+    dp_state_values(&g, s, x);
+    base_values.insert(base_values.end(), x, x + DP_MAX_DIMS);
   }
 }
 

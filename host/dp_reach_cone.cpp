@@ -20,9 +20,7 @@ StagePairs ReachCone::pairs_at(int k, std::vector<dp_real>& inter) const {
 
 // A grid state's values and intermediates, as the reference stage makes them.
 void ReachCone::state_at(long long flat, dp_real* x, dp_real* sinter) const {
-  for (int d = 0; d < DP_MAX_DIMS; ++d) x[d] = 0;
-  for (int d = 0; d < grid_.n_dims; ++d)
-    x[d] = dp_state_value(&grid_, d, dp_state_index(&grid_, static_cast<int>(flat), d));
+  dp_state_values(&grid_, static_cast<int>(flat), x);
   model_.prepare_state(problem_.params.data(), x, sinter);
 }
 

@@ -77,6 +77,8 @@ void Solution::set_checkpoint_recompute(CheckpointRecompute how) const {
   if (checkpoints) checkpoints->set_recompute(how);
 }
 
+bool Solution::rows_on_reads_nodes() const { return checkpoints && checkpoints->recomputes_on_nodes(); }
+
 RecomputeCounts Solution::recompute_counts() const {
   return checkpoints ? checkpoints->recompute_counts() : RecomputeCounts{};
 }
@@ -190,7 +192,7 @@ ForwardResult forward_value_based(const Problem& problem, const Model& model, co
                                                                 const dp_real* u, const dp_real* inter) {
     const StagePairs pairs{problem, model, grid, k, u, inter};
     NodeBox reads = NodeBox::empty(grid.n_dims);
-    if (!solution.full_store()) {
+    if (solution.rows_on_reads_nodes()) {
       include_loads(pairs, x, sinter, reads);
       reads.widen(grid, Solution::kReadMarginNodes);
     }

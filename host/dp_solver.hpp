@@ -142,6 +142,9 @@ struct Solution {
   ValueRows rows_on(int stage, const NodeBox& nodes) const;
   // Checkpointed only (else nothing): how the forward pass recomputes.
   void set_checkpoint_recompute(CheckpointRecompute how) const;
+  // Whether rows_on reads its nodes (checkpointed, recomputing on them):
+  // else a reader need not find them.
+  bool rows_on_reads_nodes() const;
   RecomputeCounts recompute_counts() const;  // all zero for the full store
   static constexpr int kReadMarginNodes = 1;
 };

@@ -152,6 +152,14 @@ DP_INLINE dp_real dp_state_value(const dp_state_grid* g, int d, int i) {
   return g->lo[d] + (dp_real)i * g->step[d];
 }
 
+/* Grid state `flat`'s values, zero past the grid's dimensions: made the one
+ * way by every backend and by the checkpointed forward pass's cones, whose
+ * bits must be the stages'. */
+DP_INLINE void dp_state_values(const dp_state_grid* g, int flat, dp_real* x) {
+  for (int d = 0; d < DP_MAX_DIMS; ++d)
+    x[d] = d < g->n_dims ? dp_state_value(g, d, dp_state_index(g, flat, d)) : (dp_real)0;
+}
+
 /* The line form's per-state arithmetic (dp_lanes.h), here with one state
  * per lane; kernels/dp_vector_lanes.h stamps it again for OpenCL vectors. */
 #define dp_lane_real dp_real

@@ -53,10 +53,8 @@ __kernel void dp_prepare_states(__global const dp_real* params, __global const d
   dp_state_grid g = *grid_in;
   if (s >= g.n_states) return;
   dp_real x[DP_MAX_DIMS];
-  for (int d = 0; d < g.n_dims; ++d) {
-    x[d] = dp_state_value(&g, d, dp_state_index(&g, s, d));
-    states[s * DP_MAX_DIMS + d] = x[d];
-  }
+  dp_state_values(&g, s, x);
+  for (int d = 0; d < g.n_dims; ++d) states[s * DP_MAX_DIMS + d] = x[d];
   dp_real out[DP_MAX_STATE_INTERMEDIATE];
   DP_MODEL_PREPARE_STATE(params, x, out);
   for (int i = 0; i < DP_MODEL_N_STATE_INTERMEDIATE; ++i) sinter[s * DP_MODEL_N_STATE_INTERMEDIATE + i] = out[i];

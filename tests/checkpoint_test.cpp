@@ -112,12 +112,12 @@ void expect_cones_give_the_full_store(const Problem& p, const Model& model, Bell
     const long long backward = counting.stages_run;
     EXPECT_TRUE(same_trajectory(forward_value_based(p, model, bounded, x0), full_value)) << where;
     EXPECT_EQ(counting.stages_run, backward) << where;
-    EXPECT_EQ(bounded.checkpoints->segments_recomputed(), 0) << where;
+    EXPECT_EQ(bounded.recompute_counts().whole_segments, 0) << where;
     // A segment holds a stage the cone serves when it has one besides its
     // checkpoint, past the first segment (in memory).
     bool some_cone = false;
     for (int first = std::min(spacing, n); first < n; first += spacing) some_cone |= std::min(spacing, n - first) > 1;
-    EXPECT_EQ(bounded.checkpoints->cone().builds() > 0, some_cone) << where;
+    EXPECT_EQ(bounded.recompute_counts().cones > 0, some_cone) << where;
     // Along the trajectory, every node of each box the cone holds.
     for (int k = 0; k < n; ++k) {
       const Solution::ValueRows rows = bounded.rows_on(k + 1, reads_of_step(p, model, k, full_value.state_at(k)));
@@ -129,6 +129,15 @@ void expect_cones_give_the_full_store(const Problem& p, const Model& model, Bell
         ASSERT_TRUE(same_bits(rows.violation + s, full.violation_at(k + 1) + s, 1)) << where << " stage " << k + 1;
       }
     }
+    // Cones off with one in memory (as automatic turns them off): a reader
+    // asks for no node (rows_on_reads_nodes) and still gets whole rows.
+    bounded.checkpoints->set_recompute(CheckpointRecompute::whole_segments);
+    ASSERT_FALSE(bounded.rows_on_reads_nodes()) << where;
+    for (int k = n; k >= 1; --k) {
+      const Solution::ValueRows rows = bounded.rows_on(k, NodeBox::empty(grid.n_dims));
+      ASSERT_TRUE(same_bits(rows.cost_to_go, full.cost_to_go_at(k), p.states.n_states())) << where << " stage " << k;
+      ASSERT_TRUE(same_bits(rows.violation, full.violation_at(k), p.states.n_states())) << where << " stage " << k;
+    }
   }
   {
     CountingStage counting(stage);
@@ -136,7 +145,7 @@ void expect_cones_give_the_full_store(const Problem& p, const Model& model, Bell
     bounded.checkpoints->set_recompute(CheckpointRecompute::whole_segments);
     EXPECT_TRUE(same_trajectory(forward_value_based(p, model, bounded, x0), full_value)) << where;
     EXPECT_EQ(counting.stages_run, expected_stages_run(n, spacing)) << where;
-    EXPECT_EQ(bounded.checkpoints->cone().builds(), 0) << where;
+    EXPECT_EQ(bounded.recompute_counts().cones, 0) << where;
   }
 }
 
@@ -260,7 +269,7 @@ TEST(Checkpoints, P2CostateOnTheConesIsTheFullStores) {
     return samples;
   };
   const std::vector<P2CostateSample> a = costate_along(full), b = costate_along(bounded);
-  EXPECT_GT(bounded.checkpoints->cone().builds(), 0);
+  EXPECT_GT(bounded.recompute_counts().cones, 0);
   ASSERT_EQ(a.size(), b.size());
   int finite = 0;
   for (std::size_t k = 0; k < a.size(); ++k) {
