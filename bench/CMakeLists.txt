@@ -13,3 +13,5 @@ if(TARGET hevdp_test_models)
 else()
   set_target_properties(plane_stage_bench PROPERTIES EXCLUDE_FROM_ALL ON)
 endif()
+# Its next-state loop vectorizes the model's square root as the stage's loops do.
+set_source_files_properties(shev_stage_bench.cpp PROPERTIES COMPILE_OPTIONS "${HEVDP_LINE_LANES_FLAGS}")

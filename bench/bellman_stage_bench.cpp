@@ -11,6 +11,7 @@
 #include "model/vehicles/parametric_vehicle.hpp"
 #include "model/p2/p2_model.hpp"
 #include "workloads.hpp"
+#include "run_registered.hpp"
 
 namespace {
 
@@ -82,8 +83,5 @@ int main(int argc, char** argv) {
       }
     }
   }
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return hevdp::bench::run_registered(argc, argv);
 }

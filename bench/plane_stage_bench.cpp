@@ -12,6 +12,7 @@
 
 #include "host/opencl_stage.hpp"
 #include "plane_problem.hpp"
+#include "run_registered.hpp"
 
 namespace {
 
@@ -78,8 +79,5 @@ int main(int argc, char** argv) {
       }
     }
   }
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return hevdp::bench::run_registered(argc, argv);
 }

@@ -15,6 +15,7 @@
 #include "model/vehicles/parametric_vehicle.hpp"
 #include "model/p2/p2_model.hpp"
 #include "workloads.hpp"
+#include "run_registered.hpp"
 
 namespace {
 
@@ -61,8 +62,5 @@ int main(int argc, char** argv) {
         ->UseRealTime();
   benchmark::RegisterBenchmark("progress/relay_per_solve", relay)->Unit(benchmark::kMicrosecond)->UseRealTime();
   benchmark::RegisterBenchmark("progress/display_update", display_update);
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return hevdp::bench::run_registered(argc, argv);
 }

@@ -2,8 +2,9 @@
 # The series-hybrid benchmark (docs/shev.md) on the machine at hand: the three
 # experiments at the published grids on each backend (wall time of the solve,
 # peak RSS, pair evaluations per second), the paper's p2 `paper` workload
-# beside them for the rate, and the two-state grid-convergence table. Writes
-# markdown to stdout.
+# beside them for the rate, one stage of each beside the model's next-state
+# arithmetic alone (bench/shev_stage_bench, where built), and the two-state
+# grid-convergence table. Writes markdown to stdout.
 # Usage: bash bench/shev.sh [hevdp binary] [backends, default "cpu opencl"] [--no-convergence]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -47,6 +48,14 @@ for b in $backends; do
     --memory-limit-mib 1500 --backend "$b"
   run "p2 paper workload, $b" "p2_$b" --vehicle p2-table1-parametric --soc-grid 0.4:0.001:0.8 --alpha-grid 0:0.05:2 --backend "$b"
 done
+stage_bench="$(dirname "$bin")/bench/shev_stage_bench"
+if [ -x "$stage_bench" ]; then
+  echo
+  echo "One stage beside the model's next-state arithmetic alone (pairs/s; docs/shev.md, \"Speed and memory\")"
+  echo
+  "$stage_bench" --benchmark_min_time=1 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true 2>&1 |
+    grep median
+fi
 [ "$convergence" = "--no-convergence" ] && exit 0
 echo
 echo "Two-state grid convergence (cpu): fuel (DP), its difference from the finest grid, solve time, peak RSS"
