@@ -40,7 +40,12 @@ find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(OpenCL REQUIRED)
 # --export-dp writes HDF5 through its C++ API (Debian: libhdf5-dev, the serial build).
-find_package(HDF5 REQUIRED COMPONENTS CXX)
+# Off only for builds on machines that lack it (bench/gpu_check.sh): there
+# --export-dp is refused before the solve, naming the option.
+option(HEVDP_HDF5 "Build --export-dp (the HDF5 C++ API)" ON)
+if(HEVDP_HDF5)
+  find_package(HDF5 REQUIRED COMPONENTS CXX)
+endif()
 
 include(GNUInstallDirs)
 include(cmake/hevdp_embed.cmake)
@@ -192,12 +197,18 @@ configure_file(cmake/build_info.cpp.in ${CMAKE_BINARY_DIR}/build_info.cpp @ONLY)
 
 # The HDF5 export of a solution (docs/export.md): generic to the engine.
 file(GLOB EXPORT_SOURCES CONFIGURE_DEPENDS export/*.cpp)
+if(NOT HEVDP_HDF5)
+  list(FILTER EXPORT_SOURCES EXCLUDE REGEX "dp_export_(writer|reader)\\.cpp$")
+  list(APPEND EXPORT_SOURCES ${CMAKE_SOURCE_DIR}/export/without_hdf5/dp_export_unavailable.cpp)
+endif()
 add_library(hevdp_export STATIC ${EXPORT_SOURCES})
 target_link_libraries(hevdp_export PUBLIC hevdp_dp)
 hevdp_room(hevdp_export export)
-target_include_directories(hevdp_export PRIVATE ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(hevdp_export PRIVATE ${HDF5_DEFINITIONS})
-target_link_libraries(hevdp_export PUBLIC ${HDF5_LIBRARIES})
+if(HEVDP_HDF5)
+  target_include_directories(hevdp_export PRIVATE ${HDF5_INCLUDE_DIRS})
+  target_compile_definitions(hevdp_export PRIVATE ${HDF5_DEFINITIONS})
+  target_link_libraries(hevdp_export PUBLIC ${HDF5_LIBRARIES})
+endif()
 hevdp_glue(hevdp_export)
 # The application layer: typed requests in, results in memory out (app/run_requests.hpp),
 # for every front end.

@@ -29,6 +29,10 @@ InputError about_export(const std::string& text) { return InputError(about_field
 // The file's folder must exist and take a new file: found before the solve.
 void check_location(const std::string& path) {
   if (path.empty()) throw about_export(fmt::format("{} '': give a file name", kOption));
+  if (!hdf5_export::dp_export_built())
+    throw about_export(fmt::format("{} {}: this hevdp was built without HDF5 (cmake -DHEVDP_HDF5=OFF); rebuild it "
+                                   "with the HDF5 C++ library (Debian: libhdf5-dev) to write the export",
+                                   kOption, path));
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw about_export(fmt::format("{} {}: is a folder; give a file name", kOption, path));
   fs::path folder = fs::path(path).parent_path();

@@ -208,4 +208,6 @@ void write_dp_export(const std::string& path, const dp::Problem& problem, const 
   throw std::runtime_error(fmt::format("cannot write '{}': {}", path, message));
 }
 
+bool dp_export_built() { return true; }
+
 }  // namespace hevdp::hdf5_export

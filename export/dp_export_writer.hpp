@@ -35,4 +35,8 @@ using DpExportAttributes = std::vector<std::pair<std::string, DpExportValue>>;
 void write_dp_export(const std::string& path, const dp::Problem& problem, const dp::Solution& solution,
                      const DpExportLabels& labels, const DpExportAttributes& attributes);
 
+// Whether this build writes the export: false where it was configured with
+// HEVDP_HDF5=OFF (export/without_hdf5/), whose write_dp_export throws.
+bool dp_export_built();
+
 }  // namespace hevdp::hdf5_export

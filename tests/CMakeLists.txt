@@ -69,6 +69,11 @@ foreach(level ${test_levels})
 endforeach()
 
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT HEVDP_HDF5)
+  # A build without the export (CMakeLists.txt) has nothing for these to read.
+  message(STATUS "HEVDP_HDF5=OFF: the export's tests (dp_export_test, dp_export_h5py, dp_export_octave) are not built")
+  list(FILTER TEST_SOURCES EXCLUDE REGEX "/dp_export_test\\.cpp$")
+endif()
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -141,15 +146,17 @@ add_test(NAME bad_input_corpus
                  --data ${HEVDP_SHARED_DATA}/cycles --vehicle ${CMAKE_SOURCE_DIR}/model/vehicles/p2-table1-em4hev.json)
 set_tests_properties(bad_input_corpus PROPERTIES TIMEOUT 600 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
-# --export-dp read back with h5py (Debian's python3-h5py; missing, the test fails):
-# tests/dp_export/check_h5py.py, with dp_export_dump writing the solver's own arrays of one stage.
-add_executable(dp_export_dump ${CMAKE_CURRENT_SOURCE_DIR}/dp_export/dump_stage.cpp)
-target_link_libraries(dp_export_dump PRIVATE hevdp_cli)
-hevdp_test_program(dp_export_dump)
-add_test(NAME dp_export_h5py COMMAND ${plot_python} ${CMAKE_CURRENT_SOURCE_DIR}/dp_export/check_h5py.py -v)
-set_tests_properties(dp_export_h5py PROPERTIES TIMEOUT 300 ENVIRONMENT
-  "PYTHONDONTWRITEBYTECODE=1;HEVDP_BINARY=$<TARGET_FILE:hevdp>;DP_EXPORT_DUMP=$<TARGET_FILE:dp_export_dump>;HEVDP_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
-# ... and with Octave's own HDF5 reader (Debian's octave; missing, the test fails).
-add_test(NAME dp_export_octave COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dp_export/check_octave.sh)
-set_tests_properties(dp_export_octave PROPERTIES TIMEOUT 300 ENVIRONMENT
-  "HEVDP_BINARY=$<TARGET_FILE:hevdp>;DP_EXPORT_DUMP=$<TARGET_FILE:dp_export_dump>")
+if(HEVDP_HDF5)
+  # --export-dp read back with h5py (Debian's python3-h5py; missing, the test fails):
+  # tests/dp_export/check_h5py.py, with dp_export_dump writing the solver's own arrays of one stage.
+  add_executable(dp_export_dump ${CMAKE_CURRENT_SOURCE_DIR}/dp_export/dump_stage.cpp)
+  target_link_libraries(dp_export_dump PRIVATE hevdp_cli)
+  hevdp_test_program(dp_export_dump)
+  add_test(NAME dp_export_h5py COMMAND ${plot_python} ${CMAKE_CURRENT_SOURCE_DIR}/dp_export/check_h5py.py -v)
+  set_tests_properties(dp_export_h5py PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "PYTHONDONTWRITEBYTECODE=1;HEVDP_BINARY=$<TARGET_FILE:hevdp>;DP_EXPORT_DUMP=$<TARGET_FILE:dp_export_dump>;HEVDP_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  # ... and with Octave's own HDF5 reader (Debian's octave; missing, the test fails).
+  add_test(NAME dp_export_octave COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dp_export/check_octave.sh)
+  set_tests_properties(dp_export_octave PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "HEVDP_BINARY=$<TARGET_FILE:hevdp>;DP_EXPORT_DUMP=$<TARGET_FILE:dp_export_dump>")
+endif()
