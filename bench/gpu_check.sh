@@ -70,8 +70,8 @@ echo "== bit identity (OpenCL vs the scalar reference, memcmp)"
 status=0
 while read -r name args; do
   [[ -n "${HEVDP_GPU_CHECK_SKIP:-}" && "$name" =~ ${HEVDP_GPU_CHECK_SKIP} ]] && continue
-  # shellcheck disable=SC2086
   rm -rf "$build/runs/$name"
+  # shellcheck disable=SC2086  # the arguments split into words
   "$build/hevdp" solve $args --backend opencl -q --out "$build/runs/$name"
   cp "$build/runs/$name/summary.json" "$out/$name.json"
   seconds=$(python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['solve_seconds'])" "$out/$name.json")

@@ -20,10 +20,14 @@ mkdir -p .gpu-check/debs .gpu-check/expected
 packages=(libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev libfmt9 libfccp-dev
           opencl-headers opencl-c-headers opencl-clhpp-headers ocl-icd-opencl-dev ocl-icd-libopencl1
           libgtest-dev)
-(cd .gpu-check/debs && rm -f ./*.deb && apt-get download "${packages[@]}" > /dev/null)
+# A fresh machine's package lists may be empty: then they are fetched first.
+(cd .gpu-check/debs && rm -f ./*.deb &&
+  { apt-get download "${packages[@]}" > /dev/null 2>&1 ||
+    { apt-get update -qq && apt-get download "${packages[@]}" > /dev/null; }; })
 rm -rf .gpu-check/shared && mkdir -p .gpu-check/shared/data && cp -r "$data/shev" "$data/cycles" .gpu-check/shared/data/
 echo "carried packages: $(ls .gpu-check/debs | tr '\n' ' ')"
-# The runs of gpu_check.sh, name then arguments, one per line.
+# The runs of gpu_check.sh, name then arguments, one per line; outputs made
+# before are kept (remove .gpu-check/expected after a change of the results).
 bash bench/gpu_check_runs.sh | while read -r name args; do
   [ -s ".gpu-check/expected/$name/trajectory.csv" ] && continue
   echo "cpu: $name"
