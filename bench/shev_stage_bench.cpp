@@ -67,65 +67,54 @@ struct LaneInputs {
   }
 };
 
-// The next state of every pair, kept as a sum so that none is dropped; one
-// build per instruction set, as the stage's loops (line::blocks_for_isa),
-// each with its own parallel loop (GCC outlines a parallel region with the
-// target of the function it is written in).
+// The next states of block b's pairs, added into *w (so that none is
+// dropped); run per instruction set by the stages' own dispatcher,
+// line::blocks_for_isa, like the stages' blocks.
 template <bool kPlane>
-__attribute__((always_inline)) inline dp_real block_next_states(const dp::Problem& p, const LaneInputs& in, int b) {
-  const dp_real* sinter = &in.sinter[static_cast<std::size_t>(b) * SHEV_N_STATE_INTERMEDIATE * kLanes];
-  const dp_real* soc = &in.soc[static_cast<std::size_t>(b) * kLanes];
-  const dp_real* temperature = &in.temperature[static_cast<std::size_t>(b) * kLanes];
-  dp_real sum[kLanes] = {};
-  for (int c = 0; c < in.controls.size(); ++c) {
-    const dp_real* inter = in.controls.inter(c);
+struct NextStateBlocks {
+  struct Inputs {
+    const dp::Problem* problem;
+    const LaneInputs* lanes;
+  };
+  __attribute__((always_inline)) static void run(const Inputs& s, int b, dp_real* const& total) {
+    const dp_real* params = s.problem->params.data();
+    const LaneInputs& in = *s.lanes;
+    const dp_real* sinter = &in.sinter[static_cast<std::size_t>(b) * SHEV_N_STATE_INTERMEDIATE * kLanes];
+    const dp_real* soc = &in.soc[static_cast<std::size_t>(b) * kLanes];
+    const dp_real* temperature = &in.temperature[static_cast<std::size_t>(b) * kLanes];
+    dp_real sum[kLanes] = {};
+    for (int c = 0; c < in.controls.size(); ++c) {
+      const dp_real* inter = in.controls.inter(c);
 #pragma omp simd
-    for (int l = 0; l < kLanes; ++l) {
-      dp_real t_next = 0;
-      const dp_real s_next = kPlane ? ShevFunctions::plane_next(p.params.data(), inter, sinter + l, kLanes, soc[l],
-                                                                temperature[l], &t_next)
-                                    : ShevFunctions::line_next(p.params.data(), inter, sinter + l, kLanes, soc[l]);
-      sum[l] += s_next + t_next;
+      for (int l = 0; l < kLanes; ++l) {
+        dp_real t_next = 0;
+        const dp_real s_next =
+            kPlane ? ShevFunctions::plane_next(params, inter, sinter + l, kLanes, soc[l], temperature[l], &t_next)
+                   : ShevFunctions::line_next(params, inter, sinter + l, kLanes, soc[l]);
+        sum[l] += s_next + t_next;
+      }
     }
+    for (int l = 0; l < kLanes; ++l) *total += sum[l];
   }
-  dp_real total = 0;
-  for (int l = 0; l < kLanes; ++l) total += sum[l];
-  return total;
-}
-template <bool kPlane>
-dp_real next_states_baseline(const dp::Problem& p, const LaneInputs& in) {
-  dp_real total = 0;
-#pragma omp parallel for reduction(+ : total) schedule(static)
-  for (int b = 0; b < in.n_blocks; ++b) total += block_next_states<kPlane>(p, in, b);
-  return total;
-}
-#ifdef HEVDP_LINE_WIDE_BUILDS
-template <bool kPlane>
-__attribute__((target("avx2"))) dp_real next_states_avx2(const dp::Problem& p, const LaneInputs& in) {
-  dp_real total = 0;
-#pragma omp parallel for reduction(+ : total) schedule(static)
-  for (int b = 0; b < in.n_blocks; ++b) total += block_next_states<kPlane>(p, in, b);
-  return total;
-}
-template <bool kPlane>
-__attribute__((target("avx512f,prefer-vector-width=512"))) dp_real next_states_avx512(const dp::Problem& p,
-                                                                                        const LaneInputs& in) {
-  dp_real total = 0;
-#pragma omp parallel for reduction(+ : total) schedule(static)
-  for (int b = 0; b < in.n_blocks; ++b) total += block_next_states<kPlane>(p, in, b);
-  return total;
-}
-#endif
+};
 
+// Every block, shared between the threads as the stages share theirs.
 template <bool kPlane>
 dp_real next_states(dp::line::Isa isa, const dp::Problem& p, const LaneInputs& in) {
-  switch (isa) {
-#ifdef HEVDP_LINE_WIDE_BUILDS
-    case dp::line::Isa::kAvx512: return next_states_avx512<kPlane>(p, in);
-    case dp::line::Isa::kAvx2: return next_states_avx2<kPlane>(p, in);
-#endif
-    default: return next_states_baseline<kPlane>(p, in);
+  const typename NextStateBlocks<kPlane>::Inputs inputs{&p, &in};
+  dp_real total = 0;
+#pragma omp parallel reduction(+ : total)
+  {
+    const int n_threads = omp_get_num_threads();
+    const int t = omp_get_thread_num();
+    const int begin = static_cast<int>(static_cast<long long>(in.n_blocks) * t / n_threads);
+    const int end = static_cast<int>(static_cast<long long>(in.n_blocks) * (t + 1) / n_threads);
+    dp_real thread_total = 0;
+    dp_real* const sum = &thread_total;
+    dp::line::blocks_for_isa<NextStateBlocks<kPlane>>(isa, inputs, begin, end, sum);
+    total += thread_total;
   }
+  return total;
 }
 
 void set_rate(benchmark::State& state, const dp::Problem& p) {
