@@ -121,6 +121,14 @@ inline Corners corners_of(const int* node, const int* valid, int n_valid) {
   return {scattered, lo, hi};
 }
 
+// Where a control's lanes read a value function at their nodes and at the
+// nodes after them: in the row itself (consecutive nodes) or in the lane
+// buffers (scattered ones, copied there).
+struct NodeValues {
+  const dp_real* at_node;
+  const dp_real* at_next_node;
+};
+
 template <class F, int kLanes>
 __attribute__((always_inline)) inline void run_block(const Stage& s, int first, const Scratch& w) {
   const int n_groups = s.n_groups;
@@ -137,10 +145,11 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
   dp_real least_violation[kLanes];
   for (int l = 0; l < kLanes; ++l) least_violation[l] = INFINITY;
   // The interpolation in its two halves (dp_line_node, dp_line_value) around
-  // a plain loop of loads: vectorized, the loads become an emulated gather
-  // that costs more than the rest of the lane. The first half of the next
-  // control runs before the second half of this one, so that the square
-  // root and the division overlap the loads; buffers alternate by control.
+  // the loads (nodes_of below: scattered nodes one at a time, since a
+  // vectorized gather costs more than the rest of the lane). The first half
+  // of the next control runs before the second half of this one, so that the
+  // square root and the division overlap the loads; buffers alternate by
+  // control.
   auto locate = [&](int a) {
     const Control& c = s.controls[a];
     dp_real* weight = w.lane_real + (a & 1) * 6 * lanes;
@@ -170,23 +179,19 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
     dp_real one_violation = s.violation_next_uniform;
     const bool uniform = s.violation_next_is_uniform || corners.hi < corners.lo ||
                          one_violation_over(s.block_violation_next, kLanes, corners.lo, corners.hi + 1, &one_violation);
-    auto load = [&](const dp_real* row, dp_real* at, dp_real* at_next_node) {
-      if (scattered == 0) {
-        row += node[0];
-#pragma omp simd  // the rows are read-only here, the lane buffers other memory
-        for (int l = 0; l < lanes; ++l) {
-          at[l] = row[l];
-          at_next_node[l] = row[l + 1];
-        }
-      } else {
-        for (int l = 0; l < lanes; ++l) {
-          at[l] = row[node[l]];
-          at_next_node[l] = row[node[l] + 1];
-        }
+    // Consecutive nodes are read where they are; scattered ones are first
+    // copied to the lane buffers one at a time.
+    auto nodes_of = [&](const dp_real* row, dp_real* at, dp_real* at_next_node) -> NodeValues {
+      if (scattered == 0) return {row + node[0], row + node[0] + 1};
+      for (int l = 0; l < lanes; ++l) {
+        at[l] = row[node[l]];
+        at_next_node[l] = row[node[l] + 1];
       }
+      return {at, at_next_node};
     };
-    load(c.row, at_node, at_next);
-    if (!uniform) load(c.violation_row, violation_at_node, violation_at_next);
+    const NodeValues cost_at = nodes_of(c.row, at_node, at_next);
+    const NodeValues violation_at =
+        uniform ? NodeValues{} : nodes_of(c.violation_row, violation_at_node, violation_at_next);
     if (a + 1 < s.n_controls) locate(a + 1);
     dp_real* group_violation_key = w.violation_key + c.group * kLanes;
     dp_real* group_before = w.before + c.group * kLanes;
@@ -202,16 +207,17 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
 #pragma omp simd
       for (int l = 0; l < lanes; ++l) {
         dp_real violation;
-        const dp_real before =
-            c.cost + dp_line_value_uniform(at_node[l], at_next[l], weight[l], v, outside[l], valid[l], &violation);
+        const dp_real before = c.cost + dp_line_value_uniform(cost_at.at_node[l], cost_at.at_next_node[l], weight[l], v,
+                                                              outside[l], valid[l], &violation);
         offer(l, before, violation);
       }
     } else {
 #pragma omp simd
       for (int l = 0; l < lanes; ++l) {
         dp_real violation;
-        const dp_real before = c.cost + dp_line_value(at_node[l], at_next[l], violation_at_node[l],
-                                                      violation_at_next[l], weight[l], outside[l], valid[l], &violation);
+        const dp_real before =
+            c.cost + dp_line_value(cost_at.at_node[l], cost_at.at_next_node[l], violation_at.at_node[l],
+                                   violation_at.at_next_node[l], weight[l], outside[l], valid[l], &violation);
         offer(l, before, violation);
       }
     }

@@ -79,6 +79,16 @@ struct Scratch {
   int lanes;      // kLanes, read at run time (line::Scratch::lanes says why)
 };
 
+// Where a control's lanes read a value function at their four corners
+// (c10 one step along dimension 0): in the rows themselves (consecutive
+// corners) or in the lane buffers (scattered ones, copied there).
+struct CornerValues {
+  const dp_real* c00;
+  const dp_real* c10;
+  const dp_real* c01;
+  const dp_real* c11;
+};
+
 template <class F, int kLanes>
 __attribute__((always_inline)) inline void run_block(const Stage& s, int block, const Scratch& w) {
   const int row = block / s.blocks_per_row;
@@ -149,28 +159,25 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int block, 
     const line::Corners corners = line::corners_of(corner, valid, n_valid);
     const int scattered = corners.scattered;
     const bool uniform = s.violation_next_is_uniform;
-    auto load = [&](const dp_real* rows, dp_real* at00, dp_real* at10, dp_real* at01, dp_real* at11) {
+    // Consecutive corners are read where they are; scattered ones are first
+    // copied to the lane buffers one at a time.
+    auto corners_in = [&](const dp_real* rows, dp_real* at00, dp_real* at10, dp_real* at01,
+                          dp_real* at11) -> CornerValues {
       if (scattered == 0) {
         const dp_real* from = rows + corner[0];
-#pragma omp simd  // the rows are read-only here, the lane buffers other memory
-        for (int l = 0; l < lanes; ++l) {
-          at00[l] = from[l];
-          at10[l] = from[l + step0];
-          at01[l] = from[l + step1];
-          at11[l] = from[l + step0 + step1];
-        }
-      } else {
-        for (int l = 0; l < lanes; ++l) {
-          const dp_real* from = rows + corner[l];
-          at00[l] = from[0];
-          at10[l] = from[step0];
-          at01[l] = from[step1];
-          at11[l] = from[step0 + step1];
-        }
+        return {from, from + step0, from + step1, from + step0 + step1};
       }
+      for (int l = 0; l < lanes; ++l) {
+        const dp_real* from = rows + corner[l];
+        at00[l] = from[0];
+        at10[l] = from[step0];
+        at01[l] = from[step1];
+        at11[l] = from[step0 + step1];
+      }
+      return {at00, at10, at01, at11};
     };
-    load(s.rows_next, c00, c10, c01, c11);
-    if (!uniform) load(s.violation_rows_next, v00, v10, v01, v11);
+    const CornerValues cost_at = corners_in(s.rows_next, c00, c10, c01, c11);
+    const CornerValues violation_at = uniform ? CornerValues{} : corners_in(s.violation_rows_next, v00, v10, v01, v11);
     if (a + 1 < s.n_controls) locate(a + 1);
     // Controls come in index order (dp_offer_to_group).
     auto offer = [&](int l, dp_real before, dp_real violation) {
@@ -183,8 +190,9 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int block, 
 #pragma omp simd
       for (int l = 0; l < lanes; ++l) {
         dp_real violation;
-        const dp_real before = c.cost + dp_plane_value_uniform(c00[l], c10[l], c01[l], c11[l], weight0[l], weight1[l],
-                                                               u, outside[l], valid[l], &violation);
+        const dp_real before =
+            c.cost + dp_plane_value_uniform(cost_at.c00[l], cost_at.c10[l], cost_at.c01[l], cost_at.c11[l], weight0[l],
+                                            weight1[l], u, outside[l], valid[l], &violation);
         offer(l, before, violation);
       }
     } else {
@@ -192,7 +200,8 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int block, 
       for (int l = 0; l < lanes; ++l) {
         dp_real violation;
         const dp_real before =
-            c.cost + dp_plane_value(c00[l], c10[l], c01[l], c11[l], v00[l], v10[l], v01[l], v11[l], weight0[l],
+            c.cost + dp_plane_value(cost_at.c00[l], cost_at.c10[l], cost_at.c01[l], cost_at.c11[l], violation_at.c00[l],
+                                    violation_at.c10[l], violation_at.c01[l], violation_at.c11[l], weight0[l],
                                     weight1[l], outside[l], valid[l], &violation);
         offer(l, before, violation);
       }
