@@ -17,6 +17,7 @@
 #include "fallback/line_lanes.hpp"
 #include "fallback/prepared_controls.hpp"
 #include "fallback/structure_aware_stage.hpp"
+#include "fallback/thread_share.hpp"
 #include "model/shev/shev_data.hpp"
 #include "model/shev/shev_model.hpp"
 #include "model/shev/shev_problem.hpp"
@@ -105,13 +106,10 @@ dp_real next_states(dp::line::Isa isa, const dp::Problem& p, const LaneInputs& i
   dp_real total = 0;
 #pragma omp parallel reduction(+ : total)
   {
-    const int n_threads = omp_get_num_threads();
-    const int t = omp_get_thread_num();
-    const int begin = static_cast<int>(static_cast<long long>(in.n_blocks) * t / n_threads);
-    const int end = static_cast<int>(static_cast<long long>(in.n_blocks) * (t + 1) / n_threads);
+    const dp::ThreadShare share = dp::thread_share(in.n_blocks);
     dp_real thread_total = 0;
     dp_real* const sum = &thread_total;
-    dp::line::blocks_for_isa<NextStateBlocks<kPlane>>(isa, inputs, begin, end, sum);
+    dp::line::blocks_for_isa<NextStateBlocks<kPlane>>(isa, inputs, share.begin, share.end, sum);
     total += thread_total;
   }
   return total;

@@ -4,8 +4,6 @@
 // line_stage.hpp. Its OpenCL twin is kernels/plane_stage.cl.
 #pragma once
 
-#include <omp.h>
-
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -14,6 +12,7 @@
 #include "fallback/plane_lanes.hpp"
 #include "fallback/prepared_controls.hpp"
 #include "fallback/stage_counters.hpp"
+#include "fallback/thread_share.hpp"
 #include "host/dp_memory_layout.hpp"
 #include "host/dp_problem.hpp"
 #include "host/dp_solver.hpp"
@@ -92,12 +91,8 @@ class PlaneStage {
 #pragma omp parallel
     {
       Workspace w;
-      // Blocks are independent, so the thread count changes no bit.
-      const int n_threads = omp_get_num_threads();
-      const int t = omp_get_thread_num();
-      const int begin = static_cast<int>(static_cast<long long>(n_blocks_) * t / n_threads);
-      const int end = static_cast<int>(static_cast<long long>(n_blocks_) * (t + 1) / n_threads);
-      Functions::plane_blocks(isa_, s, begin, end, w.scratch());
+      const ThreadShare share = thread_share(n_blocks_);
+      Functions::plane_blocks(isa_, s, share.begin, share.end, w.scratch());
     }
   }
 
