@@ -93,7 +93,7 @@ bool Checkpoints::build_cone(int stage, const NodeBox& nodes) {
   const bool automatic = recompute_ == CheckpointRecompute::automatic;
   resident_ = -1;  // the cone writes into the segment's rows
   const auto start = std::chrono::steady_clock::now();
-  const bool built = cone_.build(stage, nodes, last, Solution::kReadMarginNodes,
+  const bool built = cone_.build(stage, nodes, last, kConeMarginNodes,
                                  checkpoint_row(checkpoint_cost_to_go_, j), checkpoint_row(checkpoint_violation_, j),
                                  cost_to_go_.data(), violation_.data(), segment_first(j),
                                  automatic ? whole_seconds : INFINITY);

@@ -68,6 +68,14 @@ class Checkpoints {
   // A cone that takes more than this share of its whole segment's time ends
   // the cones of an automatic solve.
   static constexpr double kConeShareWorthIt = 0.75;
+  // How far a cone widens each box past the nodes its box before loads
+  // (ReachCone::build). None: its first box, the forward pass's reads, is
+  // already widened (Solution::kReadMarginNodes), and each box after holds
+  // the loads of that whole neighbourhood; a margin at every stage as well
+  // grows the boxes by two nodes per stage and dimension on top of the
+  // state's own moves, and on the series hybrid built no fewer cones
+  // (docs/dp_engine.md).
+  static constexpr int kConeMarginNodes = 0;
 
   BellmanStage& stage_;
   dp_state_grid grid_;
