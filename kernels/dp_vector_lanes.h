@@ -32,6 +32,6 @@ inline double8 dp_gather8(__global const double* row, long8 i) {
   return (double8)(row[i.s0], row[i.s1], row[i.s2], row[i.s3], row[i.s4], row[i.s5], row[i.s6], row[i.s7]);
 }
 /* Whether the lanes' indices are consecutive (neighbouring states on
- * neighbouring nodes, the common case): then DP_LANE_GATHER_RUN loads them
+ * neighbouring nodes): then DP_LANE_GATHER_RUN loads them
  * as one run, the same addresses in one vector load. */
 inline int dp_consecutive8(long8 i) { return !any(i - (long8)(i.s0) != (long8)(0, 1, 2, 3, 4, 5, 6, 7)); }
