@@ -166,9 +166,8 @@ DP_INLINE void dp_state_values(const dp_state_grid* g, int flat, dp_real* x) {
 #define dp_lane_int int
 #define DP_LANE_INT(x) ((int)(x))
 #define DP_LANE_REAL(i) ((dp_real)(i))
-#define DP_LANE_GATHER(row, i) ((row)[i])
-#define DP_LANE_CONSECUTIVE(i) 1 /* one lane: DP_LANE_GATHER_RUN is DP_LANE_GATHER */
-#define DP_LANE_GATHER_RUN(row, i, consecutive) ((void)(consecutive), (row)[i])
+#define DP_LANE_CONSECUTIVE(i) 1 /* one lane: nothing to run together */
+#define DP_LANE_GATHER(row, i, consecutive) ((void)(consecutive), (row)[i])
 #define DP_LANE_LOAD(values) ((values)[0]) /* dp_lane_real from DP_LANES consecutive values, and back */
 #define DP_LANE_STORE(lanes, values) ((values)[0] = (lanes))
 #if defined(__GNUC__) && !defined(__OPENCL_VERSION__)

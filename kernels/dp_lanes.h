@@ -14,9 +14,9 @@
  * the bits of the scalar function. The lane macros:
  *   dp_lane_real, dp_lane_int    lane types of values and of masks/indices
  *   DP_LANE_INT(x), DP_LANE_REAL(i)  conversions (toward zero, exact)
- *   DP_LANE_GATHER(row, i)       row[i] per lane
- *   DP_LANE_CONSECUTIVE(i), DP_LANE_GATHER_RUN(row, i, consecutive)
- *                                the same where the indices may be one run
+ *   DP_LANE_CONSECUTIVE(i)       whether the lanes' indices are one run
+ *   DP_LANE_GATHER(row, i, consecutive)  row[i] per lane, one load where
+ *                                consecutive (DP_LANE_CONSECUTIVE(i)) says so
  *   DP_LANE_LOAD(v), DP_LANE_STORE(lanes, v)  lanes from/to consecutive values
  *   DP_LANE_FN                   how these functions are declared
  * Masks are what a comparison gives: 0 or 1 in scalars, 0 or -1 in OpenCL

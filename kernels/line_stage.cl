@@ -93,15 +93,15 @@ __kernel void dp_line_stage(dp_ring_rows rows, __global const dp_real* params, _
     __global const dp_real* row = cost_to_go_ring + rows.next + mem_offsets[k];
     __global const dp_real* violation_row = violation_ring + rows.next + mem_offsets[k];
     int run = DP_LANE_CONSECUTIVE(node * stride);
-    dp_lane_real at_node = DP_LANE_GATHER_RUN(row, node * stride, run);
-    dp_lane_real at_next_node = DP_LANE_GATHER_RUN(row, (node + 1) * stride, run);
+    dp_lane_real at_node = DP_LANE_GATHER(row, node * stride, run);
+    dp_lane_real at_next_node = DP_LANE_GATHER(row, (node + 1) * stride, run);
     dp_lane_real violation;
     dp_lane_real value;
     if (is_uniform)
       value = dp_line_value_uniform(at_node, at_next_node, weight, uniform, outside, valid, &violation);
     else
-      value = dp_line_value(at_node, at_next_node, DP_LANE_GATHER_RUN(violation_row, node * stride, run),
-                            DP_LANE_GATHER_RUN(violation_row, (node + 1) * stride, run), weight, outside, valid,
+      value = dp_line_value(at_node, at_next_node, DP_LANE_GATHER(violation_row, node * stride, run),
+                            DP_LANE_GATHER(violation_row, (node + 1) * stride, run), weight, outside, valid,
                             &violation);
     dp_lane_real before = cost + value;
     least_violation = dp_least(least_violation, violation);

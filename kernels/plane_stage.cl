@@ -76,19 +76,19 @@ __kernel void dp_plane_stage(dp_ring_rows rows, __global const dp_real* params, 
     dp_lane_int valid;
     dp_lane_int corner = dp_plane_node(&g, stride0, 1, x0_next, x1_next, &weight0, &weight1, &outside, &valid);
     int run = DP_LANE_CONSECUTIVE(corner);
-    dp_lane_real c00 = DP_LANE_GATHER_RUN(row, corner, run);
-    dp_lane_real c10 = DP_LANE_GATHER_RUN(row, corner + stride0, run);
-    dp_lane_real c01 = DP_LANE_GATHER_RUN(row, corner + 1, run);
-    dp_lane_real c11 = DP_LANE_GATHER_RUN(row, corner + stride0 + 1, run);
+    dp_lane_real c00 = DP_LANE_GATHER(row, corner, run);
+    dp_lane_real c10 = DP_LANE_GATHER(row, corner + stride0, run);
+    dp_lane_real c01 = DP_LANE_GATHER(row, corner + 1, run);
+    dp_lane_real c11 = DP_LANE_GATHER(row, corner + stride0 + 1, run);
     dp_lane_real violation;
     dp_lane_real value;
     if (is_uniform)
       value = dp_plane_value_uniform(c00, c10, c01, c11, weight0, weight1, uniform, outside, valid, &violation);
     else
-      value = dp_plane_value(c00, c10, c01, c11, DP_LANE_GATHER_RUN(violation_row, corner, run),
-                             DP_LANE_GATHER_RUN(violation_row, corner + stride0, run),
-                             DP_LANE_GATHER_RUN(violation_row, corner + 1, run),
-                             DP_LANE_GATHER_RUN(violation_row, corner + stride0 + 1, run), weight0, weight1, outside,
+      value = dp_plane_value(c00, c10, c01, c11, DP_LANE_GATHER(violation_row, corner, run),
+                             DP_LANE_GATHER(violation_row, corner + stride0, run),
+                             DP_LANE_GATHER(violation_row, corner + 1, run),
+                             DP_LANE_GATHER(violation_row, corner + stride0 + 1, run), weight0, weight1, outside,
                              valid, &violation);
     dp_lane_real before = cost + value;
     least_violation = dp_least(least_violation, violation);
