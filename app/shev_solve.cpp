@@ -131,10 +131,17 @@ hdf5_export::DpExportLabels shev_labels(bool two_state) {
   return l;
 }
 
-}  // namespace
+// The engine names its generic grids; a series-hybrid request sets the
+// state grid as the soc grid (and the temperature grid) and the control grid
+// as the u grid.
+InputError in_request_words(const InputError& e, bool two_state) {
+  const std::vector<std::string> state = two_state ? std::vector<std::string>{"soc_grid", "temperature_grid"}
+                                                   : std::vector<std::string>{"soc_grid"};
+  return e.with_field_as("state_grid", two_state ? "{soc_grid}, {temperature_grid}" : "{soc_grid}", state)
+      .with_field_as("control_grid", "{u_grid}", {"u_grid"});
+}
 
-ShevSolveResult solve_shev(const ShevSolveRequest& r, RunListener& listener) {
-  const shev::ShevOptions options = shev_options(r);
+ShevSolveResult solve_with(const ShevSolveRequest& r, const shev::ShevOptions& options, RunListener& listener) {
   shev::ShevData data = r.shev_data.empty() ? shev::builtin_shev_data() : shev::load_shev_data_dir(r.shev_data);
   const bool two_state = shev::has_temperature_state(options);
   shev::check_shev_options(data, options);
@@ -191,6 +198,17 @@ ShevSolveResult solve_shev(const ShevSolveRequest& r, RunListener& listener) {
   result.summary = run.summary;
   result.trajectory = trajectory_table(run);
   return result;
+}
+
+}  // namespace
+
+ShevSolveResult solve_shev(const ShevSolveRequest& r, RunListener& listener) {
+  const shev::ShevOptions options = shev_options(r);
+  try {
+    return solve_with(r, options, listener);
+  } catch (const InputError& e) {
+    throw in_request_words(e, shev::has_temperature_state(options));
+  }
 }
 
 nlohmann::ordered_json shev_summary_json(const ShevSolveResult& result) {

@@ -45,6 +45,17 @@ class InputError : public std::runtime_error {
   // The text with each field named as `name` names it.
   std::string worded(const Namer& name) const { return replace_fields(text_, about_.fields, name); }
 
+  // The same error with field `id` named as `as` says (a text that may name
+  // fields as {id} too, listed in as_fields): a model maps the engine's
+  // generic grids to its own.
+  InputError with_field_as(const std::string& id, const std::string& as, const std::vector<std::string>& as_fields) const {
+    About a = about_;
+    const auto at = std::find(a.fields.begin(), a.fields.end(), id);
+    if (at == a.fields.end()) return *this;
+    a.fields.insert(a.fields.erase(at), as_fields.begin(), as_fields.end());
+    return InputError(std::move(a), replace_fields(text_, {id}, [&as](const std::string&) { return as; }));
+  }
+
   // The same error with `prefix` before its text (a caller's context, which may name fields as {id} too).
   InputError prefixed(const std::string& prefix, const std::vector<std::string>& more_fields = {}) const {
     About a = about_;

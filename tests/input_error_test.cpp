@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "app/run_requests.hpp"
 #include "cli/error_words.hpp"
 #include "host/dp_memory_estimate.hpp"
 #include "model/cycles/cycle.hpp"
@@ -38,6 +39,40 @@ TEST(InputError, TheEnginesGenericGridsAreTheCliSocAndAlphaGrids) {
     EXPECT_NE(library.find("coarsen state_grid or control_grid"), std::string::npos) << library;
     EXPECT_EQ(library.find("--"), std::string::npos) << library;  // the engine names no flag
     EXPECT_NE(cli::cli_message(e).find("coarsen --soc-grid or --alpha-grid"), std::string::npos);
+  }
+}
+
+TEST(InputError, AFieldCanBeNamedAsOthers) {
+  const InputError e({{"state_grid", "backend"}, {}, 0}, "coarsen {state_grid} on {backend}");
+  const InputError m = e.with_field_as("state_grid", "{soc_grid}, {temperature_grid}", {"soc_grid", "temperature_grid"});
+  EXPECT_STREQ(m.what(), "coarsen soc_grid, temperature_grid on backend");
+  EXPECT_EQ(cli::cli_message(m), "coarsen --soc-grid, --temperature-grid on --backend");
+  EXPECT_EQ(m.fields(), (std::vector<std::string>{"soc_grid", "temperature_grid", "backend"}));
+  // A field the error does not name leaves it as it is.
+  EXPECT_EQ(cli::cli_message(e.with_field_as("control_grid", "{u_grid}", {"u_grid"})), "coarsen --soc-grid on --backend");
+}
+
+// The engine's refusal of a grid names the series hybrid's own grids, not
+// p2's soc and alpha grids.
+TEST(InputError, AShevSolveNamesItsOwnGrids) {
+  for (const bool two_state : {false, true}) {
+    app::ShevSolveRequest r;
+    r.experiment = two_state ? "two-state" : "base";
+    r.soc_grid = dp::UniformRange{0.4, 0.01, 0.8};
+    if (two_state) r.temperature_grid = dp::UniformRange{-10, 1, 20};
+    r.memory_limit_mib = 1;
+    r.backend.kind = dp::Backend::cpu;
+    try {
+      app::solve_shev(r);
+      FAIL() << "no refusal";
+    } catch (const InputError& e) {
+      const std::string words = cli::cli_message(e);
+      EXPECT_NE(words.find(two_state ? "coarsen --soc-grid, --temperature-grid or --u-grid"
+                                     : "coarsen --soc-grid or --u-grid"),
+                std::string::npos)
+          << words;
+      EXPECT_EQ(words.find("--alpha-grid"), std::string::npos) << words;
+    }
   }
 }
 
