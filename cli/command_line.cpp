@@ -36,7 +36,8 @@ void add_shev_options(CLI::App* solve, std::string& model, app::SolveRequest& p2
           ->check(CLI::IsMember({"base", "small-battery", "two-state"}))
           ->capture_default_str(),
       solve->add_option("--shev-data", r.shev_data,
-                        "shev: folder laid out as ../shared/data/shev (default: the built-in copy)")
+                        "shev: folder laid out as ../shared/data/shev; read: scalars.json, cycle_wltp3.csv, "
+                        "mot_eff_map.csv, batt_ocv.csv (default: the built-in copy)")
           ->check(CLI::ExistingDirectory),
       add_grid_option(solve, "--temperature-grid", r.temperature_grid, "temperature_grid",
                       "shev two-state: battery temperature grid LO:STEP:HI in degC (default -10:0.1:20)"),

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -64,6 +65,40 @@ TEST(ShevData, BadFolderNamesTheFileAndField) {
     EXPECT_NE(std::string(e.what()).find("veh.mass_kg"), std::string::npos) << e.what();
   }
   fs::remove_all(dir);
+}
+
+// A second that no control drives from any state is bad input naming the
+// cycle and the second, found before the backward pass (not a forward pass
+// that finds no feasible control at its first step).
+TEST(ShevData, ASecondNoControlCanDriveIsRefusedNamingTheCycle) {
+  ShevData d = shared_data();
+  d.source = "edited";
+  d.cycle_speed_mps[98] = 1e5;
+  // Why no control can drive it, from the README's equations: the drag alone,
+  // f2 v^3 (over 1e14 W, times an efficiency of at least 0.5), is beyond the
+  // gen-set's maximum plus the most the battery delivers at any soc and
+  // temperature, v_oc^2 / (4 R) with the highest open-circuit voltage and the
+  // least resistance of R(T) over -10 .. 20 C (at 20 C).
+  const double v_oc_max = *std::max_element(d.ocv_V.begin(), d.ocv_V.end());
+  const double r_min = 0.07877443420743539 * (0.001 * 20 * 20 - 0.0903 * 20 + 2.452);
+  EXPECT_GT(0.5 * 0.3664 * 1e15, d.gen_power_max_W + v_oc_max * v_oc_max / (4 * r_min));
+  for (const Experiment e : {Experiment::base, Experiment::two_state}) {
+    ShevOptions o;
+    o.experiment = e;
+    o.soc_grid = {0.4, 0.02, 0.8};
+    o.temperature_grid = {-10, 5, 20};
+    ShevSettings settings;
+    settings.backend.kind = hevdp::dp::Backend::cpu;
+    try {
+      ShevSolver solver(d, o, settings);
+      ADD_FAILURE() << "an impossible second was accepted";
+    } catch (const InputError& error) {
+      const std::string what = error.what();
+      EXPECT_EQ(error.file(), (fs::path("edited") / "cycle_wltp3.csv").string());
+      EXPECT_NE(what.find("1 step(s) ask the battery for more power"), std::string::npos) << what;
+      EXPECT_NE(what.find("t = 98 s: 360000.0 km/h"), std::string::npos) << what;
+    }
+  }
 }
 
 // The shared folder's tabulations of the function handles and of the

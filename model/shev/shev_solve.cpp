@@ -9,6 +9,7 @@
 
 #include "host/input_error.hpp"
 #include "model/shev/shev_driveline.hpp"
+#include "model/shev/shev_impossible_stages.hpp"
 #include "model/shev/shev_physics.h"
 
 namespace hevdp::shev {
@@ -49,6 +50,7 @@ ShevSolver::ShevSolver(ShevData data, ShevOptions options, ShevSettings settings
                      false);
   }
   problem_ = build_shev_problem(data_, options_);
+  refuse_impossible_stages(problem_, model_, data_, options_);
   stage_ = dp::make_bellman_stage(problem_, model_, settings_.backend, settings_.notice);
   stage_->set_stop_flag(settings_.stop);
   setup_seconds_ = seconds_since(start);
