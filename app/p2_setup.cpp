@@ -209,7 +209,7 @@ P2Run run_one(P2Solver& solver, const Penalties& penalties, RunListener& listene
                                 sum.first_step_outside_grid),
                     true);
   if (!run.summary.soc_final_in_window)
-    listener.notice(fmt::format("{}: final soc {:.6f} lies outside the final window {}", name, sum.soc_final, window),
+    listener.notice(fmt::format("{}: final soc {:.9g} lies outside the final window {}", name, sum.soc_final, window),
                     true);
   return run;
 }

@@ -187,7 +187,9 @@ ShevSolveResult solve_with(const ShevSolveRequest& r, const shev::ShevOptions& o
         "{}: the forward pass reaches a state with no feasible control at step {} of {}; a finer grid may help", name,
         run.summary.first_infeasible_step, run.steps.size()));
   if (!run.summary.soc_final_in_window)
-    listener.notice(fmt::format("{}: final soc {:.6f} lies outside the final window [{}, {}]", name,
+    listener.notice(fmt::format("{}: final soc {:.9g} lies outside the final window [{}, {}] (the grid's "
+                                "interpolation error; a finer {{soc_grid}} narrows it)",
+                                name,
                                 run.summary.soc_final, solver.data().soc_final_window[0],
                                 solver.data().soc_final_window[1]),
                     true);
