@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <filesystem>
 #include <utility>
 
 #include "app/field_checks.hpp"
+#include "app/mission_cycles.hpp"
 #include "model/cycles/builtin_cycles.hpp"
 #include "model/vehicles/builtin_vehicles.hpp"
 #include "host/input_error.hpp"
@@ -32,14 +32,6 @@ P2Options p2_options(const P2Request& r, const Vehicle& vehicle) {
   return p;
 }
 
-// An InputError about `field` that its source (a loader) raised without naming it.
-InputError about(const InputError& e, const std::string& field) {
-  if (!e.fields().empty()) return e;
-  InputError::About a = e.about();
-  a.fields = {field};
-  return InputError(a, e.text());
-}
-
 }  // namespace
 
 void check_p2_request(const P2Request& r) {
@@ -50,10 +42,7 @@ void check_p2_request(const P2Request& r) {
   if (r.soc_final_max) check_number(*r.soc_final_max, 0, 1, "soc_final_max", "within [0, 1]");
   if (r.final_soc_penalty) check_number(*r.final_soc_penalty, 0, 1e12, "final_soc_penalty", "from 0 to 1e12 g");
   check_memory_limit(r.memory_limit_mib);
-  if (!r.cycle.empty() && !r.mission.empty())
-    throw InputError({{"cycle", "mission"}, {}, 0}, "{cycle} and {mission}: one or the other, not both");
-  if (r.cycle_given && (!r.cycle.empty() || !r.mission.empty()))
-    throw InputError(about_field("cycle"), "{cycle}: cycles given as objects, with no names or files beside them");
+  check_cycle_choice(r.cycle, r.cycle_given, r.mission);
   check_backend_choice(r.backend);
 }
 
@@ -68,47 +57,13 @@ Vehicle load_vehicle(const P2Request& r) {
   try {
     return choose_vehicle(r.vehicle, "{vehicle}");
   } catch (const InputError& e) {
-    throw about(e, "vehicle");
+    throw e.about_field_if_none("vehicle");
   }
 }
 
 Cycle load_mission(const P2Request& r, RunListener& listener) {
-  if (r.cycle_given) return join_mission(*r.cycle_given);
-  if (r.cycle.empty()) {
-    try {
-      return builtin_mission(r.mission.empty() ? kPaperMission : r.mission);
-    } catch (const InputError& e) {
-      throw InputError(about_field("mission"), "{mission} " + r.mission + ": " + e.text());
-    }
-  }
-  std::vector<Cycle> parts;
-  for (const auto& c : r.cycle) {
-    // A name wins over a file of the same name in the working folder (./NAME reads the file).
-    if (is_builtin_cycle(c)) {
-      parts.push_back(builtin_cycle(c));
-    } else if (std::filesystem::exists(c)) {
-      try {
-        parts.push_back(load_cycle_csv(c));
-      } catch (const InputError& e) {
-        throw about(e, "cycle");
-      }
-      const double offset = parts.back().phases.front().time_offset_s;
-      if (offset != 0)
-        listener.notice(fmt::format("{}: time starts at {:g} s; counted from there (file_time_offset_s in the mission)",
-                                    c, offset),
-                        false);
-    } else {
-      throw InputError({{"cycle", "cycle_list"}, {}, 0},
-                       "{cycle} " + c + ": no such file, and no built-in cycle of that name ({cycle_list})");
-    }
-  }
-  return join_mission(parts);
-}
-
-Cycle join_mission(const std::vector<Cycle>& parts) {
-  std::string name;
-  for (const Cycle& c : parts) name += (name.empty() ? "" : "+") + c.name;
-  return concatenate(parts, name);
+  const bool none = r.cycle.empty() && !r.cycle_given && r.mission.empty();
+  return load_cycles(r.cycle, r.cycle_given, none ? kPaperMission : r.mission, listener);
 }
 
 Setup load_setup(const P2Request& r, RunListener& listener, const ProcessGroup& group) {

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "app/mission_cycles.hpp"
 #include "app/output_dir.hpp"
 #include "app/process_group.hpp"
 #include "app/requests.hpp"
@@ -24,10 +25,8 @@ void check_penalties(const Penalties& penalties, const std::string& prefix);
 // The vehicle: the object given, a built-in's name or a file, or the default built-in.
 Vehicle load_vehicle(const P2Request& request);
 // The mission: the cycles given (objects, or names and files back to back),
-// the named mission, or by default the paper's (kPaperMission).
+// the named mission, or by default the paper's (kPaperMission; load_cycles).
 Cycle load_mission(const P2Request& request, RunListener& listener);
-// Cycles driven back to back, named by their names joined with '+'.
-Cycle join_mission(const std::vector<Cycle>& parts);
 
 // Vehicle, mission and options, loaded and checked.
 struct Setup {

@@ -68,6 +68,8 @@ struct RequestFields<ShevSolveRequest> {
   static void bind(Bind& bind) {
     bind("experiment", [](auto& r) -> auto& { return r.experiment; });
     bind("shev_data", [](auto& r) -> auto& { return r.shev_data; });
+    bind("cycle", [](auto& r) -> auto& { return r.cycle; });
+    bind("mission", [](auto& r) -> auto& { return r.mission; });
     bind("soc_grid", [](auto& r) -> auto& { return r.soc_grid; });
     bind("temperature_grid", [](auto& r) -> auto& { return r.temperature_grid; });
     bind("u_grid", [](auto& r) -> auto& { return r.u_grid; });

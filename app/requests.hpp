@@ -91,6 +91,11 @@ struct ControllerRunRequest {
 struct ShevSolveRequest {
   std::string experiment = "base";  // base, small-battery, two-state
   std::string shev_data;            // a folder laid out as ../shared/data/shev; empty: the built-in data
+  // The cycle driven instead of the data's WLTP class 3 (P2Request's fields;
+  // app/mission_cycles.hpp): all empty, the data's.
+  std::vector<std::string> cycle;
+  std::optional<std::vector<Cycle>> cycle_given;
+  std::string mission;
   std::optional<dp::UniformRange> soc_grid, temperature_grid, u_grid;
   bool battery_current_limits = false;
   bool published_ocv_quirk = false;

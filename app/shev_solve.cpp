@@ -6,6 +6,7 @@
 #include "app/report.hpp"
 #include "app/run_requests.hpp"
 #include "app/dp_export_files.hpp"
+#include "app/mission_cycles.hpp"
 #include "host/input_error.hpp"
 #include "model/shev/shev_physics.h"
 #include "model/shev/shev_solve.hpp"
@@ -48,6 +49,7 @@ nlohmann::ordered_json summary_json_of(const shev::ShevSummary& s, bool two_stat
   j["name"] = s.name;
   j["experiment"] = shev::experiment_name(s.experiment);
   j["data"] = s.data_source;
+  j["cycle"] = s.cycle_name;
   j["fuel_g"] = s.fuel_g;
   j["soc_initial"] = s.soc_initial;
   j["soc_final"] = s.soc_final;
@@ -143,6 +145,8 @@ InputError in_request_words(const InputError& e, bool two_state) {
 
 ShevSolveResult solve_with(const ShevSolveRequest& r, const shev::ShevOptions& options, RunListener& listener) {
   shev::ShevData data = r.shev_data.empty() ? shev::builtin_shev_data() : shev::load_shev_data_dir(r.shev_data);
+  if (!r.cycle.empty() || r.cycle_given || !r.mission.empty())
+    shev::set_cycle(data, load_cycles(r.cycle, r.cycle_given, r.mission, listener));
   const bool two_state = shev::has_temperature_state(options);
   shev::check_shev_options(data, options);
   const auto group = single_process();
@@ -158,8 +162,8 @@ ShevSolveResult solve_with(const ShevSolveRequest& r, const shev::ShevOptions& o
   const std::string& name = r.name;
   if (listener.wants_progress())
     settings.progress = [&listener, &name](int done, int total) { listener.progress(name, done, total); };
-  listener.notice(fmt::format("series hybrid, experiment {}, data {}: {} stages, {} states x {} controls",
-                              r.experiment, data.source, data.cycle_time_s.size() - 1,
+  listener.notice(fmt::format("series hybrid, experiment {}, data {}, cycle {}: {} stages, {} states x {} controls",
+                              r.experiment, data.source, data.cycle_name, data.cycle_time_s.size() - 1,
                               shape.n_states(), options.u_grid.count()),
                   false);
   shev::ShevSolver solver(std::move(data), options, settings);
@@ -205,6 +209,7 @@ ShevSolveResult solve_with(const ShevSolveRequest& r, const shev::ShevOptions& o
 }  // namespace
 
 ShevSolveResult solve_shev(const ShevSolveRequest& r, RunListener& listener) {
+  check_cycle_choice(r.cycle, r.cycle_given, r.mission);
   const shev::ShevOptions options = shev_options(r);
   try {
     return solve_with(r, options, listener);

@@ -49,15 +49,18 @@ void add_shev_options(CLI::App* solve, std::string& model, app::SolveRequest& p2
                       "first node (docs/shev.md)")};
   solve->callback([solve, &model, &p2, &r, shev_only] {
     if (model == "shev") {
-      for (const char* p2_only : {"--vehicle", "--cycle", "--mission", "--alpha-grid", "--soc-init", "--soc-final-min",
+      for (const char* p2_only : {"--vehicle", "--alpha-grid", "--soc-init", "--soc-final-min",
                                   "--soc-final-max", "--initial-gear", "--final-soc-penalty", "--no-brake-blending",
                                   "--clip-infeasible", "--stored-policy", "--gear-penalty", "--start-penalty",
                                   "--reserve-penalty"})
         if (solve->get_option(p2_only)->count() > 0)
           throw CLI::ValidationError(p2_only, "a p2 option; --model shev takes --experiment, --soc-grid, "
-                                              "--temperature-grid, --u-grid, --shev-data, --battery-current-limits");
+                                              "--temperature-grid, --u-grid, --shev-data, --cycle, --mission, "
+                                              "--battery-current-limits");
       // The options both models take are bound to the p2 request.
       if (solve->get_option("--soc-grid")->count() > 0) r.soc_grid = p2.p2.soc_grid;
+      r.cycle = p2.p2.cycle;
+      r.mission = p2.p2.mission;
       r.memory_limit_mib = p2.p2.memory_limit_mib;
       r.export_dp = p2.p2.export_dp;
       r.backend = p2.p2.backend;

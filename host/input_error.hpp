@@ -56,6 +56,14 @@ class InputError : public std::runtime_error {
     return InputError(std::move(a), replace_fields(text_, {id}, [&as](const std::string&) { return as; }));
   }
 
+  // The same error about `field` where it names none (a loader's, which does not know the field it was given in).
+  InputError about_field_if_none(const std::string& field) const {
+    if (!about_.fields.empty()) return *this;
+    About a = about_;
+    a.fields = {field};
+    return InputError(std::move(a), text_);
+  }
+
   // The same error with `prefix` before its text (a caller's context, which may name fields as {id} too).
   InputError prefixed(const std::string& prefix, const std::vector<std::string>& more_fields = {}) const {
     About a = about_;

@@ -165,43 +165,63 @@ struct Binder {
   }
 };
 
-template <class R>
-void take_objects(std::vector<Keyword<R>>& k) {
-  for (Keyword<R>& w : k) {
-    if (w.name == "vehicle") {
-      w.type = "str, path or Vehicle";
-      w.set = [](R& r, py::handle v) {
-        if (py::isinstance<Vehicle>(v))
-          r.p2.vehicle_given = v.cast<Vehicle>();
-        else
-          r.p2.vehicle = Convert<std::string>::from("vehicle", v);
-      };
-    } else if (w.name == "cycle") {
-      w.type = "str, path, Cycle or a list of them";
-      w.set = [](R& r, py::handle v) {
-        const py::list parts = py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)
-                                   ? py::list(py::reinterpret_borrow<py::object>(v))
-                                   : py::list(py::make_tuple(v));
-        std::vector<Cycle> given;
-        for (py::handle p : parts) {
-          if (py::isinstance<Cycle>(p))
-            given.push_back(p.cast<Cycle>());
-          else
-            r.p2.cycle.push_back(Convert<std::string>::from("cycle", p));
-        }
-        if (!given.empty()) {
-          if (!r.p2.cycle.empty()) throw py::type_error("cycle: Cycle objects or names and files, not both in one list");
-          r.p2.cycle_given = std::move(given);
-        }
-      };
-    }
-  }
-}
-
 template <class R, class = void>
 struct HasP2 : std::false_type {};
 template <class R>
 struct HasP2<R, std::void_t<decltype(std::declval<R&>().p2)>> : std::true_type {};
+
+// The fields of the cycle a request drives: a p2 request's, or a series-hybrid one's own.
+template <class R>
+auto& cycle_fields_of(R& r) {
+  if constexpr (HasP2<R>::value)
+    return r.p2;
+  else
+    return r;
+}
+
+template <class R, class = void>
+struct HasCycleObjects : std::false_type {};
+template <class R>
+struct HasCycleObjects<R, std::void_t<decltype(cycle_fields_of(std::declval<R&>()).cycle_given)>> : std::true_type {};
+
+template <class R>
+void take_objects(std::vector<Keyword<R>>& k) {
+  for (Keyword<R>& w : k) {
+    if constexpr (HasP2<R>::value) {
+      if (w.name == "vehicle") {
+        w.type = "str, path or Vehicle";
+        w.set = [](R& r, py::handle v) {
+          if (py::isinstance<Vehicle>(v))
+            r.p2.vehicle_given = v.cast<Vehicle>();
+          else
+            r.p2.vehicle = Convert<std::string>::from("vehicle", v);
+        };
+      }
+    }
+    if constexpr (HasCycleObjects<R>::value) {
+      if (w.name == "cycle") {
+        w.type = "str, path, Cycle or a list of them";
+        w.set = [](R& request, py::handle v) {
+          auto& r = cycle_fields_of(request);
+          const py::list parts = py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)
+                                     ? py::list(py::reinterpret_borrow<py::object>(v))
+                                     : py::list(py::make_tuple(v));
+          std::vector<Cycle> given;
+          for (py::handle p : parts) {
+            if (py::isinstance<Cycle>(p))
+              given.push_back(p.cast<Cycle>());
+            else
+              r.cycle.push_back(Convert<std::string>::from("cycle", p));
+          }
+          if (!given.empty()) {
+            if (!r.cycle.empty()) throw py::type_error("cycle: Cycle objects or names and files, not both in one list");
+            r.cycle_given = std::move(given);
+          }
+        };
+      }
+    }
+  }
+}
 
 template <class R>
 const std::vector<Keyword<R>>& keywords_of() {
@@ -209,7 +229,7 @@ const std::vector<Keyword<R>>& keywords_of() {
     std::vector<Keyword<R>> k;
     Binder<R> bind{k};
     app::RequestFields<R>::bind(bind);
-    if constexpr (HasP2<R>::value) take_objects(k);
+    take_objects(k);
     return k;
   }();
   return table;

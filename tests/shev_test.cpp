@@ -72,7 +72,7 @@ TEST(ShevData, BadFolderNamesTheFileAndField) {
 // that finds no feasible control at its first step).
 TEST(ShevData, ASecondNoControlCanDriveIsRefusedNamingTheCycle) {
   ShevData d = shared_data();
-  d.source = "edited";
+  d.cycle_file = "edited.csv";
   d.cycle_speed_mps[98] = 1e5;
   // Why no control can drive it, from the README's equations: the drag alone,
   // f2 v^3 (over 1e14 W, times an efficiency of at least 0.5), is beyond the
@@ -94,10 +94,43 @@ TEST(ShevData, ASecondNoControlCanDriveIsRefusedNamingTheCycle) {
       ADD_FAILURE() << "an impossible second was accepted";
     } catch (const InputError& error) {
       const std::string what = error.what();
-      EXPECT_EQ(error.file(), (fs::path("edited") / "cycle_wltp3.csv").string());
+      EXPECT_EQ(error.file(), "edited.csv");
       EXPECT_NE(what.find("1 step(s) ask the battery for more power"), std::string::npos) << what;
       EXPECT_NE(what.find("t = 98 s: 360000.0 km/h"), std::string::npos) << what;
     }
+  }
+}
+
+// Another cycle instead of the data's: its speeds, and the accelerations as
+// the data's WLTP file has them (the README: numpy.gradient of the speed),
+// so that the WLTP speeds given as a cycle reproduce the file's
+// accelerations and the extractor's e-machine power.
+TEST(ShevData, SetCycleDrivesTheCycleWithTheDatasAcceleration) {
+  const auto wltp = hevdp::testing::read_trajectory(kData / "cycle_wltp3.csv");
+  const auto profile = hevdp::testing::read_trajectory(kData / "motor_power_profile.csv");
+  Cycle cycle;
+  cycle.name = "wltp-as-a-cycle";
+  cycle.speed_mps = wltp["speed_m_per_s"];
+  ShevData d = shared_data();
+  d.cycle_accel_mps2.assign(d.cycle_accel_mps2.size(), 0.0);  // so that set_cycle must make them
+  set_cycle(d, cycle);
+  EXPECT_EQ(d.cycle_name, "wltp-as-a-cycle");
+  EXPECT_EQ(d.cycle_time_s, wltp["time_s"]);
+  EXPECT_EQ(d.cycle_speed_mps, wltp["speed_m_per_s"]);
+  double worst_accel = 0;
+  for (std::size_t k = 0; k < wltp.rows; ++k)
+    worst_accel = std::max(worst_accel, std::abs(d.cycle_accel_mps2[k] - wltp["accel_m_per_s2"][k]));
+  EXPECT_LT(worst_accel, 1e-14);  // the README: 4e-15
+  const std::vector<double> motor_W = motor_power_profile_W(d);
+  for (std::size_t k = 0; k < wltp.rows; ++k)
+    EXPECT_NEAR(motor_W[k], profile["motor_elec_power_W"][k], 1e-8 * std::max(1.0, std::abs(motor_W[k]))) << k;
+  // A cycle at other steps is refused naming the field.
+  cycle.dt_s = 2;
+  try {
+    set_cycle(d, cycle);
+    ADD_FAILURE() << "a 2 s cycle was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.fields(), std::vector<std::string>{"cycle"});
   }
 }
 
@@ -328,6 +361,20 @@ TEST(ShevCli, SolvesAndRefusesTheOtherModelsOptions) {
     EXPECT_EQ(refused.exit_code, 2) << bad << ": " << refused.stderr_text;
     EXPECT_FALSE(fs::exists(dir / "x"));
   }
+  // A built-in cycle of the p2 model's instead of the data's: the shared UDDS file's speeds, at its 1369 steps.
+  const auto udds = hevdp::testing::run_hevdp("", "solve --model shev --cycle udds --soc-grid 0.4:0.004:0.8 "
+                                                  "--backend cpu -q --out " + (dir / "udds").string(), dir);
+  ASSERT_EQ(udds.exit_code, 0) << udds.stderr_text;
+  const auto udds_summary = nlohmann::json::parse(hevdp::testing::file_text(dir / "udds/summary.json"));
+  EXPECT_EQ(udds_summary["cycle"], "udds");
+  const auto udds_steps = hevdp::testing::read_trajectory(dir / "udds/trajectory.csv");
+  const auto udds_file = hevdp::testing::read_trajectory(fs::path(HEVDP_SHARED_DATA) / "cycles/udds.csv");
+  ASSERT_EQ(udds_steps.rows + 1, udds_file.rows);
+  for (std::size_t k = 0; k < udds_steps.rows; ++k)
+    EXPECT_EQ(udds_steps["speed_m_per_s"][k], udds_file["speed_kmh"][k] / 3.6) << k;
+  const auto both = hevdp::testing::run_hevdp("", "solve --model shev --cycle udds --mission artemis --out " +
+                                                      (dir / "x").string(), dir);
+  EXPECT_EQ(both.exit_code, 2) << both.stderr_text;
   const auto no_temperature = hevdp::testing::run_hevdp(
       "", "solve --model shev --experiment base --temperature-grid -10:1:20 --out " + (dir / "x").string(), dir);
   EXPECT_EQ(no_temperature.exit_code, 2) << no_temperature.stderr_text;

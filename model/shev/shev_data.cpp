@@ -167,6 +167,7 @@ ShevData load_shev_data_dir(const std::string& dir) {
   d.cycle_time_s = column(cycle, 0);
   d.cycle_speed_mps = column(cycle, 1);
   d.cycle_accel_mps2 = column(cycle, 2);
+  d.cycle_file = (fs::path(dir) / "cycle_wltp3.csv").string();
   const std::string eff_path = (fs::path(dir) / "mot_eff_map.csv").string();
   const auto eff = read_numeric_csv(eff_path, {"speed_rad_per_s", "torque_Nm", "efficiency_frac"});
   // Long format, speed outer, torque inner: the torque breakpoints are the
@@ -237,6 +238,25 @@ ShevData shev_data_from_json(const nlohmann::ordered_json& j, const std::string&
   d.cycle_accel_mps2 = vector_at(j, "cycle_wltp3.accel_m_per_s2", source);
   validate_shev_data(d);
   return d;
+}
+
+void set_cycle(ShevData& d, const Cycle& cycle) {
+  if (cycle.dt_s != 1.0 || cycle.speed_mps.size() < 2)
+    throw InputError(about_field("cycle"), fmt::format("{{cycle}} {}: the series hybrid drives cycles of 1 s steps "
+                                                       "and at least 2 samples ({} samples of {:g} s)",
+                                                       cycle.name, cycle.speed_mps.size(), cycle.dt_s));
+  const std::vector<double>& v = cycle.speed_mps;
+  const std::size_t n = v.size();
+  d.cycle_time_s.resize(n);
+  d.cycle_accel_mps2.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    d.cycle_time_s[k] = static_cast<double>(k);
+    d.cycle_accel_mps2[k] = k == 0 ? v[1] - v[0] : k + 1 == n ? v[n - 1] - v[n - 2] : (v[k + 1] - v[k - 1]) / 2;
+  }
+  d.cycle_speed_mps = v;
+  d.cycle_name = cycle.name;
+  d.cycle_file.clear();
+  validate_shev_data(d);
 }
 
 std::string shev_data_json_text(const ShevData& data) { return shev_data_to_json(data).dump(1) + "\n"; }

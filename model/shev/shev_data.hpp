@@ -10,10 +10,16 @@
 #include <string>
 #include <vector>
 
+#include "model/cycles/cycle.hpp"
+
 namespace hevdp::shev {
 
 struct ShevData {
   std::string source;  // the folder or "built-in", for messages and summaries
+  // The cycle's name (summaries) and, where it was read from one, its file
+  // (messages); set_cycle replaces both.
+  std::string cycle_name = "wltp3";
+  std::string cycle_file;
   // Vehicle and driveline (veh, wh, fd, mot in scalars.json).
   double mass_kg = 0;
   double f0_N = 0, f1_N_per_mps = 0, f2_N_per_mps2 = 0;
@@ -56,6 +62,12 @@ nlohmann::ordered_json shev_data_to_json(const ShevData& data);
 ShevData shev_data_from_json(const nlohmann::ordered_json& json, const std::string& source);
 // The built-in file's text: doubles printed so that they read back bit-identical.
 std::string shev_data_json_text(const ShevData& data);
+
+// Drives `cycle` (1 s steps) instead of the data's: its speeds, and the
+// accelerations as the data's WLTP cycle has them, the central difference
+// of the speed (one-sided at both ends; numpy.gradient, the data README).
+// InputError naming the cycle where it is not at 1 s or has one sample.
+void set_cycle(ShevData& data, const Cycle& cycle);
 
 // Every value finite and physical, the tables' grids increasing, the cycle
 // uniform at 1 s; InputError naming the field.

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -27,11 +26,8 @@ void refuse_impossible_stages(const dp::Problem& problem, const dp::Model& model
   if (impossible.size() > kListed) steps += fmt::format("\n  and {} more", impossible.size() - kListed);
   const std::vector<double> u = options.u_grid.values();
   InputError::About about{{"u_grid"}, {}, 0};
-  std::string where = "the built-in cycle";
-  if (data.source != "built-in") {
-    about.file = (std::filesystem::path(data.source) / "cycle_wltp3.csv").string();
-    where = about.file;
-  }
+  about.file = data.cycle_file;
+  const std::string where = data.cycle_file.empty() ? "cycle " + data.cycle_name : data.cycle_file;
   std::string limits;
   if (options.current_limits) {
     about.fields.push_back("battery_current_limits");

@@ -97,6 +97,7 @@ ShevRun describe_shev_run(const ShevData& data, const ShevOptions& options, cons
   ShevSummary& s = run.summary;
   s.experiment = options.experiment;
   s.data_source = data.source;
+  s.cycle_name = data.cycle_name;
   s.current_limits = options.current_limits;
   s.current_limit_A = data.current_limit_A;
   s.soc_grid = options.soc_grid;

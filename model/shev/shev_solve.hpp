@@ -55,6 +55,7 @@ struct ShevSummary {
   std::string name;
   Experiment experiment = Experiment::base;
   std::string data_source;
+  std::string cycle_name;  // ShevData::cycle_name
   double fuel_g = 0;  // the DP's objective: the sum of the stages' fuel
   double soc_initial = 0, soc_final = 0;
   bool soc_final_in_window = true;

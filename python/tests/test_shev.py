@@ -38,3 +38,16 @@ def test_solve_equals_the_cli_process(tmp_path, experiment, extra):
 def test_p2_options_are_refused_for_shev():
     with pytest.raises(TypeError, match="alpha_grid"):
         hevdp.solve(model="shev", alpha_grid="0:0.5:2")
+
+
+def test_a_cycle_is_named_or_given_as_objects():
+    named = hevdp.solve(model="shev", cycle=["udds", "artemis_urban"], **COARSE_SHEV)
+    given = hevdp.solve(model="shev", cycle=[hevdp.builtin_cycle("udds"), hevdp.builtin_cycle("artemis_urban")],
+                        **COARSE_SHEV)
+    assert named.summary["cycle"] == given.summary["cycle"] == "udds+artemis_urban"
+    joined = hevdp.join_mission([hevdp.builtin_cycle("udds"), hevdp.builtin_cycle("artemis_urban")])
+    assert len(named.trajectory["soc"]) == joined.duration_s  # 1 s steps
+    for name in named.trajectory:
+        assert np.array_equal(named.trajectory[name], given.trajectory[name]), name
+    with pytest.raises(hevdp.InputError, match="one or the other"):
+        hevdp.solve(model="shev", cycle="udds", mission="artemis", **COARSE_SHEV)
