@@ -40,7 +40,8 @@ void add_vehicle_option(CLI::App* cmd, std::string& vehicle) {
 void add_cycle_options(CLI::App* cmd, app::P2Request& r) {
   auto* cycle = cmd->add_option("--cycle", r.cycle,
                                 "Built-in cycle name (`hevdp cycle list`) or CSV file (time_s,speed_kmh); repeat to "
-                                "drive several back to back (default: --mission artemis; --model shev: the data's WLTP class 3)");
+                                "drive several back to back (default: --mission artemis; --model shev: the data's "
+                                "WLTP class 3)");
   cmd->add_option("--mission", r.mission,
                   "Built-in mission or cycle by name (`hevdp cycle list`; default: artemis, the paper's)")
       ->excludes(cycle);
