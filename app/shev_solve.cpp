@@ -177,6 +177,7 @@ ShevSolveResult solve_with(const ShevSolveRequest& r, const shev::ShevOptions& o
                      {"model", std::string("shev")},
                      {"experiment", r.experiment},
                      {"data", run.summary.data_source},
+                     {"mission", run.summary.cycle_name},
                      {"soc_grid", options.soc_grid.to_string()},
                      {"u_grid", options.u_grid.to_string()},
                      {"temperature_grid", two_state ? options.temperature_grid.to_string() : std::string("none")},
