@@ -101,6 +101,37 @@ TEST(ShevData, ASecondNoControlCanDriveIsRefusedNamingTheCycle) {
   }
 }
 
+// Data whose polynomials or scalars would solve to garbage are refused where
+// the problem evaluates them. The values the messages name are worked by
+// hand: -10 u^2 + 2 u + 0.1 at u = 0.25 is -0.025 g/s (the first grid node
+// of 0:0.25:1 where it is negative); R(-9 C) with a0 = -1 is
+// 0.0788 (0.081 + 0.8127 - 1) < 0, while R(-10 C) = 0.0788 x 0.003 > 0.
+TEST(ShevData, NegativeFuelOrResistanceAndOverflowingPowerAreRefused) {
+  auto refused = [](const ShevData& d, const ShevOptions& o, const std::string& expected) {
+    try {
+      build_shev_problem(d, o);
+      ADD_FAILURE() << "accepted; expected " << expected;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  ShevOptions o;
+  o.soc_grid = {0.4, 0.02, 0.8};
+  o.u_grid = {0, 0.25, 1};
+  ShevData fuel = shared_data();
+  fuel.fuel_coefs_g_per_s = {-10, 2, 0.1};
+  refused(fuel, o, "the fuel rate at u = 0.25 of u_grid is -0.025 g/s");
+  ShevOptions two = o;
+  two.experiment = Experiment::two_state;
+  two.temperature_grid = {-10, 1, 20};
+  ShevData resistance = shared_data();
+  resistance.resistance_poly[2] = -1;
+  refused(resistance, two, "the resistance at -9 C is");
+  ShevData heavy = shared_data();
+  heavy.mass_kg = 1e308;
+  refused(heavy, o, "the e-machine's electric power at t = ");
+}
+
 // Another cycle instead of the data's: its speeds, and the accelerations as
 // the data's WLTP file has them (the README: numpy.gradient of the speed),
 // so that the WLTP speeds given as a cycle reproduce the file's

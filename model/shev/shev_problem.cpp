@@ -49,6 +49,28 @@ void check_shev_options(const ShevData& d, const ShevOptions& o) {
   const std::vector<double> u = o.u_grid.values();
   if (o.u_grid.lo < 0 || u.back() > 1 + 1e-12)
     throw InputError(about_field("u_grid"), fmt::format("{{u_grid}} {}: u must lie within [0, 1]", o.u_grid.to_string()));
+  // The data's polynomials where the problem evaluates them (shev_physics.h's
+  // arithmetic): a fuel rate that is negative or overflows, or a resistance
+  // that is not positive, would solve to garbage.
+  const std::vector<dp_real> p = pack_shev_params(d, o);
+  for (const double x : u) {
+    const double rate = shev_fuel_rate_g_per_s(p.data(), x);
+    if (!(rate >= 0 && rate <= 1e12))
+      throw InputError(about_field("u_grid"),
+                       fmt::format("{}: field 'gen.fuelCoefs_u2_u1_u0_g_per_s': the fuel rate at u = {:g} of {{u_grid}} "
+                                   "is {:g} g/s; it must lie in [0, 1e12] g/s",
+                                   d.source, x, rate));
+  }
+  const std::vector<double> temperatures =
+      has_temperature_state(o) ? o.temperature_grid.values() : std::vector<double>{d.temperature_base_C};
+  for (const double t : temperatures) {
+    const double r = shev_resistance_ohm(p.data(), t);
+    if (!(r > 0 && r < 1e6))
+      throw InputError(has_temperature_state(o) ? about_field("temperature_grid") : InputError::About{},
+                       fmt::format("{}: field 'batt.eqRes_T_poly_coefs_T2_T1_T0': the resistance at {:g} C is {:g} "
+                                   "ohm; it must be positive (and below 1e6 ohm) at every temperature solved{}",
+                                   d.source, t, r, has_temperature_state(o) ? " ({temperature_grid})" : ""));
+  }
   if (has_temperature_state(o)) {
     const double t_hi = o.temperature_grid.values().back();
     const double t0 = d.temperature_init_two_state_C;
@@ -104,6 +126,11 @@ dp::Problem build_shev_problem(const ShevData& d, const ShevOptions& o) {
   p.states = state_grid(o);
   p.controls.add("u", o.u_grid.values());
   const std::vector<double> motor_W = motor_power_profile_W(d);
+  for (std::size_t k = 0; k < motor_W.size(); ++k)
+    if (!std::isfinite(motor_W[k]))
+      throw InputError(fmt::format("{}: the e-machine's electric power at t = {} s is {}: the vehicle's scalars, "
+                                   "the speed {:g} m/s and the acceleration {:g} m/s2 overflow it",
+                                   d.source, k, motor_W[k], d.cycle_speed_mps[k], d.cycle_accel_mps2[k]));
   p.n_stages = static_cast<int>(motor_W.size()) - 1;
   p.n_exo = SHEV_N_EXO;
   p.exo.assign(motor_W.begin(), motor_W.end() - 1);  // stage k: its left node (DynaProg)
