@@ -406,6 +406,30 @@ TEST(ShevCli, SolvesAndRefusesTheOtherModelsOptions) {
   const auto both = hevdp::testing::run_hevdp("", "solve --model shev --cycle udds --mission artemis --out " +
                                                       (dir / "x").string(), dir);
   EXPECT_EQ(both.exit_code, 2) << both.stderr_text;
+  // A cycle the gen-set's shares cannot drive: at most 0.2 of its maximum
+  // over Artemis Motorway 150 is less energy than the e-machine draws, even
+  // with all of the battery's charge from soc 0.6 down to the grid's 0.4 at
+  // its highest open-circuit voltage (an upper bound), so no strategy keeps
+  // the soc on the grid: bad input, refused, no folder written. With every
+  // share the same cycle solves (the window missed within a soc step, a notice).
+  const auto motorway = hevdp::testing::run_hevdp("", "solve --model shev --cycle artemis_motorway_150 --soc-grid "
+                                                      "0.4:0.004:0.8 --backend cpu -q --out " + (dir / "mw").string(), dir);
+  ASSERT_EQ(motorway.exit_code, 0) << motorway.stderr_text;
+  const auto motorway_steps = hevdp::testing::read_trajectory(dir / "mw/trajectory.csv");
+  double motor_J = 0;
+  for (const double w : motorway_steps["motor_power_W"]) motor_J += w * 1.0;
+  const ShevData& d = shared_data();
+  const double gen_J = 0.2 * d.gen_power_max_W * static_cast<double>(motorway_steps.rows);
+  const double battery_J = (0.6 - 0.4) * d.capacity_Ah * 3600 * *std::max_element(d.ocv_V.begin(), d.ocv_V.end());
+  ASSERT_GT(motor_J, gen_J + battery_J);
+  const auto weak = hevdp::testing::run_hevdp("", "solve --model shev --cycle artemis_motorway_150 --u-grid 0:0.1:0.2 "
+                                                  "--soc-grid 0.4:0.004:0.8 --backend cpu -q --out " +
+                                                      (dir / "weak").string(), dir);
+  EXPECT_EQ(weak.exit_code, 2) << weak.stderr_text;
+  EXPECT_NE(weak.stderr_text.find("no strategy on cycle artemis_motorway_150 keeps the soc within --soc-grid"),
+            std::string::npos)
+      << weak.stderr_text;
+  EXPECT_FALSE(fs::exists(dir / "weak"));
   const auto no_temperature = hevdp::testing::run_hevdp(
       "", "solve --model shev --experiment base --temperature-grid -10:1:20 --out " + (dir / "x").string(), dir);
   EXPECT_EQ(no_temperature.exit_code, 2) << no_temperature.stderr_text;
