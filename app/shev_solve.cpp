@@ -194,26 +194,30 @@ ShevSolveResult solve_with(const ShevSolveRequest& r, const shev::ShevOptions& o
   // The level-set value says no strategy meets the constraints from the
   // initial state (the grids' edges, the final window), and the one that
   // comes closest, which the forward pass followed, misses the window by more
-  // than a soc step: the cycle asks more than the gen-set's shares and the
-  // battery's soc range give, which no finer grid cures. A miss within a step
-  // is the grid's interpolation (a window narrower than a step holds one node
-  // at most, which no move lands on exactly), and gets the notice below.
+  // than a soc step: the cycle asks more than the gen-set's shares, the
+  // battery's soc range and (two states) the temperature ceiling give, which
+  // no finer grid cures. A miss within a step is the grid's interpolation (a
+  // window narrower than a step holds one node at most, which no move lands
+  // on exactly), and gets the notice below.
   const std::array<double, 2>& window = solver.data().soc_final_window;
   const double miss = std::max(window[0] - sum.soc_final, sum.soc_final - window[1]);
   if (sum.initial_violation > 0 && miss > options.soc_grid.step) {
     const std::vector<double> soc = options.soc_grid.values();
-    const std::string temperatures =
-        two_state ? fmt::format(", the temperature within {{temperature_grid}} [{}, {}] C",
-                                options.temperature_grid.lo, options.temperature_grid.values().back())
-                  : std::string();
+    std::string temperatures, reached;
     InputError::About about{{"soc_grid", "u_grid"}, {}, 0};
-    if (two_state) about.fields.push_back("temperature_grid");
+    if (two_state) {
+      temperatures = fmt::format(", the temperature within {{temperature_grid}} [{}, {}] C",
+                                 options.temperature_grid.lo, options.temperature_grid.values().back());
+      reached = fmt::format(" after a highest temperature of {:.2f} C", sum.temperature_max_C);
+      about.fields.push_back("temperature_grid");
+    }
     throw InputError(about, fmt::format("{}: no strategy on cycle {} keeps the soc within {{soc_grid}} [{}, {}]{} and "
                                         "ends in the final soc window [{}, {}] from the initial state: the strategy "
-                                        "that comes closest ends at soc {:.4f} (level-set value {:.3g}); the gen-set's "
-                                        "shares {{u_grid}} {} or the battery's soc range cannot drive it",
-                                        name, sum.cycle_name, soc.front(), soc.back(), temperatures,
-                                        window[0], window[1], sum.soc_final, sum.initial_violation,
+                                        "that comes closest ends at soc {:.4f}{} (level-set value {:.3g}, how far "
+                                        "past a grid's edge or the window it must go); the cycle asks more than the "
+                                        "gen-set's shares {{u_grid}} {} and the grids allow",
+                                        name, sum.cycle_name, soc.front(), soc.back(), temperatures, window[0],
+                                        window[1], sum.soc_final, reached, sum.initial_violation,
                                         options.u_grid.to_string()));
   }
   if (!run.summary.feasible)
