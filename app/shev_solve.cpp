@@ -201,7 +201,7 @@ ShevSolveResult solve_with(const ShevSolveRequest& r, const shev::ShevOptions& o
   // on exactly), and gets the notice below.
   const std::array<double, 2>& window = solver.data().soc_final_window;
   const double miss = std::max(window[0] - sum.soc_final, sum.soc_final - window[1]);
-  if (sum.initial_violation > 0 && miss > options.soc_grid.step) {
+  if (sum.feasible && sum.initial_violation > 0 && miss > options.soc_grid.step) {
     const std::vector<double> soc = options.soc_grid.values();
     std::string temperatures, reached;
     InputError::About about{{"soc_grid", "u_grid"}, {}, 0};
@@ -220,16 +220,14 @@ ShevSolveResult solve_with(const ShevSolveRequest& r, const shev::ShevOptions& o
                                         window[1], sum.soc_final, reached, sum.initial_violation,
                                         options.u_grid.to_string()));
   }
-  if (!run.summary.feasible)
+  if (!sum.feasible)
     throw std::runtime_error(fmt::format(
         "{}: the forward pass reaches a state with no feasible control at step {} of {}; a finer grid may help", name,
-        run.summary.first_infeasible_step, run.steps.size()));
-  if (!run.summary.soc_final_in_window)
+        sum.first_infeasible_step, run.steps.size()));
+  if (!sum.soc_final_in_window)
     listener.notice(fmt::format("{}: final soc {:.9g} lies outside the final window [{}, {}] (the grid's "
                                 "interpolation error; a finer {{soc_grid}} narrows it)",
-                                name,
-                                run.summary.soc_final, solver.data().soc_final_window[0],
-                                solver.data().soc_final_window[1]),
+                                name, sum.soc_final, window[0], window[1]),
                     true);
   exports.commit();
   ShevSolveResult result;
