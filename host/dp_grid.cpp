@@ -17,6 +17,13 @@ std::vector<double> UniformRange::values() const {
   return v;
 }
 
+bool UniformRange::has_node_in(double a, double b) const {
+  const double tolerance = 1e-9 * step;
+  for (const double v : values())
+    if (v >= a - tolerance && v <= b + tolerance) return true;
+  return false;
+}
+
 std::string UniformRange::to_string() const { return fmt::format("{}:{}:{}", lo, step, hi); }
 
 UniformRange parse_range(const std::string& text, const std::string& what) {

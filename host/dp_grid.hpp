@@ -15,6 +15,9 @@ struct UniformRange {
   double hi = 0;
   int count() const;  // number of nodes lo, lo+step, ..., <= hi (+1e-9 step)
   std::vector<double> values() const;
+  // Whether a node lies in [a, b], an edge within a billionth of a step of a
+  // node holding it (as the models' final windows count their nodes).
+  bool has_node_in(double a, double b) const;
   std::string to_string() const;
 };
 // Parses "LO:STEP:HI"; throws InputError naming `what` (a field as {soc_grid}, or a JSON path).

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 
+#include "host/input_error.hpp"
 #include "model/cycles/cycle.hpp"
+#include "model/p2/p2_problem.hpp"
 #include "model/vehicles/parametric_vehicle.hpp"
 #include "test_support.hpp"
 
@@ -61,6 +63,33 @@ TEST(FinalWindow, CoarseGridsSolveUdds) {
       EXPECT_TRUE(run.summary.soc_final_in_window) << cycle->name << " " << step << ": " << run.summary.soc_final;
     }
   }
+}
+
+// A window as a constraint is a level set on the grid's nodes: one that
+// holds no node (worked by hand on 0.4:0.004:0.8, whose nodes are 0.4 + 0.004
+// i: 0.600 and 0.604 around [0.601, 0.602]) is refused before any solve,
+// naming the grid and the window's options; as a penalty it needs no node.
+TEST(FinalWindow, AWindowBetweenTwoNodesIsRefusedAsAConstraint) {
+  const dp::UniformRange grid{0.4, 0.004, 0.8};
+  EXPECT_FALSE(grid.has_node_in(0.601, 0.602));
+  EXPECT_TRUE(grid.has_node_in(0.6, 0.601));
+  EXPECT_TRUE(grid.has_node_in(0.604 + 1e-13, 0.605));  // an edge a 4e10th of a step past a node keeps it
+  EXPECT_FALSE(grid.has_node_in(0.604 + 1e-9, 0.605));  // a 4e6th of a step past does not
+  const Vehicle v = parametric_vehicle();
+  P2Options o;
+  o.soc_grid = grid;
+  o.soc_final_min = 0.601;
+  o.soc_final_max = 0.602;
+  try {
+    build_p2_problem(v, testing::shared_artemis_urban(), o);
+    ADD_FAILURE() << "a window between two nodes was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.fields(), (std::vector<std::string>{"soc_grid", "soc_final_min", "soc_final_max"}));
+    EXPECT_NE(std::string(e.what()).find("[0.601, 0.602] holds no node of soc_grid 0.4:0.004:0.8"), std::string::npos)
+        << e.what();
+  }
+  o.final_soc_penalty_g = 1000;
+  EXPECT_NO_THROW(build_p2_problem(v, testing::shared_artemis_urban(), o));
 }
 
 }  // namespace

@@ -127,6 +127,10 @@ TEST(ShevData, NegativeFuelOrResistanceAndOverflowingPowerAreRefused) {
   ShevData resistance = shared_data();
   resistance.resistance_poly[2] = -1;
   refused(resistance, two, "the resistance at -9 C is");
+  // The data's window [0.6, 0.601] lies between the nodes 0.598 and 0.602 of 0.41:0.004:0.81.
+  ShevOptions shifted = o;
+  shifted.soc_grid = {0.41, 0.004, 0.81};
+  refused(shared_data(), shifted, "the final soc window [0.6, 0.601] holds no node of soc_grid 0.41:0.004:0.81");
   ShevData heavy = shared_data();
   heavy.mass_kg = 1e308;
   refused(heavy, o, "the e-machine's electric power at t = ");

@@ -37,6 +37,14 @@ void check_options(const Vehicle& vehicle, const P2Options& o) {
                      fmt::format("{{soc_init}} {} lies outside {{soc_grid}} {}", o.soc_init, o.soc_grid.to_string()));
   if (!(o.final_soc_min() <= o.final_soc_max()))
     throw InputError(fmt::format("final soc window [{}, {}] is empty", o.final_soc_min(), o.final_soc_max()));
+  // As a constraint the window is a level set on the nodes (build_p2_problem):
+  // without a node inside, every final state violates it.
+  if (!o.final_soc_penalty_g && !o.soc_grid.has_node_in(o.final_soc_min(), o.final_soc_max()))
+    throw InputError({{"soc_grid", "soc_final_min", "soc_final_max"}, {}, 0},
+                     fmt::format("the final soc window [{}, {}] holds no node of {{soc_grid}} {}: the DP meets the "
+                                 "window at the grid's nodes only; make {{soc_grid}} finer or widen the window "
+                                 "({{soc_final_min}}, {{soc_final_max}})",
+                                 o.final_soc_min(), o.final_soc_max(), o.soc_grid.to_string()));
   if (o.initial_gear < 0 || o.initial_gear >= vehicle.n_gears())
     throw InputError(fmt::format("initial gear {} outside 1..{}", o.initial_gear + 1, vehicle.n_gears()));
 }

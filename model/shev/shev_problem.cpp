@@ -46,6 +46,12 @@ void check_shev_options(const ShevData& d, const ShevOptions& o) {
   if (!(d.soc_init >= o.soc_grid.lo && d.soc_init <= soc_hi))
     throw InputError(about_field("soc_grid"),
                      fmt::format("{{soc_grid}} {}: must hold the initial soc {}", o.soc_grid.to_string(), d.soc_init));
+  if (!o.soc_grid.has_node_in(d.soc_final_window[0], d.soc_final_window[1]))
+    throw InputError(about_field("soc_grid"),
+                     fmt::format("the final soc window [{}, {}] holds no node of {{soc_grid}} {}: the DP meets the "
+                                 "window at the grid's nodes only; make {{soc_grid}} finer or place a node in the "
+                                 "window",
+                                 d.soc_final_window[0], d.soc_final_window[1], o.soc_grid.to_string()));
   const std::vector<double> u = o.u_grid.values();
   if (o.u_grid.lo < 0 || u.back() > 1 + 1e-12)
     throw InputError(about_field("u_grid"), fmt::format("{{u_grid}} {}: u must lie within [0, 1]", o.u_grid.to_string()));
