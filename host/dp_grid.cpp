@@ -9,7 +9,7 @@
 
 namespace hevdp::dp {
 
-int UniformRange::count() const { return static_cast<int>(std::floor((hi - lo) / step + 1e-9)) + 1; }
+int UniformRange::count() const { return static_cast<int>(std::floor((hi - lo) / step + kNodeTolerance_steps)) + 1; }
 
 std::vector<double> UniformRange::values() const {
   std::vector<double> v(count());
@@ -18,7 +18,7 @@ std::vector<double> UniformRange::values() const {
 }
 
 bool UniformRange::has_node_in(double a, double b) const {
-  const double tolerance = 1e-9 * step;
+  const double tolerance = node_tolerance();
   for (const double v : values())
     if (v >= a - tolerance && v <= b + tolerance) return true;
   return false;

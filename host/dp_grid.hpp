@@ -13,10 +13,13 @@ struct UniformRange {
   double lo = 0;
   double step = 0;
   double hi = 0;
-  int count() const;  // number of nodes lo, lo+step, ..., <= hi (+1e-9 step)
+  // A value within this many steps of a node counts as on it: the last node
+  // (count), and a final window's edge (the models' terminal level sets).
+  static constexpr double kNodeTolerance_steps = 1e-9;
+  double node_tolerance() const { return kNodeTolerance_steps * step; }
+  int count() const;  // number of nodes lo, lo+step, ..., <= hi (within the tolerance)
   std::vector<double> values() const;
-  // Whether a node lies in [a, b], an edge within a billionth of a step of a
-  // node holding it (as the models' final windows count their nodes).
+  // Whether a node lies in [a, b], within the tolerance.
   bool has_node_in(double a, double b) const;
   std::string to_string() const;
 };

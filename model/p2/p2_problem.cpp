@@ -72,7 +72,7 @@ dp::Problem build_p2_problem(const Vehicle& vehicle, const Cycle& cycle, const P
   // (<= 0 inside), zero terminal cost. As a penalty: the distance outside
   // times the factor, no terminal constraint.
   const dp_state_grid g = p.states.to_shared();
-  const double tol = 1e-9 * o.soc_grid.step;
+  const double tol = o.soc_grid.node_tolerance();
   const double final_min = o.final_soc_min() - tol;
   const double final_max = o.final_soc_max() + tol;
   if (o.final_soc_penalty_g && !(*o.final_soc_penalty_g > 0 && std::isfinite(*o.final_soc_penalty_g)))

@@ -35,7 +35,7 @@ P2Run describe_p2_run(const Vehicle& vehicle, const Cycle& cycle, const P2Option
   s.duration_s = cycle.duration_s();
   s.soc_initial = fwd.state_at(0)[P2_X_SOC];
   s.soc_final = fwd.state_at(problem.n_stages)[P2_X_SOC];
-  const double tol = 1e-9 * options.soc_grid.step;
+  const double tol = options.soc_grid.node_tolerance();
   s.soc_final_in_window = s.soc_final >= options.final_soc_min() - tol && s.soc_final <= options.final_soc_max() + tol;
   s.brake_blending = options.brake_blending;
   s.final_soc_penalty_g = options.final_soc_penalty_g;

@@ -25,8 +25,7 @@ void refuse_impossible_stages(const dp::Problem& problem, const dp::Model& model
   }
   if (impossible.size() > kListed) steps += fmt::format("\n  and {} more", impossible.size() - kListed);
   const std::vector<double> u = options.u_grid.values();
-  InputError::About about{{"u_grid"}, {}, 0};
-  about.file = data.cycle_file;
+  InputError::About about{{"u_grid"}, data.cycle_file, 0};
   const std::string where = data.cycle_file.empty() ? "cycle " + data.cycle_name : data.cycle_file;
   std::string limits;
   if (options.current_limits) {

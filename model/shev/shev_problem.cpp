@@ -145,7 +145,7 @@ dp::Problem build_shev_problem(const ShevData& d, const ShevOptions& o) {
   // soc (<= 0 inside); a window edge within a billionth of a step of a node
   // keeps that node.
   const dp_state_grid g = p.states.to_shared();
-  const double tol = 1e-9 * o.soc_grid.step;
+  const double tol = o.soc_grid.node_tolerance();
   const double lo = d.soc_final_window[0] - tol, hi = d.soc_final_window[1] + tol;
   p.terminal_cost.assign(static_cast<std::size_t>(g.n_states), 0.0);
   p.terminal_violation.resize(static_cast<std::size_t>(g.n_states));
