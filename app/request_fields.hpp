@@ -73,6 +73,11 @@ struct RequestFields<ShevSolveRequest> {
     bind("soc_grid", [](auto& r) -> auto& { return r.soc_grid; });
     bind("temperature_grid", [](auto& r) -> auto& { return r.temperature_grid; });
     bind("u_grid", [](auto& r) -> auto& { return r.u_grid; });
+    bind("soc_init", [](auto& r) -> auto& { return r.soc_init; });
+    bind("soc_final_min", [](auto& r) -> auto& { return r.soc_final_min; });
+    bind("soc_final_max", [](auto& r) -> auto& { return r.soc_final_max; });
+    bind("temperature_init", [](auto& r) -> auto& { return r.temperature_init; });
+    bind("ambient_temperature", [](auto& r) -> auto& { return r.ambient_temperature; });
     bind("battery_current_limits", [](auto& r) -> auto& { return r.battery_current_limits; });
     bind("published_ocv_quirk", [](auto& r) -> auto& { return r.published_ocv_quirk; });
     bind("memory_limit_mib", [](auto& r) -> auto& { return r.memory_limit_mib; });

@@ -97,6 +97,15 @@ struct ShevSolveRequest {
   std::optional<std::vector<Cycle>> cycle_given;
   std::string mission;
   std::optional<dp::UniformRange> soc_grid, temperature_grid, u_grid;
+  // The initial state, final soc window and environment in place of the
+  // data's (scalars.json's problem.SOC_init, SOC_final_window and
+  // Tinit_twoState_degC; Tenv_base_degC in the one-state experiments,
+  // batt.envTemp_degC_twoState in two-state); unset: the data's. A window
+  // edge left unset follows the ones given: the low edge is soc_init, the
+  // high edge the low one plus the data's window width (DynaProg's 0.001).
+  std::optional<double> soc_init, soc_final_min, soc_final_max;
+  std::optional<double> temperature_init;     // two-state: the battery's at the start, degC
+  std::optional<double> ambient_temperature;  // degC: the one-state battery's fixed one, two-state's heat exchange's
   bool battery_current_limits = false;
   bool published_ocv_quirk = false;
   std::optional<double> memory_limit_mib;

@@ -44,6 +44,66 @@ shev::ShevOptions shev_options(const ShevSolveRequest& r) {
   return s;
 }
 
+// The request's initial soc and final soc window in place of the data's
+// (ShevSolveRequest says how unset edges follow); each given value is checked
+// here, where the error can name its field, the data's own by
+// check_shev_options.
+void set_soc_conditions(const ShevSolveRequest& r, const dp::UniformRange& soc_grid, shev::ShevData& d) {
+  if (r.soc_init) {
+    check_number(*r.soc_init, 0, 1, "soc_init", "within [0, 1]");
+    if (!(*r.soc_init >= soc_grid.lo && *r.soc_init <= soc_grid.values().back()))
+      throw InputError({{"soc_init", "soc_grid"}, {}, 0},
+                       fmt::format("{{soc_init}} {} lies outside {{soc_grid}} {}", *r.soc_init, soc_grid.to_string()));
+    d.soc_init = *r.soc_init;
+  }
+  if (r.soc_final_min) check_number(*r.soc_final_min, 0, 1, "soc_final_min", "within [0, 1]");
+  if (r.soc_final_max) check_number(*r.soc_final_max, 0, 1, "soc_final_max", "within [0, 1]");
+  if (!r.soc_init && !r.soc_final_min && !r.soc_final_max) return;
+  const std::string low_field = r.soc_final_min ? "soc_final_min" : (r.soc_init ? "soc_init" : "");
+  const double width = d.soc_final_window[1] - d.soc_final_window[0];
+  const double lo = r.soc_final_min ? *r.soc_final_min : (r.soc_init ? *r.soc_init : d.soc_final_window[0]);
+  const double hi = r.soc_final_max ? *r.soc_final_max : (low_field.empty() ? d.soc_final_window[1] : lo + width);
+  if (!(lo <= hi))  // only a given high edge can lie below the low one
+    throw InputError({{"soc_final_max", low_field.empty() ? "soc_final_min" : low_field}, {}, 0},
+                     fmt::format("the final soc window [{}, {}] is empty: {{soc_final_max}} {} lies below its low "
+                                 "edge {} ({})",
+                                 lo, hi, hi, lo,
+                                 low_field.empty() ? "the data's problem.SOC_final_window; set {soc_final_min}"
+                                                   : "{" + low_field + "}"));
+  if (!soc_grid.has_node_in(lo, hi)) {
+    std::vector<std::string> fields;
+    if (!low_field.empty()) fields.push_back(low_field);
+    if (r.soc_final_max) fields.push_back("soc_final_max");
+    fields.push_back("soc_grid");
+    throw InputError({fields, {}, 0},
+                     fmt::format("the final soc window [{}, {}] holds no node of {{soc_grid}} {}: the DP meets the "
+                                 "window at the grid's nodes only; widen the window or make {{soc_grid}} finer",
+                                 lo, hi, soc_grid.to_string()));
+  }
+  d.soc_final_window = {lo, hi};
+}
+
+// The request's initial battery temperature and ambient temperature in place of the data's.
+void set_temperature_conditions(const ShevSolveRequest& r, const shev::ShevOptions& o, shev::ShevData& d) {
+  const bool two_state = shev::has_temperature_state(o);
+  if (r.temperature_init) {
+    if (!two_state)
+      throw InputError({{"temperature_init", "ambient_temperature"}, {}, 0},
+                       "{temperature_init}: only the two-state experiment has a temperature state (the one-state "
+                       "battery's is {ambient_temperature})");
+    check_number(*r.temperature_init, -273.15, 1000, "temperature_init", "within [-273.15, 1000] C");
+    if (!(*r.temperature_init >= o.temperature_grid.lo && *r.temperature_init <= o.temperature_grid.values().back()))
+      throw InputError({{"temperature_init", "temperature_grid"}, {}, 0},
+                       fmt::format("{{temperature_init}} {} C lies outside {{temperature_grid}} {}",
+                                   *r.temperature_init, o.temperature_grid.to_string()));
+    d.temperature_init_two_state_C = *r.temperature_init;
+  }
+  if (r.ambient_temperature) {
+    check_number(*r.ambient_temperature, -273.15, 1000, "ambient_temperature", "within [-273.15, 1000] C");
+    (two_state ? d.ambient_C : d.temperature_base_C) = *r.ambient_temperature;
+  }
+}
+
 nlohmann::ordered_json grid_json(const dp::UniformRange& r) { return r.to_string(); }
 
 nlohmann::ordered_json summary_json_of(const shev::ShevSummary& s, bool two_state) {
@@ -57,6 +117,8 @@ nlohmann::ordered_json summary_json_of(const shev::ShevSummary& s, bool two_stat
   j["soc_initial"] = s.soc_initial;
   j["soc_final"] = s.soc_final;
   j["soc_final_in_window"] = s.soc_final_in_window;
+  j["soc_final_window"] = s.soc_final_window;
+  j["ambient_temperature_C"] = s.ambient_temperature_C;
   if (two_state) {
     j["temperature_initial_C"] = s.temperature_initial_C;
     j["temperature_final_C"] = s.temperature_final_C;
@@ -150,6 +212,8 @@ ShevSolveResult solve_with(const ShevSolveRequest& r, const shev::ShevOptions& o
   shev::ShevData data = r.shev_data.empty() ? shev::builtin_shev_data() : shev::load_shev_data_dir(r.shev_data);
   if (!r.cycle.empty() || r.cycle_given || !r.mission.empty())
     shev::set_cycle(data, load_cycles(r.cycle, r.cycle_given, r.mission, listener));
+  set_soc_conditions(r, options.soc_grid, data);
+  set_temperature_conditions(r, options, data);
   const bool two_state = shev::has_temperature_state(options);
   shev::check_shev_options(data, options);
   const auto group = single_process();

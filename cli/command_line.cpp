@@ -31,6 +31,14 @@ void add_shev_options(CLI::App* solve, std::string& model, app::SolveRequest& p2
                                       "docs/shev.md)")
       ->check(CLI::IsMember({"p2", "shev"}))
       ->capture_default_str();
+  // The initial soc and final window of the p2 options serve both models; their defaults differ.
+  const auto shev_default = [solve](const char* name, const std::string& words) {
+    CLI::Option* o = solve->get_option(name);
+    o->description(o->get_description() + "; --model shev: " + words);
+  };
+  shev_default("--soc-init", "default the data's, 0.6");
+  shev_default("--soc-final-min", "default the low edge of the data's window [0.6, 0.601], or --soc-init when given");
+  shev_default("--soc-final-max", "default the low edge plus the data's window width, 0.001");
   const std::vector<CLI::Option*> shev_only = {
       solve->add_option("--experiment", r.experiment, "shev: base, small-battery or two-state")
           ->check(CLI::IsMember({"base", "small-battery", "two-state"}))
@@ -42,6 +50,11 @@ void add_shev_options(CLI::App* solve, std::string& model, app::SolveRequest& p2
       add_grid_option(solve, "--temperature-grid", r.temperature_grid, "temperature_grid",
                       "shev two-state: battery temperature grid LO:STEP:HI in degC (default -10:0.1:20)"),
       add_grid_option(solve, "--u-grid", r.u_grid, "u_grid", "shev: gen-set power share grid LO:STEP:HI (default 0:0.0125:1)"),
+      solve->add_option("--temperature-init", r.temperature_init,
+                        "shev two-state: initial battery temperature in degC (default: the data's, -10)"),
+      solve->add_option("--ambient-temperature", r.ambient_temperature,
+                        "shev: ambient temperature in degC, the one-state battery's fixed temperature and "
+                        "two-state's heat exchange's (default: the data's, 20)"),
       solve->add_flag("--battery-current-limits", r.battery_current_limits,
                       "shev: enforce the data's +-108 A battery current limits (the published set-up does not)"),
       solve->add_flag("--published-ocv-quirk", r.published_ocv_quirk,
@@ -49,16 +62,22 @@ void add_shev_options(CLI::App* solve, std::string& model, app::SolveRequest& p2
                       "first node (docs/shev.md)")};
   solve->callback([solve, &model, &p2, &r, shev_only] {
     if (model == "shev") {
-      for (const char* p2_only : {"--vehicle", "--alpha-grid", "--soc-init", "--soc-final-min",
-                                  "--soc-final-max", "--initial-gear", "--final-soc-penalty", "--no-brake-blending",
-                                  "--clip-infeasible", "--stored-policy", "--gear-penalty", "--start-penalty",
-                                  "--reserve-penalty"})
+      for (const char* p2_only : {"--vehicle", "--alpha-grid", "--initial-gear", "--final-soc-penalty",
+                                  "--no-brake-blending", "--clip-infeasible", "--stored-policy", "--gear-penalty",
+                                  "--start-penalty", "--reserve-penalty"})
         if (solve->get_option(p2_only)->count() > 0)
-          throw CLI::ValidationError(p2_only, "a p2 option; --model shev takes --experiment, --soc-grid, "
-                                              "--temperature-grid, --u-grid, --shev-data, --cycle, --mission, "
-                                              "--battery-current-limits");
-      // The options both models take are bound to the p2 request.
-      if (solve->get_option("--soc-grid")->count() > 0) r.soc_grid = p2.p2.soc_grid;
+          throw CLI::ValidationError(p2_only, "a p2 option; --model shev takes --experiment, --shev-data, --cycle, "
+                                              "--mission, --soc-grid, --temperature-grid, --u-grid, --soc-init, "
+                                              "--soc-final-min, --soc-final-max, --temperature-init, "
+                                              "--ambient-temperature, --battery-current-limits, "
+                                              "--published-ocv-quirk");
+      // The options both models take are bound to the p2 request; each
+      // unset one is the data's.
+      const auto given = [solve](const char* name) { return solve->get_option(name)->count() > 0; };
+      if (given("--soc-grid")) r.soc_grid = p2.p2.soc_grid;
+      if (given("--soc-init")) r.soc_init = p2.p2.soc_init;
+      r.soc_final_min = p2.p2.soc_final_min;
+      r.soc_final_max = p2.p2.soc_final_max;
       r.cycle = p2.p2.cycle;
       r.mission = p2.p2.mission;
       r.memory_limit_mib = p2.p2.memory_limit_mib;

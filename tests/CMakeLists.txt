@@ -26,7 +26,8 @@ target_link_libraries(hevdp_oracle PRIVATE nlohmann_json::nlohmann_json)
 # The test programs of the application layer and the CLI link those; the
 # others link the models and the engine alone (so that the sanitizer's build,
 # scripts/sanitize.sh, compiles no more than what it runs).
-set(tests_of_the_application app_request_test cli_test dp_export_test input_error_test output_dir_test report_test)
+set(tests_of_the_application app_request_test cli_test dp_export_test input_error_test output_dir_test report_test
+    shev_conditions_test)
 # Test programs whose own files instantiate the stages' templates and run
 # them on real grids (the full-grid reference above all): at -O0 the whole
 # suite took 12 minutes instead of 6.7 on 2 cores; -O1 runs them as fast as -O3.

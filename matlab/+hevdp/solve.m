@@ -15,7 +15,8 @@ function r = solve(varargin)
 %     'backend'      'auto' (default), 'opencl', 'cpu' or 'reference'
 %   The series hybrid ('model', 'shev'): 'experiment' ('base',
 %   'small-battery', 'two-state'), 'soc_grid', 'temperature_grid', 'u_grid',
-%   'battery_current_limits', ...
+%   'soc_init', 'soc_final_min', 'soc_final_max', 'temperature_init',
+%   'ambient_temperature', 'battery_current_limits', ...
 %   Besides the fields: 'quiet' (true: no notices or progress) and 'out' (a
 %   folder: the result folder the CLI's --out writes, completely or not at all).
 %

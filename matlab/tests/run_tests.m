@@ -99,8 +99,12 @@ assert(strcmp(r.summary.backend, summary.backend), 'backend');
 end
 
 function shev_solve_equals_the_cli_files()
-r = hevdp.solve('model', 'shev', 'soc_grid', '0.4:0.005:0.8', 'u_grid', '0:0.05:1', 'backend', 'cpu', 'quiet', true);
-dir = cli('solve', '--model', 'shev', '--soc-grid', '0.4:0.005:0.8', '--u-grid', '0:0.05:1', '--backend', 'cpu');
+% with an initial soc and an ambient temperature in place of the data's
+r = hevdp.solve('model', 'shev', 'soc_grid', '0.4:0.005:0.8', 'u_grid', '0:0.05:1', 'soc_init', 0.55, ...
+                'ambient_temperature', 0, 'backend', 'cpu', 'quiet', true);
+dir = cli('solve', '--model', 'shev', '--soc-grid', '0.4:0.005:0.8', '--u-grid', '0:0.05:1', '--soc-init', '0.55', ...
+          '--ambient-temperature', '0', '--backend', 'cpu');
+assert(r.summary.soc_initial == 0.55 && r.summary.ambient_temperature_C == 0, 'conditions');
 assert_same_table(r.trajectory, fullfile(dir, 'trajectory.csv'));
 fuel = json_numbers(fullfile(dir, 'summary.json'), 'fuel_g');
 soc = json_numbers(fullfile(dir, 'summary.json'), 'soc_final');

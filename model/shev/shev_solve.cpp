@@ -146,6 +146,8 @@ ShevRun describe_shev_run(const ShevData& data, const ShevOptions& options, cons
   s.fuel_g = fuel_g;
   s.soc_initial = forward.state_at(0)[SHEV_X_SOC];
   s.soc_final = run.soc_end;
+  s.soc_final_window = data.soc_final_window;
+  s.ambient_temperature_C = two_state ? data.ambient_C : data.temperature_base_C;
   // The window itself, not the terminal violation interpolated on the soc
   // grid, which is positive between a window node and the next node outside.
   s.soc_final_in_window = s.soc_final >= data.soc_final_window[0] && s.soc_final <= data.soc_final_window[1];

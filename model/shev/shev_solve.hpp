@@ -3,6 +3,7 @@
 // summary and the published set-up's own evaluation of the result.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -59,6 +60,9 @@ struct ShevSummary {
   double fuel_g = 0;  // the DP's objective: the sum of the stages' fuel
   double soc_initial = 0, soc_final = 0;
   bool soc_final_in_window = true;
+  std::array<double, 2> soc_final_window{};  // the data's, or the request's in its place
+  // The one-state battery's fixed temperature, or two-state's heat exchange's.
+  double ambient_temperature_C = 0;
   double temperature_initial_C = 0, temperature_final_C = 0, temperature_max_C = 0;
   PublishedEvaluation published_evaluation;
   bool current_limits = false;

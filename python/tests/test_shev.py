@@ -19,7 +19,13 @@ def _csv_columns(path):
     return {name: np.array([float(r[name]) for r in rows]) for name in rows[0]}
 
 
-@pytest.mark.parametrize("experiment,extra", [("base", {}), ("two-state", {"temperature_grid": "-10:2:20"})])
+@pytest.mark.parametrize("experiment,extra", [
+    ("base", {}),
+    ("two-state", {"temperature_grid": "-10:2:20"}),
+    # the initial state, window and environment in place of the data's
+    ("two-state", {"temperature_grid": "-10:2:20", "soc_init": 0.55, "soc_final_max": 0.56,
+                   "temperature_init": 0.0, "ambient_temperature": -5.0}),
+])
 def test_solve_equals_the_cli_process(tmp_path, experiment, extra):
     options = dict(COARSE_SHEV, **extra)
     args = [a for k, v in options.items() for a in ("--" + k.replace("_", "-"), v)]
@@ -31,6 +37,9 @@ def test_solve_equals_the_cli_process(tmp_path, experiment, extra):
         assert np.array_equal(result.trajectory[name], column), name  # bit for bit: shortest round-trip text
     assert without_timings(result.summary) == without_timings(json.loads((tmp_path / "summary.json").read_text()))
     assert result.summary["model"] == "shev" and result.summary["experiment"] == experiment
+    assert result.summary["soc_initial"] == extra.get("soc_init", 0.6)
+    assert result.summary["soc_final_window"] == [extra.get("soc_init", 0.6), extra.get("soc_final_max", 0.601)]
+    assert result.summary["ambient_temperature_C"] == extra.get("ambient_temperature", 20.0)
     # The fuel is the sum of the steps' (the summary does not carry another number).
     assert result.summary["fuel_g"] == pytest.approx(float(np.sum(cli["fuel_g"])), rel=1e-12)
 
