@@ -238,20 +238,26 @@ ShevSolveResult solve_with(const ShevSolveRequest& r, const shev::ShevOptions& o
   shev::ShevSolutionSink sink;
   if (exports.enabled())
     sink = [&](const dp::Problem& problem, const dp::Solution& solution, const shev::ShevRun& run) {
-      exports.write("", problem, solution, shev_labels(two_state),
-                    {{"hevdp_version", std::string(hevdp_version())},
-                     {"hevdp_revision", std::string(hevdp_revision())},
-                     {"model", std::string("shev")},
-                     {"experiment", r.experiment},
-                     {"data", run.summary.data_source},
-                     {"mission", run.summary.cycle_name},
-                     {"soc_grid", options.soc_grid.to_string()},
-                     {"u_grid", options.u_grid.to_string()},
-                     {"temperature_grid", two_state ? options.temperature_grid.to_string() : std::string("none")},
-                     {"current_limits", static_cast<long long>(options.current_limits)},
-                     {"forward_pass", std::string("value_based")},
-                     {"backend", run.summary.backend},
-                     {"device", run.summary.device}});
+      hdf5_export::DpExportAttributes attributes{
+          {"hevdp_version", std::string(hevdp_version())},
+          {"hevdp_revision", std::string(hevdp_revision())},
+          {"model", std::string("shev")},
+          {"experiment", r.experiment},
+          {"data", run.summary.data_source},
+          {"mission", run.summary.cycle_name},
+          {"soc_grid", options.soc_grid.to_string()},
+          {"u_grid", options.u_grid.to_string()},
+          {"temperature_grid", two_state ? options.temperature_grid.to_string() : std::string("none")},
+          {"current_limits", static_cast<long long>(options.current_limits)},
+          {"soc_init", run.summary.soc_initial},
+          {"soc_final_min", run.summary.soc_final_window[0]},
+          {"soc_final_max", run.summary.soc_final_window[1]},
+          {"ambient_temperature_C", run.summary.ambient_temperature_C},
+          {"forward_pass", std::string("value_based")},
+          {"backend", run.summary.backend},
+          {"device", run.summary.device}};
+      if (two_state) attributes.emplace_back("temperature_init_C", run.summary.temperature_initial_C);
+      exports.write("", problem, solution, shev_labels(two_state), attributes);
     };
   const shev::ShevRun run = solver.solve(name, sink);
   const shev::ShevSummary& sum = run.summary;

@@ -1,6 +1,7 @@
 // --export-dp end to end: the policy and the value functions read back from
 // the HDF5 file drive the library's forward passes to the solve's
-// trajectory.csv byte for byte; study and sweep write one file per solve,
+// trajectory.csv byte for byte (p2, and the series hybrid's value functions
+// to every column's bits); study and sweep write one file per solve,
 // tune refuses; a location that cannot take the file, a file-size or memory
 // limit it would pass are refused before solving (exit 2, the file named),
 // and a write that fails midway leaves no file, partial or whole.
@@ -19,6 +20,8 @@
 #include "export/dp_export_size.hpp"
 #include "app/report.hpp"
 #include "model/p2/p2_problem.hpp"
+#include "model/shev/shev_problem.hpp"
+#include "model/shev/shev_solve.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -95,6 +98,47 @@ TEST_F(DpExport, ValueFunctionsFromTheFileReproduceTheTrajectory) {
       hevdp("solve" + args + " --export-dp " + (dir / "dp.h5").string() + " --out " + (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
   EXPECT_EQ(trajectory_from_file(dir / "dp.h5", args, false), hevdp::testing::file_text(dir / "out" / "trajectory.csv"));
+}
+
+// A series-hybrid export (two states, initial state, window and ambient in
+// place of the data's): its value functions read back drive the library's
+// forward pass to trajectory.csv's every column, the problem built here from
+// the built-in data with the options' values written in (docs/shev.md).
+TEST_F(DpExport, AShevExportsValueFunctionsReproduceItsTrajectory) {
+  const std::string args =
+      " --model shev --experiment two-state --soc-grid 0.4:0.004:0.8 --temperature-grid -10:2:20 --u-grid 0:0.1:1 "
+      "--soc-init 0.58 --soc-final-min 0.58 --soc-final-max 0.584 --temperature-init -4 --ambient-temperature 5 "
+      "--backend cpu -q";
+  const hevdp::testing::ProgramRun r =
+      hevdp("solve" + args + " --export-dp " + (dir / "dp.h5").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  shev::ShevData data = shev::builtin_shev_data();
+  data.soc_init = 0.58;
+  data.soc_final_window = {0.58, 0.584};
+  data.temperature_init_two_state_C = -4;
+  data.ambient_C = 5;
+  shev::ShevOptions options;
+  options.experiment = shev::Experiment::two_state;
+  options.soc_grid = {0.4, 0.004, 0.8};
+  options.temperature_grid = {-10, 2, 20};
+  options.u_grid = {0, 0.1, 1};
+  const dp::Problem problem = shev::build_shev_problem(data, options);
+  const dp::Solution solution = hdf5_export::read_dp_export((dir / "dp.h5").string(), problem);
+  const dp::ForwardResult forward =
+      dp::forward_value_based(problem, shev::ShevModel{}, solution, shev::shev_initial_state(data, options));
+  const shev::ShevRun run = shev::describe_shev_run(data, options, problem, forward);
+  const auto csv = hevdp::testing::read_trajectory(dir / "out" / "trajectory.csv");
+  ASSERT_EQ(csv.rows, run.steps.size());
+  for (std::size_t k = 0; k < run.steps.size(); ++k) {
+    const shev::ShevStep& s = run.steps[k];
+    ASSERT_EQ(csv["u"][k], s.u) << k;
+    ASSERT_EQ(csv["soc"][k], s.soc) << k;
+    ASSERT_EQ(csv["temperature_C"][k], s.temperature_C) << k;
+    ASSERT_EQ(csv["battery_current_A"][k], s.battery_current_A) << k;
+    ASSERT_EQ(csv["fuel_g"][k], s.fuel_g) << k;
+  }
+  EXPECT_EQ(csv["soc"][0], 0.58);
+  EXPECT_EQ(csv["temperature_C"][0], -4.0);
 }
 
 TEST_F(DpExport, ExportLeavesTheResultFolderUnchanged) {

@@ -2,7 +2,8 @@
 grids against the command line and the cycle file, one stage's cost-to-go,
 violation and policy against the solver's own arrays (dp_export_dump, bit for
 bit), the attributes against summary.json, and the stored policy replayed
-along trajectory.csv. Run by ctest (dp_export_h5py) with HEVDP_BINARY,
+along trajectory.csv; a series-hybrid export's grids, stage inputs, terminal
+rows and attributes. Run by ctest (dp_export_h5py) with HEVDP_BINARY,
 DP_EXPORT_DUMP and HEVDP_SOURCE_DIR set; a missing h5py fails it."""
 import csv
 import json
@@ -140,6 +141,67 @@ class ExportReadBack(unittest.TestCase):
             self.assertEqual(float(row["alpha"]), alphas[c // self.n_gears], f"step {k}")
             self.assertEqual(int(row["gear"]), c % self.n_gears + 1, f"step {k}")
             prev_gear, prev_engine = int(row["gear"]) - 1, int(row["engine_on"])
+
+
+class ShevExportReadBack(unittest.TestCase):
+    """A series-hybrid export (two states, its initial state, final window and
+    ambient given in place of the data's): grids, stage inputs, shapes,
+    terminal rows and attributes against the command line, trajectory.csv
+    and summary.json."""
+    SOC = (0.4, 0.004, 0.8)
+    TEMPERATURE = (-10.0, 2.0, 20.0)
+    U = (0.0, 0.1, 1.0)
+    ARGS = ["--model", "shev", "--experiment", "two-state", "--soc-grid", "0.4:0.004:0.8", "--temperature-grid",
+            "-10:2:20", "--u-grid", "0:0.1:1", "--soc-init", "0.58", "--soc-final-max", "0.584",
+            "--temperature-init", "-4", "--ambient-temperature", "5", "--backend", "cpu", "-q"]
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory(prefix="hevdp_shev_export_")
+        out, h5 = os.path.join(cls.tmp.name, "out"), os.path.join(cls.tmp.name, "dp.h5")
+        subprocess.run([HEVDP, "solve", *cls.ARGS, "--export-dp", h5, "--out", out], check=True)
+        cls.f = h5py.File(h5, "r")
+        with open(os.path.join(out, "summary.json")) as s:
+            cls.summary = json.load(s)
+        with open(os.path.join(out, "trajectory.csv")) as t:
+            cls.rows = list(csv.DictReader(t))
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.f.close()
+        cls.tmp.cleanup()
+
+    def test_grids_shapes_and_stage_inputs(self):
+        f, n = self.f, len(self.rows)
+        soc, temperature = nodes(*self.SOC), nodes(*self.TEMPERATURE)
+        self.assertTrue(np.array_equal(f["states/soc"][()], soc))
+        self.assertTrue(np.array_equal(f["states/battery_temperature_C"][()], temperature))
+        self.assertTrue(np.array_equal(f["controls/u"][()], nodes(*self.U)))
+        self.assertEqual(f.attrs["state_dims"], "soc,battery_temperature_C")
+        self.assertEqual(f["cost_to_go"].shape, (n + 1, len(soc), len(temperature)))
+        self.assertEqual(f["policy"].shape, (n, len(soc), len(temperature)))
+        motor = f["stage_inputs/motor_electric_power_W"][()]
+        self.assertTrue(np.array_equal(motor, [float(r["motor_power_W"]) for r in self.rows]))
+
+    def test_terminal_rows_are_the_given_window(self):
+        soc = self.f["states/soc"][()]
+        distance = np.maximum(0.58 - soc, soc - 0.584)  # the window's signed distance, over every temperature
+        np.testing.assert_allclose(self.f["violation"][-1], np.broadcast_to(distance[:, None],
+                                                                            self.f["violation"].shape[1:]),
+                                   rtol=0, atol=1e-9)
+        self.assertTrue(np.all(self.f["cost_to_go"][-1] == 0))
+
+    def test_attributes_name_the_run_and_its_conditions(self):
+        a, s = self.f.attrs, self.summary
+        self.assertEqual((a["model"], a["experiment"], a["mission"]), ("shev", "two-state", "wltp3"))
+        self.assertEqual((a["soc_grid"], a["u_grid"], a["temperature_grid"]), ("0.4:0.004:0.8", "0:0.1:1", "-10:2:20"))
+        self.assertEqual(a["current_limits"], 0)
+        self.assertEqual((a["soc_init"], a["soc_final_min"], a["soc_final_max"]), (0.58, 0.58, 0.584))
+        self.assertEqual((a["temperature_init_C"], a["ambient_temperature_C"]), (-4.0, 5.0))
+        self.assertEqual([a["soc_final_min"], a["soc_final_max"]], s["soc_final_window"])
+        self.assertEqual(a["ambient_temperature_C"], s["ambient_temperature_C"])
+        self.assertEqual(a["soc_init"], float(self.rows[0]["soc"]))
+        self.assertEqual(a["temperature_init_C"], float(self.rows[0]["temperature_C"]))
 
 
 if __name__ == "__main__":
