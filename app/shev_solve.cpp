@@ -183,7 +183,9 @@ hdf5_export::DpExportLabels shev_labels(bool two_state) {
   hdf5_export::DpExportLabels l;
   l.stage_inputs = {"motor_electric_power_W"};
   l.cost_unit = "g";
-  l.violation_unit = two_state ? "soc or degC (the larger distance)" : "soc";
+  l.violation_unit = two_state ? "soc (past the temperature grid's edges: degC times the soc step per temperature "
+                                 "step; the larger distance)"
+                               : "soc";
   l.descriptions = {
       {"/states/soc", "battery state of charge at the stage's start (fraction)"},
       {"/controls/u", "gen-set electric power as a share of its maximum"},

@@ -100,6 +100,7 @@ void write_contents(H5::H5File& file, const dp::Problem& problem, const dp::Solu
     if (d.kind == DP_CONTINUOUS) {
       set_attribute(set, "lo", d.lo);
       set_attribute(set, "step", d.step);
+      set_attribute(set, "edge_weight", d.edge_weight);
     }
   }
   H5::Group controls = file.createGroup(dp_export::kControls);

@@ -42,8 +42,8 @@ struct Stage {
   const dp_real* x;        // line value of base state b, padded with the last one to whole blocks
   const dp_real* sinter;   // intermediate i of base state b at [i * row_length + b], padded the same way
   int row_length;          // base states padded to whole blocks
-  dp_real lo;              // the line dimension's grid
-  dp_real step;
+  dp_real lo;              // the line dimension's grid (dp_state_grid)
+  dp_real violation_per_step;
   dp_real inv_step;
   int size;
   dp_real* cost_to_go;
@@ -159,7 +159,7 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
 #pragma omp simd
     for (int l = 0; l < lanes; ++l) {
       const dp_real x_next = F::line_next(s.params, c.inter, sinter + l, kLanes, x[l]);
-      node[l] = dp_line_node(s.lo, s.step, s.inv_step, s.size, x_next, &weight[l], &outside[l], &valid[l]);
+      node[l] = dp_line_node(s.lo, s.violation_per_step, s.inv_step, s.size, x_next, &weight[l], &outside[l], &valid[l]);
     }
   };
   if (s.n_controls > 0) locate(0);

@@ -232,7 +232,7 @@ class LineStage {
     return {problem_.params.data(), controls.data(), static_cast<int>(controls.size()), layout_.n_groups,
             penalty_.data(), same_penalties_as_.data(), used_groups_[rows_out].data(),
             static_cast<int>(used_groups_[rows_out].size()), layout_.offsets.data(), layout_.base_states.data(), n_base_, x_.data(), sinter_.data(),
-            row_length_, grid_.lo[line_dim_], grid_.step[line_dim_], grid_.inv_step[line_dim_], grid_.size[line_dim_],
+            row_length_, grid_.lo[line_dim_], grid_.violation_per_step[line_dim_], grid_.inv_step[line_dim_], grid_.size[line_dim_],
             cost_to_go, violation, policy, rows_[rows_out].data(), violation_rows_[rows_out].data(), next.is,
             next.value, block_violation_[rows_out].data(), block_violation_[rows_out ^ 1].data()};
   }

@@ -46,10 +46,12 @@ void check_range(const UniformRange& r, const std::string& what, const std::stri
   if ((r.hi - r.lo) / r.step > 1e8) throw InputError(fmt::format("{}: more than 1e8 points in '{}'", what, text));
 }
 
-void StateGrid::add_continuous(const std::string& name, const UniformRange& range) {
+void StateGrid::add_continuous(const std::string& name, const UniformRange& range, double edge_weight) {
   if (range.count() < 2) throw InputError(fmt::format("state '{}': a continuous grid needs at least 2 points", name));
   if (dims_.size() >= DP_MAX_DIMS) throw InputError(fmt::format("at most {} state dimensions", DP_MAX_DIMS));
-  dims_.push_back({name, DP_CONTINUOUS, range.count(), range.lo, range.step, false});
+  if (!(edge_weight > 0 && std::isfinite(edge_weight)))
+    throw InputError(fmt::format("state '{}': edge weight {} is not a positive number", name, edge_weight));
+  dims_.push_back({name, DP_CONTINUOUS, range.count(), range.lo, range.step, false, edge_weight});
 }
 
 void StateGrid::add_discrete(const std::string& name, int size, bool memory) {
@@ -76,6 +78,7 @@ dp_state_grid StateGrid::to_shared() const {
     g.lo[d] = dims_[d].lo;
     g.step[d] = dims_[d].step;
     g.inv_step[d] = dims_[d].kind == DP_CONTINUOUS ? 1.0 / dims_[d].step : 0.0;
+    g.violation_per_step[d] = dims_[d].step * dims_[d].edge_weight;
     stride *= dims_[d].size;
   }
   return g;

@@ -39,11 +39,15 @@ struct StateDim {
   // Discrete only: a memory dimension remembers the last control and enters
   // the stage cost only through the model's memory penalty (dp_common.h).
   bool memory = false;
+  // Continuous only: how much one unit past an edge counts in the level-set
+  // value (docs/dp_engine.md, "Edges of several dimensions"); 1 measures it
+  // in the dimension's own units.
+  double edge_weight = 1;
 };
 
 class StateGrid {
  public:
-  void add_continuous(const std::string& name, const UniformRange& range);
+  void add_continuous(const std::string& name, const UniformRange& range, double edge_weight = 1);
   void add_discrete(const std::string& name, int size, bool memory = false);
 
   const std::vector<StateDim>& dims() const { return dims_; }

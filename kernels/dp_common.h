@@ -132,6 +132,10 @@ typedef struct {
   dp_real lo[DP_MAX_DIMS];
   dp_real step[DP_MAX_DIMS];
   dp_real inv_step[DP_MAX_DIMS]; /* 1 / step, so that locating a state multiplies */
+  /* What one step past an edge counts in the level-set value (dp_line_node):
+   * the step times the dimension's edge weight (host/dp_grid.hpp), the step
+   * itself where the weight is 1. */
+  dp_real violation_per_step[DP_MAX_DIMS];
 } dp_state_grid;
 
 /* The rows of the OpenCL rings a stage kernel reads and writes, as flat
@@ -217,7 +221,8 @@ DP_INLINE void dp_locate(const dp_state_grid* g, const dp_real* x, dp_location* 
       dp_real weight;
       dp_real outside;
       int valid;
-      int i0 = dp_line_node(g->lo[d], g->step[d], g->inv_step[d], g->size[d], x[d], &weight, &outside, &valid);
+      int i0 = dp_line_node(g->lo[d], g->violation_per_step[d], g->inv_step[d], g->size[d], x[d], &weight, &outside,
+                            &valid);
       if (!valid) {
         loc->valid = 0;
         return;

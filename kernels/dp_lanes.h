@@ -57,14 +57,15 @@ DP_LANE_FN dp_lane_int dp_lower_node(dp_lane_real t, int size) {
 /* Where a continuous value x lies on a dimension of `size` nodes from lo:
  * the lower node of its interval and the weight of the upper one. A value
  * past an edge is located at that edge, and *outside is how far past it lies
- * (in the dimension's own units; -INFINITY on the grid, so that
+ * (its steps past times violation_per_step: the dimension's own units times
+ * its edge weight, dp_state_grid; -INFINITY on the grid, so that
  * dp_past_edge is one maximum): the level-set method counts
  * that distance as a constraint violation instead of making the cost-to-go
  * infinite there (docs/dp_engine.md). *valid is false for INFINITY or NaN
  * (an infeasible pair); the index arithmetic then runs on the stand-in
  * coordinate 0, so that every load stays inside the row. Branch-free for
  * loops over x. */
-DP_LANE_FN dp_lane_int dp_line_node(dp_real lo, dp_real step, dp_real inv_step, int size, dp_lane_real x,
+DP_LANE_FN dp_lane_int dp_line_node(dp_real lo, dp_real violation_per_step, dp_real inv_step, int size, dp_lane_real x,
                                     dp_lane_real* weight, dp_lane_real* outside, dp_lane_int* valid) {
   dp_lane_real t = (x - lo) * inv_step;
   *valid = (t > -INFINITY) & (t < INFINITY);
@@ -73,7 +74,7 @@ DP_LANE_FN dp_lane_int dp_line_node(dp_real lo, dp_real step, dp_real inv_step, 
   dp_lane_int below = t < (dp_real)0;
   dp_lane_int above = t > top;
   dp_lane_real past = below ? -t : t - top;
-  *outside = (below | above) ? past * step : (dp_lane_real)(-INFINITY);
+  *outside = (below | above) ? past * violation_per_step : (dp_lane_real)(-INFINITY);
   t = below ? (dp_lane_real)0 : (above ? (dp_lane_real)top : t);
   dp_lane_int i0 = dp_lower_node(t, size);
   *weight = t - DP_LANE_REAL(i0);
@@ -129,8 +130,10 @@ DP_LANE_FN dp_lane_int dp_plane_node(const dp_state_grid* g, int stride0, int st
   dp_lane_real outside1;
   dp_lane_int valid0;
   dp_lane_int valid1;
-  dp_lane_int node0 = dp_line_node(g->lo[0], g->step[0], g->inv_step[0], g->size[0], x0, weight0, &outside0, &valid0);
-  dp_lane_int node1 = dp_line_node(g->lo[1], g->step[1], g->inv_step[1], g->size[1], x1, weight1, &outside1, &valid1);
+  dp_lane_int node0 =
+      dp_line_node(g->lo[0], g->violation_per_step[0], g->inv_step[0], g->size[0], x0, weight0, &outside0, &valid0);
+  dp_lane_int node1 =
+      dp_line_node(g->lo[1], g->violation_per_step[1], g->inv_step[1], g->size[1], x1, weight1, &outside1, &valid1);
   *outside = outside1 > outside0 ? outside1 : outside0;
   *valid = valid0 & valid1;
   return node0 * stride0 + node1 * stride1;

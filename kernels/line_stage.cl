@@ -66,7 +66,7 @@ __kernel void dp_line_stage(dp_ring_rows rows, __global const dp_real* params, _
   for (int i = 0; i < DP_MODEL_N_STATE_INTERMEDIATE; ++i) si[i] = DP_LANE_LOAD(si_values[i]);
   int stride = g.stride[line_dim];
   dp_real lo = g.lo[line_dim];
-  dp_real step = g.step[line_dim];
+  dp_real violation_per_step = g.violation_per_step[line_dim];
   dp_real inv_step = g.inv_step[line_dim];
   int size = g.size[line_dim];
 
@@ -89,7 +89,7 @@ __kernel void dp_line_stage(dp_ring_rows rows, __global const dp_real* params, _
     dp_lane_real weight;
     dp_lane_real outside;
     dp_lane_int valid;
-    dp_lane_int node = dp_line_node(lo, step, inv_step, size, x_next, &weight, &outside, &valid);
+    dp_lane_int node = dp_line_node(lo, violation_per_step, inv_step, size, x_next, &weight, &outside, &valid);
     __global const dp_real* row = cost_to_go_ring + rows.next + mem_offsets[k];
     __global const dp_real* violation_row = violation_ring + rows.next + mem_offsets[k];
     int run = DP_LANE_CONSECUTIVE(node * stride);

@@ -45,12 +45,14 @@ struct CellFunctions {
 using CellModel = SharedHeaderModel<CellFunctions>;
 
 // Charge 0.2:step:0.8 (n_charge nodes) x temperature -10:step:20
-// (n_temperature nodes), battery power -0.6:0.15:0.6 (9 controls), the
+// (n_temperature nodes, its edges weighted in the level-set value by
+// temperature_edge_weight), battery power -0.6:0.15:0.6 (9 controls), the
 // demand of each stage; the charge must end at 0.5 or above.
-inline Problem cell_problem(int n_charge, int n_temperature, std::vector<dp_real> demand) {
+inline Problem cell_problem(int n_charge, int n_temperature, std::vector<dp_real> demand,
+                            double temperature_edge_weight = 1) {
   Problem p;
   p.states.add_continuous("charge", {0.2, 0.6 / (n_charge - 1), 0.8});
-  p.states.add_continuous("temperature", {-10.0, 30.0 / (n_temperature - 1), 20.0});
+  p.states.add_continuous("temperature", {-10.0, 30.0 / (n_temperature - 1), 20.0}, temperature_edge_weight);
   p.controls.add("power", {-0.6, -0.45, -0.3, -0.15, 0.0, 0.15, 0.3, 0.45, 0.6});
   p.n_stages = static_cast<int>(demand.size());
   p.n_exo = 1;

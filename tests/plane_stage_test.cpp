@@ -8,10 +8,10 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <string>
-#include <utility>
 
 #include "host/opencl_stage.hpp"
 #include "instruction_sets.hpp"
@@ -35,11 +35,16 @@ const std::vector<dp_real> kDemand = {0.3, 1.2, -0.4, 0.9, 1.5, 0.0, 0.6, 1.1, -
 // (OpenCL vector lanes): one partial block, two blocks with a partial
 // last, and fewer states than one block along dimension 1, and two blocks
 // with a partial last along dimension 0 (the cpu stage's lanes run along
-// either).
-const std::pair<int, int> kGrids[] = {{13, 37}, {7, 70}, {5, 3}, {70, 9}};
+// either); the last with the temperature's edges weighted in the level-set
+// value (host/dp_grid.hpp).
+struct Grid {
+  int first, second;  // charge and temperature nodes
+  double temperature_edge_weight = 1;
+};
+const Grid kGrids[] = {{13, 37}, {7, 70}, {5, 3}, {70, 9}, {13, 37, 0.37}};
 
-Problem grid_problem(std::pair<int, int> grid) {
-  Problem p = cell_problem(grid.first, grid.second, kDemand);
+Problem grid_problem(Grid grid) {
+  Problem p = cell_problem(grid.first, grid.second, kDemand, grid.temperature_edge_weight);
   EXPECT_EQ(p.states.dims()[0].size, grid.first);
   EXPECT_EQ(p.states.dims()[1].size, grid.second);
   return p;
@@ -212,6 +217,38 @@ TEST(PlaneStage, BlendIsBilinear) {
     const double t_next = t - 0.1 * (t + 5.0);
     EXPECT_NEAR(a.cost_to_go_at(0)[s], stage_cost + 1 + 2 * q + 3 * t_next + 4 * q * t_next, 1e-12) << s;
     EXPECT_EQ(a.violation_at(0)[s], 0.0) << s;
+  }
+}
+
+TEST(PlaneStage, AnEdgeWeightScalesTheDistancePastThatEdge) {
+  // One stage with the power 0 alone: no current, the temperature relaxes
+  // toward an ambient of -30, so the coldest rows' next temperature lies
+  // below the grid's -10 by (-10 - T') C; every terminal violation is -1
+  // (the window met). A state's level-set value is then -1 where its next
+  // temperature is on the grid and the distance past the edge times the
+  // temperature's edge weight where it is not (dp_past_edge, docs/dp_engine.md).
+  for (const double weight : {1.0, 0.25, 3.0}) {
+    Problem p = cell_problem(4, 7, {0.5}, weight);
+    p.controls = ControlGrid();
+    p.controls.add("power", {0.0});
+    p.params[CELL_COOLING] = 0.1;
+    p.params[CELL_AMBIENT] = -30.0;
+    std::fill(p.terminal_violation.begin(), p.terminal_violation.end(), -1.0);
+    const dp_state_grid g = p.states.to_shared();
+    const CellModel model;
+    auto reference = model.make_reference_stage(p);
+    StructureAwareStage<CellFunctions> plane(p);
+    const Solution a = solve_with(p, model, *reference);
+    EXPECT_TRUE(hevdp::testing::same_solution_bits(a, solve_with(p, model, plane))) << weight;
+    int past = 0;
+    for (int s = 0; s < g.n_states; ++s) {
+      const double t = dp_state_value(&g, 1, dp_state_index(&g, s, 1));
+      const double t_next = t - 0.1 * (t + 30.0);
+      const double expected = t_next < -10 ? (-10 - t_next) * weight : -1.0;
+      past += t_next < -10;
+      EXPECT_NEAR(a.violation_at(0)[s], expected, 1e-12) << "weight " << weight << " state " << s;
+    }
+    EXPECT_GT(past, 0);
   }
 }
 

@@ -85,7 +85,9 @@ TEST(ShevConditions, GivenValuesSolveAsTheSameValuesInTheDataFolder) {
     EXPECT_EQ(a.summary.soc_initial, 0.55) << experiment;
     EXPECT_EQ(a.summary.soc_final_window, (std::array<double, 2>{0.552, 0.556})) << experiment;
     EXPECT_EQ(a.summary.ambient_temperature_C, two_state ? -5.0 : 0.0) << experiment;
-    if (two_state) EXPECT_EQ(a.summary.temperature_initial_C, 0.0);
+    if (two_state) {
+      EXPECT_EQ(a.summary.temperature_initial_C, 0.0);
+    }
     // Not the data's conditions: a charge-sustaining run at 20 C from 0.6 ends elsewhere.
     const ShevSolveResult plain = solve_shev(coarse(experiment));
     EXPECT_NE(table_csv(plain.trajectory), table_csv(a.trajectory)) << experiment;
@@ -129,7 +131,8 @@ TEST(ShevConditions, UnsetWindowEdgesFollowTheGivenOnes) {
 
 // With the ambient at the initial temperature, the heat exchange h (T_amb -
 // T) only pulls the battery back towards it and the Joule loss R i^2 >= 0
-// only heats it, so (dt h / C_th < 1) no step takes it below the ambient.
+// only heats it, so (dt h / C_th < 1) no step takes it below the ambient;
+// below the ambient no step cools it.
 TEST(ShevConditions, AnAmbientAtTheInitialTemperatureOnlyWarmsTheBattery) {
   ShevSolveRequest r = coarse("two-state");
   r.temperature_init = -10.0;
@@ -138,9 +141,12 @@ TEST(ShevConditions, AnAmbientAtTheInitialTemperatureOnlyWarmsTheBattery) {
   const std::vector<double>& t = cold.trajectory.at("temperature_C").reals;
   ASSERT_EQ(t.front(), -10.0);
   EXPECT_GE(*std::min_element(t.begin(), t.end()), -10.0);
-  // The data's 20 C ambient warms it further: at least its heat exchange alone does.
+  // Below the data's 20 C ambient both terms warm the battery: no step cools it.
   const ShevSolveResult warm = solve_shev(coarse("two-state"));
-  EXPECT_GT(warm.summary.temperature_final_C, cold.summary.temperature_final_C);
+  const std::vector<double>& w = warm.trajectory.at("temperature_C").reals;
+  const std::vector<double>& w_next = warm.trajectory.at("temperature_next_C").reals;
+  for (std::size_t k = 0; k < w.size(); ++k)
+    if (w[k] <= 20) ASSERT_GE(w_next[k], w[k]) << k;
 }
 
 TEST(ShevConditions, BadValuesNameTheirFields) {

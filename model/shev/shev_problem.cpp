@@ -33,7 +33,11 @@ namespace {
 dp::StateGrid state_grid(const ShevOptions& o) {
   dp::StateGrid g;
   g.add_continuous("soc", o.soc_grid);
-  if (has_temperature_state(o)) g.add_continuous("battery_temperature_C", o.temperature_grid);
+  // A step past the temperature grid's edges (the 20 C ceiling) counts in
+  // the level-set value as a step past the soc grid's (docs/shev.md,
+  // "Temperature ceiling").
+  if (has_temperature_state(o))
+    g.add_continuous("battery_temperature_C", o.temperature_grid, o.soc_grid.step / o.temperature_grid.step);
   return g;
 }
 

@@ -67,6 +67,7 @@ class ExportReadBack(unittest.TestCase):
         self.assertEqual(f.attrs["control_dims"], "alpha,gear")
         self.assertEqual(f["states/soc"].attrs["kind"], "continuous")
         self.assertEqual(f["states/soc"].attrs["step"], SOC_STEP)
+        self.assertEqual(f["states/soc"].attrs["edge_weight"], 1.0)
 
     def test_stage_inputs_from_the_cycle_file(self):
         data = np.loadtxt(os.path.join(SOURCE, "model/cycles/artemis_urban.csv"), delimiter=",", skiprows=1)
@@ -178,6 +179,9 @@ class ShevExportReadBack(unittest.TestCase):
         self.assertTrue(np.array_equal(f["states/battery_temperature_C"][()], temperature))
         self.assertTrue(np.array_equal(f["controls/u"][()], nodes(*self.U)))
         self.assertEqual(f.attrs["state_dims"], "soc,battery_temperature_C")
+        # a step past the temperature grid's edges counts as a soc step (docs/shev.md)
+        self.assertEqual(f["states/battery_temperature_C"].attrs["edge_weight"], self.SOC[1] / self.TEMPERATURE[1])
+        self.assertEqual(f["states/soc"].attrs["edge_weight"], 1.0)
         self.assertEqual(f["cost_to_go"].shape, (n + 1, len(soc), len(temperature)))
         self.assertEqual(f["policy"].shape, (n, len(soc), len(temperature)))
         motor = f["stage_inputs/motor_electric_power_W"][()]
