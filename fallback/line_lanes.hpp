@@ -159,7 +159,8 @@ __attribute__((always_inline)) inline void run_block(const Stage& s, int first, 
 #pragma omp simd
     for (int l = 0; l < lanes; ++l) {
       const dp_real x_next = F::line_next(s.params, c.inter, sinter + l, kLanes, x[l]);
-      node[l] = dp_line_node(s.lo, s.violation_per_step, s.inv_step, s.size, x_next, &weight[l], &outside[l], &valid[l]);
+      node[l] =
+          dp_line_node(s.lo, s.violation_per_step, s.inv_step, s.size, x_next, &weight[l], &outside[l], &valid[l]);
     }
   };
   if (s.n_controls > 0) locate(0);

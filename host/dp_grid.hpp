@@ -40,7 +40,7 @@ struct StateDim {
   // the stage cost only through the model's memory penalty (dp_common.h).
   bool memory = false;
   // Continuous only: how much one unit past an edge counts in the level-set
-  // value (docs/dp_engine.md, "Edges of several dimensions"); 1 measures it
+  // value (docs/dp_engine.md, "Constraints: the level-set method"); 1 measures it
   // in the dimension's own units.
   double edge_weight = 1;
 };

@@ -174,7 +174,8 @@ struct ForwardResult {
   // initial violation is <= 0).
   dp_real final_violation = 0;
   // The grid's edges are constraints too: the largest distance of a
-  // continuous state past them along the trajectory (-INFINITY when it stays
+  // continuous state past them along the trajectory, times its dimension's
+  // edge weight as the violation counts it (-INFINITY when it stays
   // on the grid; > 0 by the grid's approximation error when the initial
   // violation is <= 0), and the first stage whose next state lies past one.
   dp_real max_outside_grid = -INFINITY;

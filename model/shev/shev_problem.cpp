@@ -35,7 +35,7 @@ dp::StateGrid state_grid(const ShevOptions& o) {
   g.add_continuous("soc", o.soc_grid);
   // A step past the temperature grid's edges (the 20 C ceiling) counts in
   // the level-set value as a step past the soc grid's (docs/shev.md,
-  // "Temperature ceiling").
+  // "The temperature ceiling").
   if (has_temperature_state(o))
     g.add_continuous("battery_temperature_C", o.temperature_grid, o.soc_grid.step / o.temperature_grid.step);
   return g;
