@@ -60,3 +60,12 @@ def test_a_cycle_is_named_or_given_as_objects():
         assert np.array_equal(named.trajectory[name], given.trajectory[name]), name
     with pytest.raises(hevdp.InputError, match="one or the other"):
         hevdp.solve(model="shev", cycle="udds", mission="artemis", **COARSE_SHEV)
+
+
+def test_conditions_outside_their_grids_name_the_keywords():
+    with pytest.raises(hevdp.InputError, match=r"^soc_init 0.3 lies outside soc_grid 0.4:0.004:0.8$"):
+        hevdp.solve(model="shev", soc_init=0.3, **COARSE_SHEV)
+    with pytest.raises(hevdp.InputError, match=r"temperature_init: only the two-state experiment .* ambient_temperature"):
+        hevdp.solve(model="shev", temperature_init=0.0, **COARSE_SHEV)
+    with pytest.raises(hevdp.InputError, match=r"soc_final_max 0.55 lies below its low edge 0.6"):
+        hevdp.solve(model="shev", soc_final_max=0.55, **COARSE_SHEV)
