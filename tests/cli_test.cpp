@@ -275,6 +275,24 @@ TEST_F(Cli, PlotAndReportFromRealResults) {
   EXPECT_FALSE(fs::exists(dir / "figs_bad" / "fig_cycle.png"));
 }
 
+TEST_F(Cli, PlotsTheSeriesHybridsProfiles) {
+  // Two two-state solves, one on a temperature grid that ends above the
+  // temperatures reached: one figure of both runs' soc and temperature.
+  const std::string coarse = " --model shev --experiment two-state --soc-grid 0.4:0.01:0.8 --u-grid 0:0.1:1 "
+                             "--backend cpu -q ";
+  ASSERT_EQ(hevdp("solve" + coarse + "--temperature-grid -10:2:20 --out " + (dir / "a").string()).exit_code, 0);
+  ASSERT_EQ(hevdp("solve" + coarse + "--temperature-grid -20:2:45 --temperature-init -20 --ambient-temperature -20 "
+                  "--out " + (dir / "b").string())
+                .exit_code,
+            0);
+  const auto r =
+      hevdp("plot --from " + (dir / "a").string() + " --from " + (dir / "b").string() + " --out " + (dir / "f").string());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  EXPECT_TRUE(is_png(dir / "f" / "fig_shev.png"));
+  EXPECT_NE(file_text(dir / "f" / "fig_shev.svg").find("<svg"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "f" / "fig_soc.png"));  // the p2 figures need p2 folders
+}
+
 #ifdef HEVDP_WITH_MPI
 TEST_F(Cli, MpiRanksGiveTheSingleProcessResults) {
   const std::string mpirun = "OMPI_MCA_rmaps_base_oversubscribe=1 mpirun --allow-run-as-root -n 2";

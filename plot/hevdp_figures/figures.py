@@ -492,7 +492,15 @@ def fig_shev(res, out_dir):
     axes[0][0].set_ylabel("Battery state of charge (-)")
     if two_state:
         axes[1][0].set_ylabel("Battery temperature (°C)")
-        axes[1][0].axhline(20, color="#999999", lw=1.0, ls=":")
+        # Each run's temperature grid ends in a state constraint (the data's
+        # 20 C ceiling by default): drawn unless it would more than double
+        # the axis's span (a grid ended far above the temperatures reached).
+        low, high = axes[1][0].get_ylim()
+        tops = {float(s["grid"]["temperature_C"].split(":")[2]) for _, s, _ in res.shev_runs
+                if "temperature_C" in s.get("grid", {})}
+        for top in sorted(tops):
+            if top <= high + (high - low):
+                axes[1][0].axhline(top, color="#999999", lw=1.0, ls=":")
     axes[-1][0].set_xlabel("Time (s)")
     axes[0][0].legend(loc="best", frameon=False)
     return _save(fig, out_dir, "fig_shev")
