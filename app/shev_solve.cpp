@@ -45,15 +45,12 @@ shev::ShevOptions shev_options(const ShevSolveRequest& r) {
 }
 
 // The request's initial soc and final soc window in place of the data's
-// (ShevSolveRequest says how unset edges follow); each given value is checked
-// here, where the error can name its field, the data's own by
-// check_shev_options.
-void set_soc_conditions(const ShevSolveRequest& r, const dp::UniformRange& soc_grid, shev::ShevData& d) {
+// (ShevSolveRequest says how unset edges follow). Each given value is checked
+// here as a number; check_shev_options checks the result against the grid,
+// whichever supplied it.
+void set_soc_conditions(const ShevSolveRequest& r, shev::ShevData& d) {
   if (r.soc_init) {
     check_number(*r.soc_init, 0, 1, "soc_init", "within [0, 1]");
-    if (!(*r.soc_init >= soc_grid.lo && *r.soc_init <= soc_grid.values().back()))
-      throw InputError({{"soc_init", "soc_grid"}, {}, 0},
-                       fmt::format("{{soc_init}} {} lies outside {{soc_grid}} {}", *r.soc_init, soc_grid.to_string()));
     d.soc_init = *r.soc_init;
   }
   if (r.soc_final_min) check_number(*r.soc_final_min, 0, 1, "soc_final_min", "within [0, 1]");
@@ -70,16 +67,6 @@ void set_soc_conditions(const ShevSolveRequest& r, const dp::UniformRange& soc_g
                                  lo, hi, hi, lo,
                                  low_field.empty() ? "the data's problem.SOC_final_window; set {soc_final_min}"
                                                    : "{" + low_field + "}"));
-  if (!soc_grid.has_node_in(lo, hi)) {
-    std::vector<std::string> fields;
-    if (!low_field.empty()) fields.push_back(low_field);
-    if (r.soc_final_max) fields.push_back("soc_final_max");
-    fields.push_back("soc_grid");
-    throw InputError({fields, {}, 0},
-                     fmt::format("the final soc window [{}, {}] holds no node of {{soc_grid}} {}: the DP meets the "
-                                 "window at the grid's nodes only; widen the window or make {{soc_grid}} finer",
-                                 lo, hi, soc_grid.to_string()));
-  }
   d.soc_final_window = {lo, hi};
 }
 
@@ -92,10 +79,6 @@ void set_temperature_conditions(const ShevSolveRequest& r, const shev::ShevOptio
                        "{temperature_init}: only the two-state experiment has a temperature state (the one-state "
                        "battery's is {ambient_temperature})");
     check_number(*r.temperature_init, -273.15, 1000, "temperature_init", "within [-273.15, 1000] C");
-    if (!(*r.temperature_init >= o.temperature_grid.lo && *r.temperature_init <= o.temperature_grid.values().back()))
-      throw InputError({{"temperature_init", "temperature_grid"}, {}, 0},
-                       fmt::format("{{temperature_init}} {} C lies outside {{temperature_grid}} {}",
-                                   *r.temperature_init, o.temperature_grid.to_string()));
     d.temperature_init_two_state_C = *r.temperature_init;
   }
   if (r.ambient_temperature) {
@@ -214,7 +197,7 @@ ShevSolveResult solve_with(const ShevSolveRequest& r, const shev::ShevOptions& o
   shev::ShevData data = r.shev_data.empty() ? shev::builtin_shev_data() : shev::load_shev_data_dir(r.shev_data);
   if (!r.cycle.empty() || r.cycle_given || !r.mission.empty())
     shev::set_cycle(data, load_cycles(r.cycle, r.cycle_given, r.mission, listener));
-  set_soc_conditions(r, options.soc_grid, data);
+  set_soc_conditions(r, data);
   set_temperature_conditions(r, options, data);
   const bool two_state = shev::has_temperature_state(options);
   shev::check_shev_options(data, options);

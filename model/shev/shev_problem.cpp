@@ -47,14 +47,16 @@ void check_shev_options(const ShevData& d, const ShevOptions& o) {
   const double soc_hi = o.soc_grid.values().back();
   if (o.soc_grid.lo < 0 || soc_hi > 1)
     throw InputError(about_field("soc_grid"), fmt::format("{{soc_grid}} {}: soc must lie within [0, 1]", o.soc_grid.to_string()));
+  // The initial state and the final window are the data's, or the
+  // request's fields in their place (app/shev_solve.cpp): either can move.
   if (!(d.soc_init >= o.soc_grid.lo && d.soc_init <= soc_hi))
-    throw InputError(about_field("soc_grid"),
-                     fmt::format("{{soc_grid}} {}: must hold the initial soc {}", o.soc_grid.to_string(), d.soc_init));
+    throw InputError({{"soc_init", "soc_grid"}, {}, 0},
+                     fmt::format("{{soc_init}} {} lies outside {{soc_grid}} {}", d.soc_init, o.soc_grid.to_string()));
   if (!o.soc_grid.has_node_in(d.soc_final_window[0], d.soc_final_window[1]))
-    throw InputError(about_field("soc_grid"),
+    throw InputError({{"soc_final_min", "soc_final_max", "soc_grid"}, {}, 0},
                      fmt::format("the final soc window [{}, {}] holds no node of {{soc_grid}} {}: the DP meets the "
-                                 "window at the grid's nodes only; make {{soc_grid}} finer or place a node in the "
-                                 "window",
+                                 "window at the grid's nodes only; widen the window ({{soc_final_min}}, "
+                                 "{{soc_final_max}}) or make {{soc_grid}} finer",
                                  d.soc_final_window[0], d.soc_final_window[1], o.soc_grid.to_string()));
   const std::vector<double> u = o.u_grid.values();
   if (o.u_grid.lo < 0 || u.back() > 1 + 1e-12)
@@ -85,9 +87,9 @@ void check_shev_options(const ShevData& d, const ShevOptions& o) {
     const double t_hi = o.temperature_grid.values().back();
     const double t0 = d.temperature_init_two_state_C;
     if (!(t0 >= o.temperature_grid.lo && t0 <= t_hi))
-      throw InputError(about_field("temperature_grid"),
-                       fmt::format("{{temperature_grid}} {}: must hold the initial temperature {} C",
-                                   o.temperature_grid.to_string(), t0));
+      throw InputError({{"temperature_init", "temperature_grid"}, {}, 0},
+                       fmt::format("{{temperature_init}} {} C lies outside {{temperature_grid}} {}", t0,
+                                   o.temperature_grid.to_string()));
   }
 }
 
